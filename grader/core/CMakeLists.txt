@@ -1,0 +1,3 @@
+grader_stage(core
+  SOURCES diagnostic.cpp glsl_type.cpp scenario.cpp
+  DEPS glm::glm)
