@@ -1,4 +1,18 @@
-# One library per pipeline stage (DESIGN.md). Each depends only on core and on stages before it.
+# One library per pipeline stage (DESIGN.md). Each depends only on core and on stages before it:
+# core -> scene -> model -> rubric -> locate -> glsl -> bind -> gl -> run -> compare -> score
+#      -> batch (protocol, worker processes) -> pipeline (one submission) -> report -> app
 add_subdirectory(core)
+add_subdirectory(scene)
+add_subdirectory(model)
+add_subdirectory(rubric)
+add_subdirectory(locate)
 add_subdirectory(glsl)
+add_subdirectory(bind)
 add_subdirectory(gl)
+add_subdirectory(run)
+add_subdirectory(compare)
+add_subdirectory(score)
+add_subdirectory(batch)
+add_subdirectory(pipeline)
+add_subdirectory(report)
+add_subdirectory(app)

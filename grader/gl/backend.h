@@ -32,7 +32,8 @@ struct VertexAttribute {
 };
 
 /// One object drawn with one program. Attributes and uniforms the program does not have (inactive or
-/// undeclared) are skipped silently; a uniform whose type does not match the value is an error.
+/// undeclared) are skipped silently; a uniform whose type does not match the value is an error. A uniform the
+/// batch does not set keeps the value an earlier call gave it in the same program (GL program state).
 struct DrawBatch {
   int vertexCount = 0;
   std::vector<VertexAttribute> attributes;

@@ -1,0 +1,9 @@
+# grader: the CLI. No GL and no glslang: those live in grader-worker.
+add_executable(grader main.cpp common.cpp check_command.cpp grade_command.cpp)
+target_link_libraries(grader PRIVATE grader_report grader_pipeline CLI11::CLI11)
+grader_default_options(grader)
+
+# grader-worker: the lean worker (glslang + OSMesa, no OpenImageIO).
+add_executable(grader-worker worker_main.cpp)
+target_link_libraries(grader-worker PRIVATE grader_worker_job)
+grader_default_options(grader-worker)

@@ -1,0 +1,60 @@
+#include "grader/app/check_command.h"
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "grader/app/exit_codes.h"
+#include "grader/pipeline/grade_submission.h"
+#include "grader/report/report.h"
+
+namespace grader::app {
+namespace {
+
+/// The graded shader's text, for quoting lines in the report (at most the size glslang accepts).
+std::string readForQuoting(const pipeline::SubmissionResult& result) {
+  std::filesystem::path file = result.submission;
+  if (std::filesystem::is_directory(file)) file /= result.shaderPath;
+  std::ifstream in(file, std::ios::binary);
+  std::string text(1024 * 1024, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.find('\0') != std::string::npos) return "";
+  std::string clean;
+  for (char c : text) if (c != '\r') clean += c;
+  return clean;
+}
+
+}  // namespace
+
+CLI::App* addCheckCommand(CLI::App& app, CheckOptions& options) {
+  CLI::App* check = app.add_subcommand("check", "Grade one vertex shader (a .vert file or a submission folder)");
+  check->add_option("path", options.path, "the .vert file or the submission folder")->required();
+  check->add_option("--rubric", options.rubric.rubricPath,
+                    "rubric TOML file, or builtin:ID (default: builtin:lab-3.1-phong)");
+  check->add_option("--timeout", options.rubric.timeoutSeconds, "seconds before a shader counts as hanging");
+  check->add_option("--format", options.format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  check->add_flag("-v,--verbose", options.verbose, "show every criterion's explanation and every scenario");
+  return check;
+}
+
+int runCheck(const CheckOptions& options) {
+  Result<rubric::Rubric> rubric = chooseRubric(options.rubric);
+  if (!rubric) {
+    printDiagnostics(std::cerr, rubric.diagnostics());
+    return toInt(ExitCode::UsageError);
+  }
+  const pipeline::GradingSetup setup = pipeline::makeGradingSetup(std::move(rubric).value(), workerExecutable());
+  const pipeline::SubmissionResult result = pipeline::gradeSubmission(setup, options.path);
+
+  if (options.format == "json") {
+    std::cout << report::jsonReport(result, setup.rubric);
+  } else {
+    std::cout << report::textReport(result, setup.rubric, readForQuoting(result),
+                                    {stdoutIsColourTerminal(), options.verbose});
+  }
+  if (result.verdict == pipeline::Verdict::Passed) return toInt(ExitCode::Passed);
+  return toInt(pipeline::isGraded(result.verdict) ? ExitCode::FailedCriteria : ExitCode::CouldNotGrade);
+}
+
+}  // namespace grader::app

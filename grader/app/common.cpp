@@ -1,0 +1,41 @@
+#include "grader/app/common.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <ostream>
+
+#include "grader/rubric/load.h"
+
+namespace grader::app {
+
+Result<rubric::Rubric> chooseRubric(const RubricOptions& options) {
+  Result<rubric::Rubric> chosen = [&]() -> Result<rubric::Rubric> {
+    if (options.rubricPath.empty()) return rubric::builtInRubric(rubric::kDefaultRubricId);
+    if (options.rubricPath.rfind("builtin:", 0) == 0) return rubric::builtInRubric(options.rubricPath.substr(8));
+    return rubric::loadRubricFile(options.rubricPath);
+  }();
+  if (chosen && options.timeoutSeconds) chosen->limits.timeoutSeconds = *options.timeoutSeconds;
+  return chosen;
+}
+
+std::string workerExecutable() {
+  if (const char* env = std::getenv("GRADER_WORKER"); env != nullptr && *env != '\0') return env;
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return "grader-worker";
+  return (self.parent_path() / "grader-worker").string();
+}
+
+void printDiagnostics(std::ostream& out, const Diagnostics& diagnostics) {
+  for (const Diagnostic& d : diagnostics) out << formatDiagnostic(d) << "\n";
+}
+
+bool stdoutIsColourTerminal() {
+  const char* term = std::getenv("TERM");
+  return ::isatty(STDOUT_FILENO) != 0 && std::getenv("NO_COLOR") == nullptr && term != nullptr &&
+         std::string(term) != "dumb";
+}
+
+}  // namespace grader::app

@@ -1,0 +1,30 @@
+#pragma once
+/// What the subcommands share: choosing the rubric, finding the worker, printing diagnostics.
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "grader/core/result.h"
+#include "grader/rubric/rubric.h"
+
+namespace grader::app {
+
+/// Options every grading subcommand takes.
+struct RubricOptions {
+  std::string rubricPath;  ///< empty: the built-in default; "builtin:ID" picks another built-in rubric
+  std::optional<double> timeoutSeconds;  ///< overrides the rubric's limit
+};
+
+/// The rubric to grade with, or the diagnostics of a bad one.
+Result<rubric::Rubric> chooseRubric(const RubricOptions& options);
+
+/// The worker executable: $GRADER_WORKER, else grader-worker beside this executable.
+std::string workerExecutable();
+
+void printDiagnostics(std::ostream& out, const Diagnostics& diagnostics);
+
+/// True when `out` is a terminal that takes ANSI colours.
+bool stdoutIsColourTerminal();
+
+}  // namespace grader::app

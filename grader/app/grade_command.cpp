@@ -1,0 +1,57 @@
+#include "grader/app/grade_command.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+#include "grader/app/exit_codes.h"
+#include "grader/pipeline/grade_submission.h"
+#include "grader/report/report.h"
+
+namespace grader::app {
+
+CLI::App* addGradeCommand(CLI::App& app, GradeOptions& options) {
+  CLI::App* grade = app.add_subcommand("grade", "Grade every submission folder in a directory");
+  grade->add_option("directory", options.directory, "a folder holding one sub-folder per student")->required();
+  grade->add_option("--rubric", options.rubric.rubricPath,
+                    "rubric TOML file, or builtin:ID (default: builtin:lab-3.1-phong)");
+  grade->add_option("--timeout", options.rubric.timeoutSeconds, "seconds before a shader counts as hanging");
+  grade->add_option("--format", options.format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  return grade;
+}
+
+int runGrade(const GradeOptions& options) {
+  Result<rubric::Rubric> rubric = chooseRubric(options.rubric);
+  if (!rubric) {
+    printDiagnostics(std::cerr, rubric.diagnostics());
+    return toInt(ExitCode::UsageError);
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_directory(options.directory, ec)) {
+    std::cerr << "grader: " << options.directory << " is not a folder: give the folder that holds one folder per "
+              << "student\n";
+    return toInt(ExitCode::UsageError);
+  }
+  std::vector<std::filesystem::path> submissions;
+  for (const auto& entry : std::filesystem::directory_iterator(options.directory, ec))
+    if (entry.is_directory(ec) && entry.path().filename().string().front() != '.') submissions.push_back(entry.path());
+  std::sort(submissions.begin(), submissions.end());
+  if (submissions.empty()) {
+    std::cerr << "grader: " << options.directory << " holds no submission folders\n";
+    return toInt(ExitCode::UsageError);
+  }
+
+  const pipeline::GradingSetup setup = pipeline::makeGradingSetup(std::move(rubric).value(), workerExecutable());
+  std::vector<pipeline::SubmissionResult> results;
+  for (const std::filesystem::path& submission : submissions) {
+    results.push_back(pipeline::gradeSubmission(setup, submission));
+    results.back().submission = submission.filename().string();
+  }
+  std::cout << (options.format == "json" ? report::jsonBatchReport(results, setup.rubric)
+                                         : report::textTable(results, setup.rubric));
+  const bool allGraded = std::all_of(results.begin(), results.end(),
+                                     [](const pipeline::SubmissionResult& r) { return pipeline::isGraded(r.verdict); });
+  return toInt(allGraded ? ExitCode::Passed : ExitCode::CouldNotGrade);
+}
+
+}  // namespace grader::app

@@ -1,0 +1,35 @@
+// grader: the command line. Parses arguments, runs one subcommand, maps its outcome to an exit code.
+// The only place exceptions are caught; nothing below calls exit().
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "grader/app/check_command.h"
+#include "grader/app/exit_codes.h"
+#include "grader/app/grade_command.h"
+
+int main(int argc, char** argv) {
+  using namespace grader::app;
+  CLI::App app{"grader: grades GLSL lighting shaders (Lambert / Phong per vertex) against a reference"};
+  app.require_subcommand(1);
+  CheckOptions check;
+  GradeOptions grade;
+  CLI::App* checkCommand = addCheckCommand(app, check);
+  CLI::App* gradeCommand = addGradeCommand(app, grade);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return toInt(ExitCode::UsageError);
+  }
+  try {
+    if (checkCommand->parsed()) return runCheck(check);
+    if (gradeCommand->parsed()) return runGrade(grade);
+  } catch (const std::exception& e) {
+    std::cerr << "grader: internal error: " << e.what() << "\n";
+    return toInt(ExitCode::CouldNotGrade);
+  }
+  return toInt(ExitCode::UsageError);
+}

@@ -1,0 +1,298 @@
+#include "grader/batch/protocol.h"
+
+#include <cstring>
+#include <nlohmann/json.hpp>
+
+namespace grader::batch {
+namespace {
+
+using nlohmann::json;
+
+json matrixJson(const glm::dmat4& m) {
+  json out = json::array();
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) out.push_back(m[c][r]);
+  return out;
+}
+
+glm::dmat4 matrixFrom(const json& j) {
+  glm::dmat4 m(1.0);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) m[c][r] = j.at(static_cast<std::size_t>(c * 4 + r)).get<double>();
+  return m;
+}
+
+json vec3Json(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
+glm::dvec3 vec3From(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
+
+json diagnosticsJson(const Diagnostics& diagnostics) {
+  json out = json::array();
+  for (const Diagnostic& d : diagnostics) {
+    out.push_back({{"severity", severityName(d.severity)},
+                   {"file", d.where.file},
+                   {"line", d.where.line},
+                   {"column", d.where.column},
+                   {"message", d.message},
+                   {"hint", d.hint}});
+  }
+  return out;
+}
+
+Diagnostics diagnosticsFrom(const json& j) {
+  Diagnostics out;
+  for (const json& d : j) {
+    const std::string severity = d.at("severity").get<std::string>();
+    out.push_back({severity == "warning" ? Severity::Warning : severity == "note" ? Severity::Note : Severity::Error,
+                   {d.at("file").get<std::string>(), d.at("line").get<int>(), d.at("column").get<int>()},
+                   d.at("message").get<std::string>(),
+                   d.at("hint").get<std::string>()});
+  }
+  return out;
+}
+
+GlslType typeFrom(const json& j) { return parseGlslType(j.get<std::string>()).value_or(GlslType::Other); }
+
+json variablesJson(const std::vector<InterfaceVariable>& variables) {
+  json out = json::array();
+  for (const InterfaceVariable& v : variables)
+    out.push_back({{"name", v.name}, {"type", glslTypeName(v.type)}, {"typeName", v.typeName}, {"line", v.line},
+                   {"live", v.live}});
+  return out;
+}
+
+std::vector<InterfaceVariable> variablesFrom(const json& j) {
+  std::vector<InterfaceVariable> out;
+  for (const json& v : j)
+    out.push_back({v.at("name").get<std::string>(), typeFrom(v.at("type")), v.at("typeName").get<std::string>(),
+                   v.at("line").get<int>(), v.at("live").get<bool>()});
+  return out;
+}
+
+json interfaceJson(const ShaderInterface& s) {
+  json constants = json::array();
+  for (const ConstantGlobal& c : s.constants)
+    constants.push_back({{"name", c.name}, {"type", glslTypeName(c.type)}, {"value", c.value}, {"line", c.line},
+                         {"const", c.isConst}});
+  return {{"inputs", variablesJson(s.inputs)},
+          {"uniforms", variablesJson(s.uniforms)},
+          {"outputs", variablesJson(s.outputs)},
+          {"constants", constants}};
+}
+
+ShaderInterface interfaceFrom(const json& j) {
+  ShaderInterface s{variablesFrom(j.at("inputs")), variablesFrom(j.at("uniforms")), variablesFrom(j.at("outputs")), {}};
+  for (const json& c : j.at("constants"))
+    s.constants.push_back({c.at("name").get<std::string>(), typeFrom(c.at("type")),
+                           c.at("value").get<std::vector<double>>(), c.at("line").get<int>(),
+                           c.at("const").get<bool>()});
+  return s;
+}
+
+json bindingJson(const bind::Binding& b) {
+  json roles = json::array();
+  for (const bind::RoleBinding& r : b.roles)
+    roles.push_back({{"role", rubric::roleKey(r.role)}, {"kind", bind::bindingKindName(r.kind)}, {"name", r.name},
+                     {"type", glslTypeName(r.type)}, {"live", r.live}, {"constant", r.constant}, {"line", r.line}});
+  json extras = json::array();
+  for (const bind::ExtraUniform& e : b.extraUniforms)
+    extras.push_back({{"name", e.name}, {"type", glslTypeName(e.type)}, {"line", e.line}});
+  return {{"roles", roles}, {"extraUniforms", extras}, {"notes", diagnosticsJson(b.notes)}};
+}
+
+bind::Binding bindingFrom(const json& j) {
+  bind::Binding b;
+  for (const json& r : j.at("roles")) {
+    bind::RoleBinding rb;
+    rb.role = rubric::parseRoleKey(r.at("role").get<std::string>()).value();
+    const std::string kind = r.at("kind").get<std::string>();
+    for (bind::BindingKind k : {bind::BindingKind::Attribute, bind::BindingKind::Uniform, bind::BindingKind::Output,
+                                bind::BindingKind::Constant, bind::BindingKind::Absent})
+      if (kind == bind::bindingKindName(k)) rb.kind = k;
+    rb.name = r.at("name").get<std::string>();
+    rb.type = typeFrom(r.at("type"));
+    rb.live = r.at("live").get<bool>();
+    rb.constant = r.at("constant").get<std::vector<double>>();
+    rb.line = r.at("line").get<int>();
+    b.roles.push_back(std::move(rb));
+  }
+  if (b.roles.size() != rubric::kRoleCount) throw std::runtime_error("binding does not list every role");
+  for (const json& e : j.at("extraUniforms"))
+    b.extraUniforms.push_back({e.at("name").get<std::string>(), typeFrom(e.at("type")), e.at("line").get<int>()});
+  b.notes = diagnosticsFrom(j.at("notes"));
+  return b;
+}
+
+constexpr WorkerStatus kStatuses[] = {WorkerStatus::Ok,          WorkerStatus::InvalidSource, WorkerStatus::CompileError,
+                                      WorkerStatus::InterfaceError, WorkerStatus::GlRejected, WorkerStatus::DrawFailed,
+                                      WorkerStatus::InternalError};
+
+constexpr std::size_t kFloatsPerVertex = 7;
+
+}  // namespace
+
+const char* workerStatusName(WorkerStatus status) {
+  switch (status) {
+    case WorkerStatus::Ok: return "ok";
+    case WorkerStatus::InvalidSource: return "invalid-source";
+    case WorkerStatus::CompileError: return "compile-error";
+    case WorkerStatus::InterfaceError: return "interface-error";
+    case WorkerStatus::GlRejected: return "gl-rejected";
+    case WorkerStatus::DrawFailed: return "draw-failed";
+    case WorkerStatus::InternalError: return "internal-error";
+  }
+  return "internal-error";
+}
+
+std::string encodeRequest(const WorkerRequest& request) {
+  json roles = json::array();
+  for (const rubric::RoleSpec& r : request.roles)
+    roles.push_back({{"role", rubric::roleKey(r.role)}, {"names", r.names}, {"required", r.required}});
+  json scenarios = json::array();
+  for (const Scenario& s : request.scenarios) {
+    json objects = json::array();
+    for (const ObjectPose& o : s.objects)
+      objects.push_back({{"model", matrixJson(o.model)},
+                         {"ambient", vec3Json(o.material.ambient)},
+                         {"diffuse", vec3Json(o.material.diffuse)},
+                         {"specular", vec3Json(o.material.specular)},
+                         {"shininess", o.material.shininess}});
+    scenarios.push_back({{"id", s.id},
+                         {"view", matrixJson(s.view)},
+                         {"projection", matrixJson(s.projection)},
+                         {"light", {{"position", vec3Json(s.light.position)},
+                                    {"colour", vec3Json(s.light.colour)},
+                                    {"ambient", vec3Json(s.light.ambient)}}},
+                         {"objects", objects}});
+  }
+  return json{{"shaderFile", request.shaderFile},
+              {"displayPath", request.displayPath},
+              {"roles", roles},
+              {"scenarios", scenarios}}
+      .dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+Result<WorkerRequest> decodeRequest(std::string_view text) {
+  try {
+    const json j = json::parse(text);
+    WorkerRequest request;
+    request.shaderFile = j.at("shaderFile").get<std::string>();
+    request.displayPath = j.at("displayPath").get<std::string>();
+    for (const json& r : j.at("roles")) {
+      std::optional<rubric::Role> role = rubric::parseRoleKey(r.at("role").get<std::string>());
+      if (!role) return fail("worker request names an unknown role");
+      request.roles.push_back({*role, r.at("names").get<std::vector<std::string>>(), r.at("required").get<bool>()});
+    }
+    for (const json& js : j.at("scenarios")) {
+      Scenario s;
+      s.id = js.at("id").get<std::string>();
+      s.view = matrixFrom(js.at("view"));
+      s.projection = matrixFrom(js.at("projection"));
+      const json& light = js.at("light");
+      s.light = {vec3From(light.at("position")), vec3From(light.at("colour")), vec3From(light.at("ambient"))};
+      for (const json& o : js.at("objects"))
+        s.objects.push_back({matrixFrom(o.at("model")),
+                             {vec3From(o.at("ambient")), vec3From(o.at("diffuse")), vec3From(o.at("specular")),
+                              o.at("shininess").get<double>()}});
+      request.scenarios.push_back(std::move(s));
+    }
+    return request;
+  } catch (const std::exception& e) {
+    return fail(std::string("malformed worker request: ") + e.what());
+  }
+}
+
+std::string encodeResult(const WorkerResult& result) {
+  json j{{"status", workerStatusName(result.status)},
+         {"diagnostics", diagnosticsJson(result.diagnostics)},
+         {"interface", interfaceJson(result.interface)},
+         {"gl", result.glDescription},
+         {"timings", {{"validate", result.timings.validateSeconds}, {"run", result.timings.runSeconds}}}};
+  if (result.binding) j["binding"] = bindingJson(*result.binding);
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+std::string encodeOutputs(const std::vector<VertexOutputs>& outputs) {
+  std::vector<float> values;
+  for (const VertexOutputs& o : outputs) {
+    for (std::size_t v = 0; v < o.size(); ++v) {
+      for (int c = 0; c < 3; ++c) values.push_back(static_cast<float>(o.colour[v][c]));
+      for (int c = 0; c < 4; ++c) values.push_back(static_cast<float>(o.clipPosition[v][c]));
+    }
+  }
+  return std::string(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(float));
+}
+
+std::string encodeFrame(FrameKind kind, std::string_view payload) {
+  std::string frame(5, '\0');
+  frame[0] = static_cast<char>(kind);
+  const auto length = static_cast<std::uint32_t>(payload.size());
+  for (int i = 0; i < 4; ++i) frame[static_cast<std::size_t>(1 + i)] = static_cast<char>((length >> (8 * i)) & 0xFF);
+  frame.append(payload);
+  return frame;
+}
+
+Result<WorkerResult> decodeResponse(std::string_view stream, std::size_t scenarioCount, std::size_t vertexCount,
+                                    std::string& lastStage) {
+  std::optional<WorkerResult> result;
+  std::optional<std::string_view> outputs;
+  std::size_t at = 0;
+  while (at < stream.size()) {
+    if (stream.size() - at < 5) return fail("worker response ends inside a frame header");
+    const char kind = stream[at];
+    std::uint32_t length = 0;
+    for (int i = 0; i < 4; ++i)
+      length |= static_cast<std::uint32_t>(static_cast<unsigned char>(stream[at + 1 + static_cast<std::size_t>(i)]))
+                << (8 * i);
+    at += 5;
+    if (stream.size() - at < length) return fail("worker response ends inside a frame");
+    const std::string_view payload = stream.substr(at, length);
+    at += length;
+    if (kind == static_cast<char>(FrameKind::Stage)) {
+      lastStage = std::string(payload);
+    } else if (kind == static_cast<char>(FrameKind::Outputs)) {
+      outputs = payload;
+    } else if (kind == static_cast<char>(FrameKind::Result)) {
+      try {
+        const json j = json::parse(payload);
+        WorkerResult r;
+        const std::string status = j.at("status").get<std::string>();
+        for (WorkerStatus s : kStatuses)
+          if (status == workerStatusName(s)) r.status = s;
+        r.diagnostics = diagnosticsFrom(j.at("diagnostics"));
+        r.interface = interfaceFrom(j.at("interface"));
+        r.glDescription = j.at("gl").get<std::string>();
+        r.timings = {j.at("timings").at("validate").get<double>(), j.at("timings").at("run").get<double>()};
+        if (j.contains("binding")) r.binding = bindingFrom(j.at("binding"));
+        result = std::move(r);
+      } catch (const std::exception& e) {
+        return fail(std::string("malformed worker result: ") + e.what());
+      }
+    } else {
+      return fail("worker response holds an unknown frame");
+    }
+  }
+  if (!result) return fail("worker response has no result");
+  if (result->status == WorkerStatus::Ok) {
+    const std::size_t expected = scenarioCount * vertexCount * kFloatsPerVertex * sizeof(float);
+    if (!outputs || outputs->size() != expected) {
+      return fail("worker outputs have " + std::to_string(outputs ? outputs->size() : 0) + " bytes, expected " +
+                  std::to_string(expected));
+    }
+    std::vector<float> values(expected / sizeof(float));
+    std::memcpy(values.data(), outputs->data(), expected);
+    std::size_t i = 0;
+    for (std::size_t s = 0; s < scenarioCount; ++s) {
+      VertexOutputs o;
+      o.colour.reserve(vertexCount);
+      o.clipPosition.reserve(vertexCount);
+      for (std::size_t v = 0; v < vertexCount; ++v, i += kFloatsPerVertex) {
+        o.colour.emplace_back(values[i], values[i + 1], values[i + 2]);
+        o.clipPosition.emplace_back(values[i + 3], values[i + 4], values[i + 5], values[i + 6]);
+      }
+      result->outputs.push_back(std::move(o));
+    }
+  }
+  return std::move(*result);
+}
+
+}  // namespace grader::batch

@@ -1,0 +1,91 @@
+#include "grader/batch/worker_job.h"
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+
+#include "grader/bind/binding.h"
+#include "grader/glsl/source.h"
+#include "grader/run/harness_run.h"
+
+namespace grader::batch {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+WorkerResult failed(WorkerStatus status, Diagnostics diagnostics) {
+  WorkerResult result;
+  result.status = status;
+  result.diagnostics = std::move(diagnostics);
+  return result;
+}
+
+}  // namespace
+
+WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, const StageListener& onStage) {
+  onStage("read");
+  std::ifstream in(request.shaderFile, std::ios::binary);
+  if (!in) {
+    return failed(WorkerStatus::InternalError,
+                  {{Severity::Error, {request.displayPath, 0, 0}, "cannot read " + request.displayPath, ""}});
+  }
+  // Read at most one byte past the limit: a 10 GB file must not be loaded to be refused.
+  std::string bytes(glsl::kMaxShaderBytes + 1, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  Result<std::string> text = glsl::prepareSource(bytes, request.displayPath);
+  if (!text) return failed(WorkerStatus::InvalidSource, text.diagnostics());
+
+  onStage("validate");
+  const Clock::time_point validateStart = Clock::now();
+  glsl::Validation validation =
+      glsl::validateShader(context.glslang, {request.displayPath, *text}, glsl::ShaderStage::Vertex);
+  WorkerResult result;
+  result.timings.validateSeconds = secondsSince(validateStart);
+  result.diagnostics = validation.diagnostics;
+  result.interface = validation.interface;
+  if (!validation.compiled) {
+    result.status = WorkerStatus::CompileError;
+    return result;
+  }
+
+  onStage("bind");
+  Result<bind::Binding> binding = bind::bindInterface(validation.interface, request.roles, request.displayPath);
+  if (!binding) {
+    result.status = WorkerStatus::InterfaceError;
+    result.diagnostics.insert(result.diagnostics.end(), binding.diagnostics().begin(), binding.diagnostics().end());
+    return result;
+  }
+  result.binding = *binding;
+
+  if (!context.backend) {
+    onStage("gl-context");
+    Result<std::unique_ptr<gl::GlBackend>> backend = gl::createOsMesaBackend();
+    if (!backend) {
+      result.status = WorkerStatus::InternalError;
+      result.diagnostics.insert(result.diagnostics.end(), backend.diagnostics().begin(), backend.diagnostics().end());
+      return result;
+    }
+    context.backend = std::move(backend).value();
+  }
+  result.glDescription = context.backend->description();
+
+  const Clock::time_point runStart = Clock::now();
+  run::HarnessRun harness = run::runScenarios(*context.backend, *text, request.displayPath, *result.binding,
+                                              context.scene, request.scenarios, onStage);
+  result.timings.runSeconds = secondsSince(runStart);
+  result.diagnostics.insert(result.diagnostics.end(), harness.diagnostics.begin(), harness.diagnostics.end());
+  switch (harness.status) {
+    case run::RunStatus::Ok:
+      result.status = WorkerStatus::Ok;
+      result.outputs = std::move(harness.outputs);
+      break;
+    case run::RunStatus::GlRejected: result.status = WorkerStatus::GlRejected; break;
+    case run::RunStatus::DrawFailed: result.status = WorkerStatus::DrawFailed; break;
+  }
+  return result;
+}
+
+}  // namespace grader::batch

@@ -1,0 +1,29 @@
+#pragma once
+/// The worker's side of the protocol: validate, bind and run one submission. Linked only into the
+/// grader-worker executable (it pulls in glslang and OSMesa).
+
+#include <functional>
+#include <string>
+
+#include "grader/batch/protocol.h"
+#include "grader/gl/backend.h"
+#include "grader/glsl/validate.h"
+#include "grader/scene/harness_scene.h"
+
+namespace grader::batch {
+
+/// Called with the name of each step before it starts ("read", "validate", "bind", "gl-context",
+/// "gl-compile", "gl-draw"), so the parent knows where a worker that died was.
+using StageListener = std::function<void(const std::string& stage)>;
+
+/// Everything a worker keeps between jobs: glslang's process state, the GL context, the scene.
+struct WorkerContext {
+  const glsl::GlslangProcess& glslang;
+  const scene::HarnessScene& scene;
+  /// Created on first use (the "gl-context" stage); a shader that fails validation never costs a context.
+  std::unique_ptr<gl::GlBackend> backend;
+};
+
+WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, const StageListener& onStage);
+
+}  // namespace grader::batch

@@ -1,0 +1,3 @@
+grader_stage(bind
+  SOURCES binding.cpp
+  DEPS grader_core grader_rubric)

@@ -1,0 +1,3 @@
+grader_stage(compare
+  SOURCES compare.cpp
+  DEPS grader_core)

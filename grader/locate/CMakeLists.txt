@@ -1,0 +1,3 @@
+grader_stage(locate
+  SOURCES locate.cpp
+  DEPS grader_core)

@@ -1,0 +1,169 @@
+#include "grader/pipeline/grade_submission.h"
+
+#include <chrono>
+#include <csignal>
+#include <cstring>
+
+#include "grader/compare/compare.h"
+#include "grader/locate/locate.h"
+#include "grader/model/lighting_model.h"
+#include "grader/scene/scenarios.h"
+
+namespace grader::pipeline {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string secondsText(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", seconds);
+  return text;
+}
+
+/// What a student reads when the worker never finished: which step, and what it means.
+std::string stageText(const std::string& stage) {
+  if (stage == "validate") return "while checking it with glslang";
+  if (stage == "gl-compile") return "while the GL compiled it";
+  if (stage == "gl-draw") return "while the GL ran it";
+  if (stage == "gl-context") return "while starting the GL";
+  if (stage.empty()) return "while starting";
+  return "during '" + stage + "'";
+}
+
+void finishNotRun(SubmissionResult& result, const rubric::Rubric& rubric, Verdict verdict, std::string summary) {
+  result.verdict = verdict;
+  result.summary = std::move(summary);
+  result.score = score::scoreNotRun(rubric, result.summary);
+}
+
+void gradeOutputs(const GradingSetup& setup, const batch::WorkerResult& worker, SubmissionResult& result) {
+  const model::ReferenceSettings reference{setup.rubric.lightingModel, setup.rubric.lightSpace,
+                                           worker.binding->lightConstants()};
+  std::vector<compare::ScenarioComparison> comparisons;
+  for (std::size_t s = 0; s < setup.scenarios.size(); ++s) {
+    const VertexOutputs expected = model::evaluateScenario(setup.scene, setup.scenarios[s], reference);
+    comparisons.push_back(compare::compareOutputs(worker.outputs[s], expected, setup.rubric.tolerances));
+    const compare::ScenarioComparison& c = comparisons.back();
+    result.scenarios.push_back({setup.scenarios[s].id, c.colour.maxError, c.colour.rmsError, c.colour.shareWithin,
+                                c.position.maxError, c.colour.matches, c.position.matches});
+  }
+  result.score = score::scoreRun(setup.rubric, setup.scene, {setup.scenarios, worker.outputs, comparisons});
+  const bool passed = result.score.passedAll();
+  result.verdict = passed ? Verdict::Passed : Verdict::Failed;
+  std::size_t failedCriteria = 0;
+  for (const score::CriterionResult& c : result.score.criteria) failedCriteria += c.passed ? 0 : 1;
+  result.summary = passed ? "every criterion passed"
+                          : std::to_string(failedCriteria) + " of " + std::to_string(result.score.criteria.size()) +
+                                " criteria failed";
+}
+
+}  // namespace
+
+const char* verdictName(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::Passed: return "passed";
+    case Verdict::Failed: return "failed";
+    case Verdict::CompileError: return "compile-error";
+    case Verdict::InterfaceError: return "interface-error";
+    case Verdict::InvalidShader: return "invalid-shader";
+    case Verdict::TimedOut: return "timed-out";
+    case Verdict::Crashed: return "crashed";
+    case Verdict::NoShader: return "no-shader";
+    case Verdict::InternalError: return "internal-error";
+  }
+  return "internal-error";
+}
+
+bool isGraded(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::Passed:
+    case Verdict::Failed:
+    case Verdict::CompileError:
+    case Verdict::InterfaceError:
+    case Verdict::InvalidShader: return true;
+    default: return false;
+  }
+}
+
+GradingSetup makeGradingSetup(rubric::Rubric rubric, std::string workerExecutable) {
+  GradingSetup setup{std::move(rubric), scene::makeHarnessScene(), {}, std::move(workerExecutable)};
+  setup.scenarios = scene::defaultScenarios(setup.scene, setup.rubric.light, setup.rubric.lightSpace);
+  return setup;
+}
+
+SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesystem::path& submission) {
+  const Clock::time_point start = Clock::now();
+  const rubric::Rubric& rubric = setup.rubric;
+  SubmissionResult result;
+  result.submission = submission.string();
+
+  Result<locate::LocatedShader> located = locate::locateVertexShader(submission, rubric.vertexShaderGlobs);
+  if (!located) {
+    result.diagnostics = located.diagnostics();
+    finishNotRun(result, rubric, Verdict::NoShader, located.diagnostics().front().message);
+    result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return result;
+  }
+  result.shaderPath = located->displayPath;
+  result.diagnostics = located->notes;
+
+  const batch::WorkerRequest request{located->file.string(), located->displayPath, rubric.roles, setup.scenarios};
+  const batch::WorkerRun run = batch::runWorker(
+      setup.workerExecutable, request, {rubric.limits.timeoutSeconds, rubric.limits.memoryMiB},
+      setup.scene.vertexCount());
+  result.seconds = run.seconds;
+
+  switch (run.exit) {
+    case batch::WorkerExit::TimedOut:
+      finishNotRun(result, rubric, Verdict::TimedOut,
+                   "your shader took longer than " + secondsText(rubric.limits.timeoutSeconds) + " s " +
+                       stageText(run.lastStage) + ": look for loops that run very long, huge local arrays or macros "
+                       "that expand without end");
+      break;
+    case batch::WorkerExit::Crashed:
+      finishNotRun(result, rubric, Verdict::Crashed,
+                   std::string(run.lastStage == "validate" ? "glslang" : "the GL compiler") + " crashed " +
+                       stageText(run.lastStage) +
+                       (run.signal != 0 ? std::string(" (") + strsignal(run.signal) + ")" : std::string()) +
+                       ": very long expressions or deep nesting can do this; simplify the shader");
+      break;
+    case batch::WorkerExit::FailedToStart:
+    case batch::WorkerExit::BadResponse:
+      finishNotRun(result, rubric, Verdict::InternalError,
+                   "the grader could not run its worker (" + run.detail + "): this is a problem of the grader, "
+                   "not of your shader");
+      break;
+    case batch::WorkerExit::Finished: break;
+  }
+  if (run.exit != batch::WorkerExit::Finished) return result;
+
+  const batch::WorkerResult& worker = *run.result;
+  result.glDescription = worker.glDescription;
+  result.workerTimings = worker.timings;
+  result.diagnostics.insert(result.diagnostics.end(), worker.diagnostics.begin(), worker.diagnostics.end());
+  if (worker.binding) {
+    result.diagnostics.insert(result.diagnostics.end(), worker.binding->notes.begin(), worker.binding->notes.end());
+  }
+  switch (worker.status) {
+    case batch::WorkerStatus::Ok: gradeOutputs(setup, worker, result); break;
+    case batch::WorkerStatus::InvalidSource:
+      finishNotRun(result, rubric, Verdict::InvalidShader, worker.diagnostics.front().message);
+      break;
+    case batch::WorkerStatus::CompileError:
+    case batch::WorkerStatus::GlRejected:
+      finishNotRun(result, rubric, Verdict::CompileError, "the shader does not compile");
+      break;
+    case batch::WorkerStatus::InterfaceError:
+      finishNotRun(result, rubric, Verdict::InterfaceError,
+                   "the shader compiles but lacks what the harness needs to run it");
+      break;
+    case batch::WorkerStatus::DrawFailed:
+    case batch::WorkerStatus::InternalError:
+      finishNotRun(result, rubric, Verdict::InternalError,
+                   worker.diagnostics.empty() ? "the worker failed" : worker.diagnostics.back().message);
+      break;
+  }
+  return result;
+}
+
+}  // namespace grader::pipeline

@@ -1,0 +1,70 @@
+#pragma once
+/// Grading one submission, start to end: locate -> (worker: validate -> bind -> run) -> compare -> score.
+/// The one function the CLI's check and grade (and later the batch scheduler) call.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "grader/batch/worker_process.h"
+#include "grader/core/diagnostic.h"
+#include "grader/core/scenario.h"
+#include "grader/rubric/rubric.h"
+#include "grader/scene/harness_scene.h"
+#include "grader/score/score.h"
+
+namespace grader::pipeline {
+
+/// One submission, one verdict.
+enum class Verdict {
+  Passed,          ///< every criterion passed
+  Failed,          ///< graded; some criteria failed
+  CompileError,    ///< the shader does not compile (glslang or the GL compiler)
+  InterfaceError,  ///< it compiles but lacks an input/uniform/output the harness needs
+  InvalidShader,   ///< the file is not a shader: empty, binary, not UTF-8, too large
+  TimedOut,        ///< the shader took longer than the rubric's limit (to compile or to run)
+  Crashed,         ///< the shader crashed the compiler (glslang or the GL's)
+  NoShader,        ///< no shader found at the given path
+  InternalError,   ///< the grader could not do its job (worker missing, GL context failed, ...)
+};
+const char* verdictName(Verdict verdict);
+/// True for the verdicts where the student's work was graded (even with 0 points) rather than not reached.
+bool isGraded(Verdict verdict);
+
+/// Everything needed to grade many submissions with one rubric; built once.
+struct GradingSetup {
+  rubric::Rubric rubric;
+  scene::HarnessScene scene;
+  std::vector<Scenario> scenarios;
+  std::string workerExecutable;
+};
+
+GradingSetup makeGradingSetup(rubric::Rubric rubric, std::string workerExecutable);
+
+/// Per-scenario figures for reports.
+struct ScenarioSummary {
+  std::string id;
+  double colourMaxError = 0.0;
+  double colourRmsError = 0.0;
+  double colourShareWithin = 0.0;
+  double positionMaxError = 0.0;
+  bool colourMatches = false;
+  bool positionMatches = false;
+};
+
+struct SubmissionResult {
+  std::string submission;  ///< as given (folder or file)
+  std::string shaderPath;  ///< the shader graded, relative to the submission; empty when none
+  Verdict verdict = Verdict::InternalError;
+  std::string summary;      ///< one sentence: what happened
+  Diagnostics diagnostics;  ///< compile errors, interface problems, notes, in the student's terms
+  score::Score score;
+  std::vector<ScenarioSummary> scenarios;  ///< when the shader ran
+  std::string glDescription;
+  double seconds = 0.0;           ///< wall clock for this submission
+  batch::WorkerTimings workerTimings;
+};
+
+SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesystem::path& submission);
+
+}  // namespace grader::pipeline

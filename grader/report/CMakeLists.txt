@@ -1,0 +1,3 @@
+grader_stage(report
+  SOURCES text_report.cpp json_report.cpp
+  DEPS grader_pipeline fmt::fmt nlohmann_json::nlohmann_json)

@@ -1,0 +1,88 @@
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "grader/report/report.h"
+
+namespace grader::report {
+namespace {
+
+using nlohmann::json;
+
+/// JSON cannot hold NaN or infinity: such errors are written as null.
+json finite(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json resultJson(const pipeline::SubmissionResult& r) {
+  json criteria = json::array();
+  for (const score::CriterionResult& c : r.score.criteria) {
+    json item{{"id", c.id},
+              {"title", c.title},
+              {"check", rubric::criterionCheckName(c.check)},
+              {"passed", c.passed},
+              {"points", c.points},
+              {"maxPoints", c.maxPoints},
+              {"scenariosMatched", c.scenariosMatched},
+              {"scenariosChecked", c.scenariosChecked},
+              {"explanation", c.explanation}};
+    if (c.worst) {
+      item["worst"] = {{"scenario", c.worst->scenarioId},
+                       {"description", c.worst->scenarioDescription},
+                       {"object", c.worst->object},
+                       {"error", finite(c.worst->error)},
+                       {"shareWithin", c.worst->shareWithin}};
+    }
+    criteria.push_back(std::move(item));
+  }
+  json diagnostics = json::array();
+  for (const Diagnostic& d : r.diagnostics) {
+    diagnostics.push_back({{"severity", severityName(d.severity)},
+                           {"file", d.where.file},
+                           {"line", d.where.line},
+                           {"column", d.where.column},
+                           {"message", d.message},
+                           {"hint", d.hint}});
+  }
+  json scenarios = json::array();
+  for (const pipeline::ScenarioSummary& s : r.scenarios) {
+    scenarios.push_back({{"id", s.id},
+                         {"colourMaxError", finite(s.colourMaxError)},
+                         {"colourRmsError", finite(s.colourRmsError)},
+                         {"colourShareWithin", s.colourShareWithin},
+                         {"colourMatches", s.colourMatches},
+                         {"positionMaxError", finite(s.positionMaxError)},
+                         {"positionMatches", s.positionMatches}});
+  }
+  return {{"submission", r.submission},
+          {"shader", r.shaderPath},
+          {"verdict", pipeline::verdictName(r.verdict)},
+          {"graded", pipeline::isGraded(r.verdict)},
+          {"summary", r.summary},
+          {"points", r.score.points},
+          {"maxPoints", r.score.maxPoints},
+          {"criteria", criteria},
+          {"diagnostics", diagnostics},
+          {"scenarios", scenarios},
+          {"gl", r.glDescription},
+          {"seconds", r.seconds}};
+}
+
+json rubricJson(const rubric::Rubric& rubric) {
+  return {{"id", rubric.id}, {"title", rubric.title}, {"origin", rubric.origin}, {"total", rubric.totalPoints}};
+}
+
+}  // namespace
+
+std::string jsonReport(const pipeline::SubmissionResult& result, const rubric::Rubric& rubric) {
+  json j = resultJson(result);
+  j["schema"] = "grader-result/1";
+  j["rubric"] = rubricJson(rubric);
+  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
+std::string jsonBatchReport(const std::vector<pipeline::SubmissionResult>& results, const rubric::Rubric& rubric) {
+  json submissions = json::array();
+  for (const pipeline::SubmissionResult& r : results) submissions.push_back(resultJson(r));
+  return json{{"schema", "grader-batch/1"}, {"rubric", rubricJson(rubric)}, {"submissions", submissions}}.dump(2, ' ', false, json::error_handler_t::replace) +
+         "\n";
+}
+
+}  // namespace grader::report

@@ -1,0 +1,31 @@
+#pragma once
+/// The report stage: results in the formats people and tools read. Writers return text; the CLI decides
+/// where it goes.
+
+#include <string>
+#include <vector>
+
+#include "grader/pipeline/grade_submission.h"
+
+namespace grader::report {
+
+struct TextOptions {
+  bool colour = false;    ///< ANSI colours (a terminal)
+  bool verbose = false;   ///< per-scenario table too
+};
+
+/// One submission for a person at a terminal: verdict, per-criterion pass/fail and points, the worst
+/// scenario of each failed criterion, then the diagnostics with the offending source line.
+/// `source` is the shader's text (for quoting lines); may be empty.
+std::string textReport(const pipeline::SubmissionResult& result, const rubric::Rubric& rubric,
+                       const std::string& source, const TextOptions& options);
+
+/// A table of many submissions: one line each, then totals.
+std::string textTable(const std::vector<pipeline::SubmissionResult>& results, const rubric::Rubric& rubric);
+
+/// The same as textReport as JSON (schema "grader-result/1"); `results` of a batch as a JSON array
+/// under "submissions" (schema "grader-batch/1").
+std::string jsonReport(const pipeline::SubmissionResult& result, const rubric::Rubric& rubric);
+std::string jsonBatchReport(const std::vector<pipeline::SubmissionResult>& results, const rubric::Rubric& rubric);
+
+}  // namespace grader::report

@@ -1,0 +1,97 @@
+#include <fmt/format.h>
+
+#include <sstream>
+
+#include "grader/report/report.h"
+
+namespace grader::report {
+namespace {
+
+struct Style {
+  bool on;
+  std::string paint(const std::string& text, const char* code) const {
+    return on ? std::string("\033[") + code + "m" + text + "\033[0m" : text;
+  }
+  std::string good(const std::string& t) const { return paint(t, "32"); }
+  std::string bad(const std::string& t) const { return paint(t, "31"); }
+  std::string bold(const std::string& t) const { return paint(t, "1"); }
+  std::string dim(const std::string& t) const { return paint(t, "2"); }
+};
+
+std::string points(double p) { return fmt::format("{:g}", p); }
+
+/// Line `line` (1-based) of `source`, or "" when out of range.
+std::string sourceLine(const std::string& source, int line) {
+  if (line <= 0) return "";
+  std::istringstream in(source);
+  std::string text;
+  for (int i = 1; std::getline(in, text); ++i)
+    if (i == line) return text;
+  return "";
+}
+
+}  // namespace
+
+std::string textReport(const pipeline::SubmissionResult& result, const rubric::Rubric& rubric,
+                       const std::string& source, const TextOptions& options) {
+  const Style style{options.colour};
+  std::string out;
+  const bool passed = result.verdict == pipeline::Verdict::Passed;
+  out += style.bold(result.shaderPath.empty() ? result.submission : result.submission + " (" + result.shaderPath + ")");
+  out += "\n";
+  out += fmt::format("rubric: {} ({})\n", rubric.title, rubric.origin);
+  out += fmt::format("verdict: {}: {}\n", passed ? style.good(pipeline::verdictName(result.verdict))
+                                                 : style.bad(pipeline::verdictName(result.verdict)),
+                     result.summary);
+  out += fmt::format("score: {} / {}\n\n", style.bold(points(result.score.points)), points(result.score.maxPoints));
+
+  for (const score::CriterionResult& c : result.score.criteria) {
+    out += fmt::format("  {} {:<18} {:>5} / {:<3} {}\n", c.passed ? style.good("PASS") : style.bad("FAIL"), c.id,
+                       points(c.points), points(c.maxPoints), c.title);
+    if (!c.passed || options.verbose) out += "       " + style.dim(c.explanation) + "\n";
+  }
+
+  bool headed = false;
+  for (const Diagnostic& d : result.diagnostics) {
+    if (!headed) {
+      out += "\n";
+      headed = true;
+    }
+    out += formatDiagnostic(d) + "\n";
+    const std::string line = sourceLine(source, d.where.line);
+    if (!line.empty()) {
+      out += fmt::format("  {:>4} | {}\n", d.where.line, line);
+      if (d.where.column > 0) out += "       | " + std::string(static_cast<std::size_t>(d.where.column - 1), ' ') + "^\n";
+    }
+  }
+
+  if (options.verbose && !result.scenarios.empty()) {
+    out += "\n  scenario                       colour max   rms      within  position\n";
+    for (const pipeline::ScenarioSummary& s : result.scenarios) {
+      out += fmt::format("  {:<30} {:<10.4g} {:<8.2g} {:>6.1f}%  {}\n", s.id, s.colourMaxError, s.colourRmsError,
+                         s.colourShareWithin * 100.0, s.positionMatches ? "ok" : "differs");
+    }
+  }
+  return out;
+}
+
+std::string textTable(const std::vector<pipeline::SubmissionResult>& results, const rubric::Rubric& rubric) {
+  std::string out = fmt::format("{:<40} {:<16} {:>7}  {}\n", "submission", "verdict", "points", "failed criteria");
+  double total = 0.0;
+  std::size_t passed = 0;
+  for (const pipeline::SubmissionResult& r : results) {
+    std::string failed;
+    for (const score::CriterionResult& c : r.score.criteria)
+      if (!c.passed) failed += (failed.empty() ? "" : ", ") + c.id;
+    out += fmt::format("{:<40} {:<16} {:>7}  {}\n", r.submission, pipeline::verdictName(r.verdict),
+                       points(r.score.points) + "/" + points(r.score.maxPoints), failed.empty() ? "-" : failed);
+    total += r.score.points;
+    passed += r.verdict == pipeline::Verdict::Passed ? 1 : 0;
+  }
+  out += fmt::format("\n{} submissions, {} passed, mean {:.2f} / {} ({})\n", results.size(), passed,
+                     results.empty() ? 0.0 : total / static_cast<double>(results.size()), points(rubric.totalPoints),
+                     rubric.id);
+  return out;
+}
+
+}  // namespace grader::report

@@ -1,0 +1,343 @@
+#include "grader/rubric/load.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace grader::rubric {
+namespace {
+
+/// Collects diagnostics while reading one rubric; every read names the key's dotted path and line.
+class Reader {
+ public:
+  explicit Reader(std::string origin) : origin_(std::move(origin)) {}
+
+  void error(const toml::node* node, const std::string& message, std::string hint = {}) {
+    SourceLocation where{origin_, 0, 0};
+    if (node != nullptr) {
+      where.line = static_cast<int>(node->source().begin.line);
+      where.column = static_cast<int>(node->source().begin.column);
+    }
+    diagnostics_.push_back({Severity::Error, where, message, std::move(hint)});
+  }
+
+  /// Reports keys of `table` not in `allowed`.
+  void onlyKeys(const toml::table& table, const std::string& path, std::initializer_list<std::string_view> allowed) {
+    for (const auto& [key, node] : table) {
+      if (std::find(allowed.begin(), allowed.end(), std::string_view(key.str())) != allowed.end()) continue;
+      std::string list;
+      for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      error(&node, "unknown key '" + join(path, key.str()) + "'", "allowed keys here: " + list);
+    }
+  }
+
+  const toml::table* table(const toml::table& parent, const std::string& path, std::string_view key,
+                           bool required) {
+    const toml::node* node = parent.get(key);
+    if (node == nullptr) {
+      if (required) error(nullptr, "missing table [" + join(path, key) + "]");
+      return nullptr;
+    }
+    if (!node->is_table()) {
+      error(node, "'" + join(path, key) + "' must be a table");
+      return nullptr;
+    }
+    return node->as_table();
+  }
+
+  std::optional<std::string> string(const toml::table& t, const std::string& path, std::string_view key,
+                                    bool required) {
+    const toml::node* node = t.get(key);
+    if (node == nullptr) {
+      if (required) error(&t, "missing key '" + join(path, key) + "' (a string)");
+      return std::nullopt;
+    }
+    if (!node->is_string()) {
+      error(node, "'" + join(path, key) + "' must be a string");
+      return std::nullopt;
+    }
+    return std::string(node->as_string()->get());
+  }
+
+  std::optional<double> number(const toml::table& t, const std::string& path, std::string_view key,
+                               bool required, double min, double max) {
+    const toml::node* node = t.get(key);
+    if (node == nullptr) {
+      if (required) error(&t, "missing key '" + join(path, key) + "' (a number)");
+      return std::nullopt;
+    }
+    std::optional<double> value = node->value<double>();
+    if (!node->is_number() || !value) {
+      error(node, "'" + join(path, key) + "' must be a number");
+      return std::nullopt;
+    }
+    if (!(*value >= min && *value <= max) || !std::isfinite(*value)) {
+      error(node, "'" + join(path, key) + "' is " + format(*value) + ", outside " + format(min) + " .. " +
+                      format(max));
+      return std::nullopt;
+    }
+    return value;
+  }
+
+  std::optional<std::vector<std::string>> strings(const toml::table& t, const std::string& path,
+                                                  std::string_view key, bool required) {
+    const toml::node* node = t.get(key);
+    if (node == nullptr) {
+      if (required) error(&t, "missing key '" + join(path, key) + "' (a list of strings)");
+      return std::nullopt;
+    }
+    std::vector<std::string> out;
+    if (node->is_string()) {
+      out.emplace_back(node->as_string()->get());
+      return out;
+    }
+    const toml::array* array = node->as_array();
+    if (array == nullptr) {
+      error(node, "'" + join(path, key) + "' must be a string or a list of strings");
+      return std::nullopt;
+    }
+    for (const toml::node& item : *array) {
+      if (!item.is_string() || item.as_string()->get().empty()) {
+        error(&item, "'" + join(path, key) + "' must hold only non-empty strings");
+        return std::nullopt;
+      }
+      out.emplace_back(item.as_string()->get());
+    }
+    if (out.empty()) {
+      error(node, "'" + join(path, key) + "' must not be empty");
+      return std::nullopt;
+    }
+    return out;
+  }
+
+  std::optional<glm::dvec3> vec3(const toml::table& t, const std::string& path, std::string_view key,
+                                 bool required, double min, double max) {
+    const toml::node* node = t.get(key);
+    if (node == nullptr) {
+      if (required) error(&t, "missing key '" + join(path, key) + "' (three numbers)");
+      return std::nullopt;
+    }
+    const toml::array* array = node->as_array();
+    if (array == nullptr || array->size() != 3) {
+      error(node, "'" + join(path, key) + "' must be a list of three numbers, like [1.0, 0.5, 0.0]");
+      return std::nullopt;
+    }
+    glm::dvec3 out;
+    for (std::size_t i = 0; i < 3; ++i) {
+      std::optional<double> v = (*array)[i].value<double>();
+      if (!(*array)[i].is_number() || !v || !std::isfinite(*v) || *v < min || *v > max) {
+        error(node, "'" + join(path, key) + "' must hold three numbers in " + format(min) + " .. " +
+                        format(max));
+        return std::nullopt;
+      }
+      out[static_cast<glm::length_t>(i)] = *v;
+    }
+    return out;
+  }
+
+  Diagnostics take() { return std::move(diagnostics_); }
+  bool failed() const { return hasErrors(diagnostics_); }
+  const std::string& origin() const { return origin_; }
+
+  static std::string join(const std::string& path, std::string_view key) {
+    return path.empty() ? std::string(key) : path + "." + std::string(key);
+  }
+  static std::string format(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+  }
+
+ private:
+  std::string origin_;
+  Diagnostics diagnostics_;
+};
+
+void readAssignment(Reader& r, const toml::table& root, Rubric& rubric) {
+  const toml::table* t = r.table(root, "", "assignment", true);
+  if (t == nullptr) return;
+  r.onlyKeys(*t, "assignment", {"id", "title", "model", "total"});
+  rubric.id = r.string(*t, "assignment", "id", true).value_or("");
+  rubric.title = r.string(*t, "assignment", "title", true).value_or("");
+  if (std::optional<std::string> m = r.string(*t, "assignment", "model", true)) {
+    if (*m == "phong") {
+      rubric.lightingModel = model::LightingModel::Phong;
+    } else if (*m == "lambert") {
+      rubric.lightingModel = model::LightingModel::Lambert;
+    } else {
+      r.error(t->get("model"), "'assignment.model' is \"" + *m + "\"", "use \"lambert\" or \"phong\"");
+    }
+  }
+  rubric.totalPoints = r.number(*t, "assignment", "total", true, 0.0, 1000.0).value_or(0.0);
+}
+
+void readFiles(Reader& r, const toml::table& root, Rubric& rubric) {
+  const toml::table* t = r.table(root, "", "files", true);
+  if (t == nullptr) return;
+  r.onlyKeys(*t, "files", {"vertex"});
+  rubric.vertexShaderGlobs = r.strings(*t, "files", "vertex", true).value_or(std::vector<std::string>{});
+}
+
+void readInterface(Reader& r, const toml::table& root, Rubric& rubric) {
+  rubric.roles.clear();
+  for (Role role : allRoles()) rubric.roles.push_back({role, {}, true});
+  const toml::table* t = r.table(root, "", "interface", true);
+  if (t == nullptr) return;
+  r.onlyKeys(*t, "interface",
+             {"position", "normal", "material_ambient", "material_diffuse", "material_specular",
+              "material_shininess", "projection", "view", "model", "light_position", "light_colour",
+              "ambient_light", "output_colour", "optional"});
+  for (Role role : allRoles()) {
+    RoleSpec& spec = rubric.roles[static_cast<std::size_t>(role)];
+    spec.names = r.strings(*t, "interface", roleKey(role), true).value_or(std::vector<std::string>{});
+  }
+  if (std::optional<std::vector<std::string>> optional = r.strings(*t, "interface", "optional", false)) {
+    for (const std::string& key : *optional) {
+      if (std::optional<Role> role = parseRoleKey(key)) {
+        rubric.roles[static_cast<std::size_t>(*role)].required = false;
+      } else {
+        r.error(t->get("optional"), "'interface.optional' names '" + key + "', which is not a role",
+                "roles: position, normal, material_ambient, ..., output_colour");
+      }
+    }
+  }
+}
+
+void readLight(Reader& r, const toml::table& root, Rubric& rubric) {
+  const toml::table* t = r.table(root, "", "light", true);
+  if (t == nullptr) return;
+  r.onlyKeys(*t, "light", {"space", "position", "colour", "ambient"});
+  if (std::optional<std::string> space = r.string(*t, "light", "space", true)) {
+    if (*space == "world") {
+      rubric.lightSpace = LightSpace::World;
+    } else if (*space == "eye") {
+      rubric.lightSpace = LightSpace::Eye;
+    } else {
+      r.error(t->get("space"), "'light.space' is \"" + *space + "\"",
+              "use \"world\" (a scene light, SCA) or \"eye\" (a camera light, SCO)");
+    }
+  }
+  rubric.light.position = r.vec3(*t, "light", "position", true, -1e4, 1e4).value_or(glm::dvec3(0));
+  rubric.light.colour = r.vec3(*t, "light", "colour", true, 0.0, 1.0).value_or(glm::dvec3(0));
+  rubric.light.ambient = r.vec3(*t, "light", "ambient", true, 0.0, 1.0).value_or(glm::dvec3(0));
+}
+
+void readScenarios(Reader& r, const toml::table& root, Rubric& rubric) {
+  const toml::table* t = r.table(root, "", "scenarios", false);
+  if (t == nullptr) return;
+  r.onlyKeys(*t, "scenarios", {"set"});
+  if (std::optional<std::string> set = r.string(*t, "scenarios", "set", false)) {
+    if (*set != "default") r.error(t->get("set"), "'scenarios.set' is \"" + *set + "\"", "use \"default\"");
+    rubric.scenarioSet = *set;
+  }
+}
+
+void readCriteria(Reader& r, const toml::table& root, Rubric& rubric) {
+  const toml::node* node = root.get("criteria");
+  if (node == nullptr || !node->is_array_of_tables()) {
+    r.error(node, "the rubric needs criteria: one or more [[criteria]] tables");
+    return;
+  }
+  std::set<std::string> ids;
+  double sum = 0.0;
+  for (const toml::node& item : *node->as_array()) {
+    const toml::table& t = *item.as_table();
+    r.onlyKeys(t, "criteria", {"id", "title", "check", "points", "credit", "scenarios", "exclude"});
+    Criterion c;
+    c.id = r.string(t, "criteria", "id", true).value_or("");
+    if (!c.id.empty() && !ids.insert(c.id).second) r.error(t.get("id"), "criterion id '" + c.id + "' is used twice");
+    c.title = r.string(t, "criteria", "title", true).value_or(c.id);
+    c.points = r.number(t, "criteria", "points", true, 0.0, 1000.0).value_or(0.0);
+    sum += c.points;
+    if (std::optional<std::string> check = r.string(t, "criteria", "check", true)) {
+      bool known = false;
+      for (CriterionCheck k : {CriterionCheck::Compiles, CriterionCheck::Position, CriterionCheck::Colour,
+                               CriterionCheck::CameraInvariance}) {
+        if (*check == criterionCheckName(k)) {
+          c.check = k;
+          known = true;
+        }
+      }
+      if (!known)
+        r.error(t.get("check"), "criterion '" + c.id + "' has check \"" + *check + "\"",
+                "use one of: compiles, position, colour, camera-invariance");
+    }
+    if (std::optional<std::string> credit = r.string(t, "criteria", "credit", false)) {
+      if (*credit == "all-or-nothing") {
+        c.credit = Credit::AllOrNothing;
+      } else if (*credit == "proportional") {
+        c.credit = Credit::Proportional;
+      } else {
+        r.error(t.get("credit"), "criterion '" + c.id + "' has credit \"" + *credit + "\"",
+                "use \"all-or-nothing\" or \"proportional\"");
+      }
+    }
+    if (auto tags = r.strings(t, "criteria", "scenarios", false)) c.scenarioTags = *tags;
+    if (auto tags = r.strings(t, "criteria", "exclude", false)) c.excludeTags = *tags;
+    rubric.criteria.push_back(std::move(c));
+  }
+  if (!r.failed() && std::abs(sum - rubric.totalPoints) > 1e-9) {
+    r.error(node, "the criteria's points add up to " + Reader::format(sum) + ", but assignment.total is " +
+                      Reader::format(rubric.totalPoints),
+            "make the points of the [[criteria]] add up to the total");
+  }
+}
+
+void readTolerances(Reader& r, const toml::table& root, Rubric& rubric) {
+  const toml::table* t = r.table(root, "", "tolerances", false);
+  if (t == nullptr) return;
+  r.onlyKeys(*t, "tolerances", {"colour", "position", "vertex_share"});
+  Tolerances& tol = rubric.tolerances;
+  tol.colour = r.number(*t, "tolerances", "colour", false, 1e-7, 0.5).value_or(tol.colour);
+  tol.position = r.number(*t, "tolerances", "position", false, 1e-7, 0.5).value_or(tol.position);
+  tol.vertexShare = r.number(*t, "tolerances", "vertex_share", false, 0.5, 1.0).value_or(tol.vertexShare);
+}
+
+void readLimits(Reader& r, const toml::table& root, Rubric& rubric) {
+  const toml::table* t = r.table(root, "", "limits", false);
+  if (t == nullptr) return;
+  r.onlyKeys(*t, "limits", {"timeout_seconds", "memory_mib"});
+  Limits& limits = rubric.limits;
+  limits.timeoutSeconds = r.number(*t, "limits", "timeout_seconds", false, 0.5, 600.0).value_or(limits.timeoutSeconds);
+  limits.memoryMiB = r.number(*t, "limits", "memory_mib", false, 256.0, 16384.0).value_or(limits.memoryMiB);
+}
+
+}  // namespace
+
+Result<Rubric> parseRubric(std::string_view text, const std::string& origin) {
+  toml::table root;
+  try {
+    root = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    return fail(std::string(e.description()),
+                {origin, static_cast<int>(e.source().begin.line), static_cast<int>(e.source().begin.column)},
+                "this is not valid TOML; see rubrics/README.md for the format");
+  }
+  Reader r(origin);
+  Rubric rubric;
+  rubric.origin = origin;
+  r.onlyKeys(root, "", {"assignment", "files", "interface", "light", "scenarios", "criteria", "tolerances", "limits"});
+  readAssignment(r, root, rubric);
+  readFiles(r, root, rubric);
+  readInterface(r, root, rubric);
+  readLight(r, root, rubric);
+  readScenarios(r, root, rubric);
+  readCriteria(r, root, rubric);
+  readTolerances(r, root, rubric);
+  readLimits(r, root, rubric);
+  if (r.failed()) return Failure{r.take()};
+  return rubric;
+}
+
+Result<Rubric> loadRubricFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return fail("cannot read the rubric file " + path, {path, 0, 0}, "check the path given to --rubric");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseRubric(text.str(), path);
+}
+
+}  // namespace grader::rubric

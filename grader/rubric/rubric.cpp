@@ -1,0 +1,55 @@
+#include "grader/rubric/rubric.h"
+
+namespace grader::rubric {
+namespace {
+
+struct RoleInfo {
+  Role role;
+  const char* key;
+  const char* description;
+};
+
+constexpr std::array<RoleInfo, kRoleCount> kRoles{{
+    {Role::Position, "position", "vertex position input"},
+    {Role::Normal, "normal", "vertex normal input"},
+    {Role::MaterialAmbient, "material_ambient", "ambient material colour input"},
+    {Role::MaterialDiffuse, "material_diffuse", "diffuse material colour input"},
+    {Role::MaterialSpecular, "material_specular", "specular material colour input"},
+    {Role::MaterialShininess, "material_shininess", "shininess input"},
+    {Role::Projection, "projection", "projection matrix uniform"},
+    {Role::View, "view", "view matrix uniform"},
+    {Role::Model, "model", "model transform (TG) uniform"},
+    {Role::LightPosition, "light_position", "light position"},
+    {Role::LightColour, "light_colour", "light colour"},
+    {Role::AmbientLight, "ambient_light", "ambient light colour"},
+    {Role::OutputColour, "output_colour", "output colour"},
+}};
+
+}  // namespace
+
+const char* roleKey(Role role) { return kRoles[static_cast<std::size_t>(role)].key; }
+const char* roleDescription(Role role) { return kRoles[static_cast<std::size_t>(role)].description; }
+
+std::optional<Role> parseRoleKey(std::string_view key) {
+  for (const RoleInfo& info : kRoles)
+    if (key == info.key) return info.role;
+  return std::nullopt;
+}
+
+std::array<Role, kRoleCount> allRoles() {
+  std::array<Role, kRoleCount> roles{};
+  for (std::size_t i = 0; i < kRoleCount; ++i) roles[i] = kRoles[i].role;
+  return roles;
+}
+
+const char* criterionCheckName(CriterionCheck check) {
+  switch (check) {
+    case CriterionCheck::Compiles: return "compiles";
+    case CriterionCheck::Position: return "position";
+    case CriterionCheck::Colour: return "colour";
+    case CriterionCheck::CameraInvariance: return "camera-invariance";
+  }
+  return "compiles";
+}
+
+}  // namespace grader::rubric

@@ -1,0 +1,95 @@
+#pragma once
+/// A rubric: what an assignment asks for and how it is graded. Loaded from TOML (load.h); the fields
+/// are documented for instructors in rubrics/README.md.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grader/core/scenario.h"
+#include "grader/core/tolerances.h"
+#include "grader/model/lighting_model.h"
+
+namespace grader::rubric {
+
+/// Each thing the harness must find in a shader to drive it.
+enum class Role {
+  Position,           ///< in: object-space vertex position (the lab's `vertex`)
+  Normal,             ///< in: object-space normal
+  MaterialAmbient,    ///< in: matamb
+  MaterialDiffuse,    ///< in: matdiff
+  MaterialSpecular,   ///< in: matspec
+  MaterialShininess,  ///< in: matshin
+  Projection,         ///< uniform mat4: proj
+  View,               ///< uniform mat4: view
+  Model,              ///< uniform mat4: TG
+  LightPosition,      ///< uniform vec3/vec4, or a constant: posFocus
+  LightColour,        ///< uniform vec3, or a constant: colFocus
+  AmbientLight,       ///< uniform vec3, or a constant: llumAmbient
+  OutputColour,       ///< out vec3/vec4: fcolor
+};
+inline constexpr std::size_t kRoleCount = 13;
+
+/// The rubric key of a role ("light_position") and a phrase for students ("the light position").
+const char* roleKey(Role role);
+const char* roleDescription(Role role);
+std::optional<Role> parseRoleKey(std::string_view key);
+std::array<Role, kRoleCount> allRoles();
+
+struct RoleSpec {
+  Role role = Role::Position;
+  std::vector<std::string> names;  ///< accepted names, preferred first
+  bool required = true;            ///< a required role the shader lacks is an interface error
+};
+
+enum class CriterionCheck {
+  Compiles,          ///< the shader compiles, links and binds to the harness
+  Position,          ///< gl_Position = proj*view*TG*vertex in the selected scenarios
+  Colour,            ///< the output colour matches the reference in the selected scenarios
+  CameraInvariance,  ///< ambient+diffuse unchanged when only the camera moves (a scene light)
+};
+const char* criterionCheckName(CriterionCheck check);
+
+/// How a criterion's points are earned from its scenarios.
+enum class Credit {
+  AllOrNothing,  ///< every selected scenario must match
+  Proportional,  ///< points * matched / selected, rounded down to a quarter point
+};
+
+struct Criterion {
+  std::string id;     ///< stable, kebab-case: "ambient-diffuse"
+  std::string title;  ///< for reports: "Ambient and diffuse (Lambert) terms"
+  CriterionCheck check = CriterionCheck::Compiles;
+  double points = 0.0;
+  Credit credit = Credit::AllOrNothing;
+  /// Scenario selection: scenarios with any of these tags ("*" = every scenario), less those with any tag
+  /// in excludeTags. Ignored by Compiles; CameraInvariance uses the scenarios with cameraInvariantTo.
+  std::vector<std::string> scenarioTags{"*"};
+  std::vector<std::string> excludeTags;
+};
+
+struct Limits {
+  double timeoutSeconds = 20.0;  ///< wall clock for one submission's worker
+  double memoryMiB = 2048.0;     ///< address-space limit of the worker
+};
+
+struct Rubric {
+  std::string origin;  ///< file path, or "built-in:lab-3.1-phong"
+  std::string id;
+  std::string title;
+  model::LightingModel lightingModel = model::LightingModel::Phong;
+  double totalPoints = 0.0;
+  std::vector<std::string> vertexShaderGlobs;  ///< in order of preference, relative to the submission
+  std::vector<RoleSpec> roles;                 ///< one per Role, in Role order
+  LightSpace lightSpace = LightSpace::World;
+  Light light;                                 ///< the base scenario's light
+  std::string scenarioSet = "default";
+  std::vector<Criterion> criteria;
+  Tolerances tolerances;
+  Limits limits;
+
+  const RoleSpec& spec(Role role) const { return roles[static_cast<std::size_t>(role)]; }
+};
+
+}  // namespace grader::rubric

@@ -1,0 +1,172 @@
+#include "grader/run/harness_run.h"
+
+#include "grader/glsl/info_log.h"
+
+namespace grader::run {
+namespace {
+
+using rubric::Role;
+
+std::vector<float> flatten(const std::vector<glm::dvec3>& values) {
+  std::vector<float> out;
+  out.reserve(values.size() * 3);
+  for (const glm::dvec3& v : values) {
+    out.push_back(static_cast<float>(v.x));
+    out.push_back(static_cast<float>(v.y));
+    out.push_back(static_cast<float>(v.z));
+  }
+  return out;
+}
+
+/// The value for a vec3-or-vec4 uniform: a vec4 light position is a point (w = 1).
+gl::UniformValue pointValue(const glm::dvec3& v, GlslType type) {
+  if (type == GlslType::Vec4) return glm::vec4(glm::vec3(v), 1.0f);
+  return glm::vec3(v);
+}
+
+std::optional<gl::UniformValue> zeroOf(GlslType type) {
+  switch (type) {
+    case GlslType::Float: return 0.0f;
+    case GlslType::Int:
+    case GlslType::Bool: return 0;
+    case GlslType::Vec3: return glm::vec3(0.0f);
+    case GlslType::Vec4: return glm::vec4(0.0f);
+    case GlslType::Mat3: return glm::mat3(0.0f);
+    case GlslType::Mat4: return glm::mat4(0.0f);
+    default: return std::nullopt;  // samplers, arrays, vec2: left at GL's default (0)
+  }
+}
+
+class BatchBuilder {
+ public:
+  BatchBuilder(const bind::Binding& binding, const scene::HarnessScene& scene) : binding_(binding), scene_(scene) {
+    for (const scene::HarnessObject& object : scene.objects) {
+      geometry_.push_back({flatten(object.mesh.positions), flatten(object.mesh.normals)});
+    }
+  }
+
+  gl::DrawBatch build(const Scenario& scenario, std::size_t objectIndex) const {
+    const scene::HarnessObject& object = scene_.objects[objectIndex];
+    const ObjectPose& pose = scenario.objects[objectIndex];
+    const auto vertexCount = static_cast<int>(object.mesh.positions.size());
+    gl::DrawBatch batch;
+    batch.vertexCount = vertexCount;
+    batch.triangles = object.mesh.triangles;
+
+    addAttribute(batch, Role::Position, 3, geometry_[objectIndex].positions);
+    addAttribute(batch, Role::Normal, 3, geometry_[objectIndex].normals);
+    const Material& m = pose.material;
+    addAttribute(batch, Role::MaterialAmbient, 3, repeat({m.ambient.x, m.ambient.y, m.ambient.z}, vertexCount));
+    addAttribute(batch, Role::MaterialDiffuse, 3, repeat({m.diffuse.x, m.diffuse.y, m.diffuse.z}, vertexCount));
+    addAttribute(batch, Role::MaterialSpecular, 3,
+                 repeat({m.specular.x, m.specular.y, m.specular.z}, vertexCount));
+    addAttribute(batch, Role::MaterialShininess, 1, repeat({m.shininess}, vertexCount));
+
+    addUniform(batch, Role::Projection, glm::mat4(scenario.projection));
+    addUniform(batch, Role::View, glm::mat4(scenario.view));
+    addUniform(batch, Role::Model, glm::mat4(pose.model));
+    addUniform(batch, Role::LightPosition,
+               pointValue(scenario.light.position, binding_.of(Role::LightPosition).type));
+    addUniform(batch, Role::LightColour, glm::vec3(scenario.light.colour));
+    addUniform(batch, Role::AmbientLight, glm::vec3(scenario.light.ambient));
+    for (const bind::ExtraUniform& extra : binding_.extraUniforms) {
+      if (std::optional<gl::UniformValue> zero = zeroOf(extra.type)) batch.uniforms.push_back({extra.name, *zero});
+    }
+    return batch;
+  }
+
+ private:
+  struct Geometry {
+    std::vector<float> positions;
+    std::vector<float> normals;
+  };
+
+  static std::vector<float> repeat(std::initializer_list<double> value, int count) {
+    std::vector<float> out;
+    out.reserve(value.size() * static_cast<std::size_t>(count));
+    for (int i = 0; i < count; ++i)
+      for (double v : value) out.push_back(static_cast<float>(v));
+    return out;
+  }
+
+  void addAttribute(gl::DrawBatch& batch, Role role, int components, std::vector<float> data) const {
+    const bind::RoleBinding& b = binding_.of(role);
+    if (b.kind == bind::BindingKind::Attribute) batch.attributes.push_back({b.name, components, std::move(data)});
+  }
+
+  void addUniform(gl::DrawBatch& batch, Role role, gl::UniformValue value) const {
+    const bind::RoleBinding& b = binding_.of(role);
+    if (b.kind == bind::BindingKind::Uniform) batch.uniforms.push_back({b.name, value});
+  }
+
+  const bind::Binding& binding_;
+  const scene::HarnessScene& scene_;
+  std::vector<Geometry> geometry_;
+};
+
+}  // namespace
+
+std::string harnessFragmentShader(const std::string& name, GlslType type) {
+  const std::string colour = type == GlslType::Vec4 ? name + ".rgb" : name;
+  return "#version 330 core\n"
+         "// The harness's fragment shader for vertex-lit submissions: shows the interpolated vertex colour.\n"
+         "// The grader renames `fcolor` (and its type) to the submission's own output when they differ.\n"
+         "\n"
+         "in " + std::string(glslTypeName(type)) + " " + name + ";\n"
+         "out vec4 FragColor;\n"
+         "\n"
+         "void main()\n"
+         "{\n"
+         "    FragColor = vec4(" + colour + ", 1.0);\n"
+         "}\n";
+}
+
+HarnessRun runScenarios(gl::GlBackend& backend, const std::string& vertexSource, const std::string& file,
+                        const bind::Binding& binding, const scene::HarnessScene& scene,
+                        const std::vector<Scenario>& scenarios, const RunStageListener& onStage) {
+  HarnessRun run;
+  const bind::RoleBinding& output = binding.of(Role::OutputColour);
+  gl::ProgramSource source{vertexSource, harnessFragmentShader(output.name, output.type),
+                           {output.name, "gl_Position"}};
+  onStage("gl-compile");
+  const gl::ProgramBuild build = backend.buildProgram(source);
+  if (!build.program) {
+    run.status = RunStatus::GlRejected;
+    run.diagnostics = glsl::parseMesaLog(build.vertexLog, file);
+    Diagnostics link = glsl::parseMesaLog(build.linkLog, file);
+    run.diagnostics.insert(run.diagnostics.end(), link.begin(), link.end());
+    if (run.diagnostics.empty())
+      run.diagnostics.push_back({Severity::Error, {file, 0, 0}, "the GL compiler rejected the shader", ""});
+    return run;
+  }
+
+  onStage("gl-draw");
+  const BatchBuilder builder(binding, scene);
+  for (const Scenario& scenario : scenarios) {
+    VertexOutputs outputs;
+    outputs.colour.reserve(scene.vertexCount());
+    outputs.clipPosition.reserve(scene.vertexCount());
+    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+      Result<gl::Capture> capture = backend.capture(*build.program, builder.build(scenario, o));
+      if (!capture) {
+        run.status = RunStatus::DrawFailed;
+        run.diagnostics = capture.diagnostics();
+        backend.releaseProgram(*build.program);
+        return run;
+      }
+      const gl::CapturedVarying& colour = capture->varyings[0];
+      const gl::CapturedVarying& position = capture->varyings[1];
+      for (int v = 0; v < capture->vertexCount; ++v) {
+        const float* c = &colour.values[static_cast<std::size_t>(v * colour.components)];
+        const float* p = &position.values[static_cast<std::size_t>(v * position.components)];
+        outputs.colour.emplace_back(c[0], colour.components > 1 ? c[1] : 0.0f, colour.components > 2 ? c[2] : 0.0f);
+        outputs.clipPosition.emplace_back(p[0], p[1], p[2], p[3]);
+      }
+    }
+    run.outputs.push_back(std::move(outputs));
+  }
+  backend.releaseProgram(*build.program);
+  return run;
+}
+
+}  // namespace grader::run

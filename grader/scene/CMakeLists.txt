@@ -1,0 +1,3 @@
+grader_stage(scene
+  SOURCES mesh.cpp harness_scene.cpp scenarios.cpp
+  DEPS grader_core)

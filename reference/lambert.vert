@@ -1,0 +1,40 @@
+#version 330 core
+// Reference: Lambert lighting (ambient + diffuse) per vertex in eye space (SCO), scene light given in world space (SCA).
+// Mirrors grader/model/lighting_model.cpp; tests hold the two against each other on every scenario.
+
+in vec3 vertex;
+in vec3 normal;
+
+in vec3 matamb;
+in vec3 matdiff;
+in vec3 matspec;   // unused by Lambert
+in float matshin;  // unused by Lambert
+
+uniform mat4 proj;
+uniform mat4 view;
+uniform mat4 TG;
+
+uniform vec3 posFocus;     // world space (SCA)
+uniform vec3 colFocus;
+uniform vec3 llumAmbient;
+
+out vec3 fcolor;
+
+vec3 Lambert(vec3 NormSCO, vec3 L)
+{
+    vec3 colRes = llumAmbient * matamb;
+    if (dot(L, NormSCO) > 0)
+        colRes = colRes + colFocus * matdiff * dot(L, NormSCO);
+    return colRes;
+}
+
+void main()
+{
+    mat3 NormalMatrix = inverse(transpose(mat3(view * TG)));
+    vec3 NormSCO = normalize(NormalMatrix * normal);
+    vec4 vertexSCO = view * TG * vec4(vertex, 1.0);
+    vec4 focusSCO = view * vec4(posFocus, 1.0);
+    vec3 L = normalize(focusSCO.xyz - vertexSCO.xyz);
+    fcolor = Lambert(NormSCO, L);
+    gl_Position = proj * view * TG * vec4(vertex, 1.0);
+}
