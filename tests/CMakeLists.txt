@@ -13,6 +13,7 @@ function(grader_test name)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
-add_subdirectory(core)
-add_subdirectory(glsl)
-add_subdirectory(gl)
+# Unit tests, one folder per stage (mirroring grader/), then end-to-end tests.
+foreach(stage core scene model rubric locate glsl bind gl run compare score batch e2e)
+  add_subdirectory(${stage})
+endforeach()

@@ -28,11 +28,18 @@ struct ShaderSource {
 };
 
 struct Validation {
-  bool compiled = false;     ///< parsed and linked (alone) without errors
-  Diagnostics diagnostics;   ///< errors and warnings, with file/line, each with a hint where we have one
-  ShaderInterface interface; ///< filled when compiled: declared inputs/uniforms/outputs (live or not), constants
+  /// Parsed and linked (alone) without errors. A vertex shader must also use gl_Position: glslang accepts a
+  /// fragment shader written with `in`/`out` as a vertex shader, so without it that mistake goes unnoticed.
+  bool compiled = false;
+  /// Errors and warnings, with file/line, each with a hint where we have one. Never empty when !compiled.
+  Diagnostics diagnostics;
+  /// Filled whenever glslang linked the shader (so also beside the gl_Position error): declared inputs,
+  /// uniforms and outputs, live or not, in declaration order, and constant globals.
+  ShaderInterface interface;
 };
 
+/// Never throws. Files without #version are compiled as `#version 330 core`. Uses in functions main() never
+/// calls do not make a variable live (as with the GL linker); errors inside them are still reported.
 Validation validateShader(const GlslangProcess& glslang, const ShaderSource& source, ShaderStage stage);
 
 }  // namespace grader::glsl

@@ -16,11 +16,11 @@ class Reader {
   explicit Reader(std::string origin) : origin_(std::move(origin)) {}
 
   void error(const toml::node* node, const std::string& message, std::string hint = {}) {
-    SourceLocation where{origin_, 0, 0};
-    if (node != nullptr) {
-      where.line = static_cast<int>(node->source().begin.line);
-      where.column = static_cast<int>(node->source().begin.column);
-    }
+    error(node != nullptr ? node->source() : toml::source_region{}, message, std::move(hint));
+  }
+
+  void error(const toml::source_region& region, const std::string& message, std::string hint = {}) {
+    const SourceLocation where{origin_, static_cast<int>(region.begin.line), static_cast<int>(region.begin.column)};
     diagnostics_.push_back({Severity::Error, where, message, std::move(hint)});
   }
 
@@ -30,7 +30,8 @@ class Reader {
       if (std::find(allowed.begin(), allowed.end(), std::string_view(key.str())) != allowed.end()) continue;
       std::string list;
       for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      error(&node, "unknown key '" + join(path, key.str()) + "'", "allowed keys here: " + list);
+      (void)node;
+      error(key.source(), "unknown key '" + join(path, key.str()) + "'", "allowed keys here: " + list);
     }
   }
 

@@ -1,0 +1,106 @@
+#include "grader/glsl/source.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <optional>
+
+namespace grader::glsl {
+namespace {
+
+constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+
+bool isBlank(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
+
+/// CRLF and lone CR become LF; every other byte is kept.
+std::string normaliseLineEndings(std::string_view bytes) {
+  std::string text;
+  text.reserve(bytes.size());
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    if (bytes[i] != '\r') {
+      text += bytes[i];
+      continue;
+    }
+    text += '\n';
+    if (i + 1 < bytes.size() && bytes[i + 1] == '\n') ++i;
+  }
+  return text;
+}
+
+/// 1-based line of `offset` in LF-only text.
+int lineAt(std::string_view text, std::size_t offset) {
+  return 1 +
+         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+}
+
+/// Offset of the first byte that does not start or continue a well-formed UTF-8 sequence (RFC 3629: no
+/// overlong forms, no surrogates, nothing above U+10FFFF), or nullopt when the text is valid UTF-8.
+std::optional<std::size_t> firstInvalidUtf8(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto lead = static_cast<std::uint8_t>(text[i]);
+    if (lead < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t length = 0;
+    std::uint8_t secondMin = 0x80;
+    std::uint8_t secondMax = 0xBF;
+    if (lead >= 0xC2 && lead <= 0xDF) {
+      length = 2;
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+      length = 3;
+      if (lead == 0xE0) secondMin = 0xA0;  // overlong
+      if (lead == 0xED) secondMax = 0x9F;  // UTF-16 surrogates
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
+      length = 4;
+      if (lead == 0xF0) secondMin = 0x90;  // overlong
+      if (lead == 0xF4) secondMax = 0x8F;  // above U+10FFFF
+    } else {
+      return i;
+    }
+    if (i + length > text.size()) return i;
+    for (std::size_t k = 1; k < length; ++k) {
+      const auto continuation = static_cast<std::uint8_t>(text[i + k]);
+      const std::uint8_t low = k == 1 ? secondMin : std::uint8_t{0x80};
+      const std::uint8_t high = k == 1 ? secondMax : std::uint8_t{0xBF};
+      if (continuation < low || continuation > high) return i;
+    }
+    i += length;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Result<std::string> prepareSource(std::string_view bytes, const std::string& path) {
+  if (bytes.size() > kMaxShaderBytes) {
+    return fail(path + " is too large to be a shader (" + std::to_string(bytes.size()) +
+                    " bytes; the grader accepts up to " + std::to_string(kMaxShaderBytes / 1024) +
+                    " KB): hand in the shader source only",
+                {path, 0, 0});
+  }
+  if (bytes.starts_with(kUtf8ByteOrderMark)) bytes.remove_prefix(kUtf8ByteOrderMark.size());
+  if (bytes.empty()) return fail(path + " is empty: there is no shader to grade", {path, 0, 0});
+  if (std::all_of(bytes.begin(), bytes.end(), isBlank)) {
+    return fail(path + " holds only blank lines and spaces: there is no shader to grade", {path, 0, 0});
+  }
+
+  std::string text = normaliseLineEndings(bytes);
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+    const int line = lineAt(text, nul);
+    return fail(path + " is not a text file (it holds a NUL byte at line " + std::to_string(line) +
+                    "): hand in the shader source, not a compiled or binary file",
+                {path, line, 0});
+  }
+  if (const std::optional<std::size_t> bad = firstInvalidUtf8(text)) {
+    const int line = lineAt(text, *bad);
+    return fail(path + " is not UTF-8 text (line " + std::to_string(line) +
+                    " holds bytes that are not UTF-8, as in a file saved as Latin-1): save the file as UTF-8",
+                {path, line, 0});
+  }
+  return text;
+}
+
+}  // namespace grader::glsl

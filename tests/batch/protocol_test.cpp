@@ -1,0 +1,93 @@
+#include "grader/batch/protocol.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "grader/rubric/load.h"
+#include "grader/scene/scenarios.h"
+
+namespace grader::batch {
+namespace {
+
+using testing::HasSubstr;
+
+TEST(Protocol, RequestsRoundTrip) {
+  const scene::HarnessScene scene = scene::makeHarnessScene();
+  WorkerRequest request;
+  request.shaderFile = "/tmp/x/shaders/a.vert";
+  request.displayPath = "shaders/a.vert";
+  request.roles = rubric::builtInRubric("lab-3.1-phong")->roles;
+  request.scenarios = scene::defaultScenarios(scene, {{1, 2, 3}, {0.8, 0.7, 0.6}, {0.1, 0.2, 0.3}}, LightSpace::World);
+
+  Result<WorkerRequest> back = decodeRequest(encodeRequest(request));
+  ASSERT_TRUE(back.ok()) << back.diagnostics().front().message;
+  EXPECT_EQ(back->shaderFile, request.shaderFile);
+  ASSERT_EQ(back->roles.size(), request.roles.size());
+  EXPECT_EQ(back->roles[1].names, request.roles[1].names);
+  EXPECT_EQ(back->roles[4].required, request.roles[4].required);
+  ASSERT_EQ(back->scenarios.size(), request.scenarios.size());
+  for (std::size_t s = 0; s < request.scenarios.size(); ++s) {
+    EXPECT_EQ(back->scenarios[s].view, request.scenarios[s].view);  // exactly: doubles survive JSON
+    EXPECT_EQ(back->scenarios[s].light.colour, request.scenarios[s].light.colour);
+    EXPECT_EQ(back->scenarios[s].objects[1].model, request.scenarios[s].objects[1].model);
+    EXPECT_EQ(back->scenarios[s].objects[0].material.shininess, request.scenarios[s].objects[0].material.shininess);
+  }
+}
+
+TEST(Protocol, AMalformedRequestIsAnError) {
+  EXPECT_FALSE(decodeRequest("{").ok());
+  EXPECT_FALSE(decodeRequest(R"({"shaderFile": 3})").ok());
+}
+
+WorkerResult sampleResult() {
+  WorkerResult r;
+  r.status = WorkerStatus::Ok;
+  r.diagnostics = {{Severity::Warning, {"a.vert", 3, 7}, "unused", "remove it"}};
+  r.interface.uniforms = {{"posFocus", GlslType::Vec4, "vec4", 12, true}};
+  r.interface.constants = {{"llumAmbient", GlslType::Vec3, {0.2, 0.2, 0.2}, 9, false}};
+  bind::Binding b;
+  for (rubric::Role role : rubric::allRoles()) b.roles.push_back({role, bind::BindingKind::Absent, "", GlslType::Other, true, {}, 0});
+  b.roles[static_cast<std::size_t>(rubric::Role::AmbientLight)] = {rubric::Role::AmbientLight, bind::BindingKind::Constant,
+                                                                   "llumAmbient", GlslType::Vec3, true, {0.2, 0.2, 0.2}, 9};
+  b.extraUniforms = {{"stripes", GlslType::Int, 14}};
+  r.binding = b;
+  r.glDescription = "4.5 (Core Profile) Mesa";
+  r.outputs = {VertexOutputs{{{0.1, 0.2, 0.3}, {1.5, -0.5, 0.0}}, {{1, 2, 3, 4}, {5, 6, 7, 8}}}};
+  return r;
+}
+
+std::string responseOf(const WorkerResult& r) {
+  return encodeFrame(FrameKind::Stage, "validate") + encodeFrame(FrameKind::Stage, "gl-draw") +
+         encodeFrame(FrameKind::Outputs, encodeOutputs(r.outputs)) + encodeFrame(FrameKind::Result, encodeResult(r));
+}
+
+TEST(Protocol, ResponsesRoundTrip) {
+  const WorkerResult r = sampleResult();
+  std::string stage;
+  Result<WorkerResult> back = decodeResponse(responseOf(r), 1, 2, stage);
+  ASSERT_TRUE(back.ok()) << back.diagnostics().front().message;
+  EXPECT_EQ(stage, "gl-draw");
+  EXPECT_EQ(back->status, WorkerStatus::Ok);
+  EXPECT_EQ(back->diagnostics[0].where.column, 7);
+  EXPECT_EQ(back->interface.uniforms[0].type, GlslType::Vec4);
+  ASSERT_TRUE(back->binding);
+  EXPECT_EQ(*back->binding->lightConstants().ambient, glm::dvec3(0.2));  // constants travel as doubles
+  EXPECT_EQ(back->binding->extraUniforms[0].name, "stripes");
+  ASSERT_EQ(back->outputs.size(), 1u);
+  EXPECT_EQ(back->outputs[0].colour[1], glm::dvec3(1.5, -0.5, 0.0));
+  EXPECT_EQ(back->outputs[0].clipPosition[1], glm::dvec4(5, 6, 7, 8));
+}
+
+TEST(Protocol, TruncatedOrMissizedResponsesAreErrorsThatKeepTheLastStage) {
+  const std::string full = responseOf(sampleResult());
+  std::string stage;
+  Result<WorkerResult> truncated = decodeResponse(full.substr(0, full.size() - 10), 1, 2, stage);
+  ASSERT_FALSE(truncated.ok());
+  EXPECT_THAT(truncated.diagnostics()[0].message, HasSubstr("ends inside a frame"));
+  EXPECT_EQ(stage, "gl-draw");
+  EXPECT_FALSE(decodeResponse(full, 1, 3, stage).ok());  // the outputs hold 2 vertices, not 3
+  EXPECT_FALSE(decodeResponse(encodeFrame(FrameKind::Stage, "validate"), 1, 2, stage).ok());
+}
+
+}  // namespace
+}  // namespace grader::batch

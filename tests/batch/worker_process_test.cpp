@@ -1,0 +1,93 @@
+#include "grader/batch/worker_process.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+
+namespace grader::batch {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::HasSubstr;
+
+/// Fake workers: small shell scripts that misbehave in one way each.
+class WorkerProcessTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("worker-process-test-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  std::string script(const std::string& name, const std::string& body) {
+    const fs::path path = dir / name;
+    std::ofstream(path) << "#!/bin/sh\n" << body << "\n";
+    fs::permissions(path, fs::perms::owner_all);
+    return path.string();
+  }
+
+  fs::path dir;
+  WorkerRequest request{"/dev/null", "a.vert", {}, {}};
+};
+
+TEST_F(WorkerProcessTest, AHangingWorkerIsKilledAtTheTimeout) {
+  const auto start = std::chrono::steady_clock::now();
+  // Reports a stage, then hangs (also ignoring SIGTERM): only SIGKILL ends it.
+  const WorkerRun run = runWorker(script("hang", "trap '' TERM\nprintf 'S\\010\\000\\000\\000validate'\nsleep 60"),
+                                  request, {1.0, 2048}, 0);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(run.exit, WorkerExit::TimedOut);
+  EXPECT_EQ(run.lastStage, "validate");
+  EXPECT_LT(seconds, 3.0);
+}
+
+TEST_F(WorkerProcessTest, AWorkerKilledByASignalHasCrashed) {
+  const WorkerRun run = runWorker(script("segv", "printf 'S\\012\\000\\000\\000gl-compile'\nkill -SEGV $$"), request,
+                                  {10.0, 2048}, 0);
+  EXPECT_EQ(run.exit, WorkerExit::Crashed);
+  EXPECT_EQ(run.signal, SIGSEGV);
+  EXPECT_EQ(run.lastStage, "gl-compile");
+}
+
+TEST_F(WorkerProcessTest, AWorkerThatExitsWithAnErrorHasCrashed) {
+  const WorkerRun run = runWorker(script("fail", "echo 'out of memory' >&2\nexit 3"), request, {10.0, 2048}, 0);
+  EXPECT_EQ(run.exit, WorkerExit::Crashed);
+  EXPECT_EQ(run.exitCode, 3);
+  EXPECT_THAT(run.detail, HasSubstr("out of memory"));
+}
+
+TEST_F(WorkerProcessTest, GarbageIsABadResponse) {
+  const WorkerRun run = runWorker(script("garbage", "cat > /dev/null\necho hello"), request, {10.0, 2048}, 0);
+  EXPECT_EQ(run.exit, WorkerExit::BadResponse);
+}
+
+TEST_F(WorkerProcessTest, AMissingExecutableFailsToStart) {
+  const WorkerRun run = runWorker((dir / "nothing-here").string(), request, {10.0, 2048}, 0);
+  EXPECT_EQ(run.exit, WorkerExit::FailedToStart);
+}
+
+TEST_F(WorkerProcessTest, AWorkerThatNeverReadsItsRequestDoesNotBlockTheGrader) {
+  // A request far larger than a pipe's buffer, to a worker that exits without reading it.
+  request.displayPath = std::string(4 * 1024 * 1024, 'x');
+  const WorkerRun run = runWorker(script("deaf", "exit 0"), request, {5.0, 2048}, 0);
+  EXPECT_EQ(run.exit, WorkerExit::BadResponse);
+  EXPECT_LT(run.seconds, 4.0);
+}
+
+TEST_F(WorkerProcessTest, TheMemoryLimitApplies) {
+  // With a 256 MiB address-space limit, dd cannot allocate its 1 GiB buffer; without it, it can.
+  const std::string hog = script("hog", "exec dd if=/dev/zero of=/dev/null bs=1G count=1");
+  const WorkerRun limited = runWorker(hog, request, {10.0, 256}, 0);
+  EXPECT_EQ(limited.exit, WorkerExit::Crashed);
+  EXPECT_THAT(limited.detail, HasSubstr("memory exhausted"));
+  const WorkerRun roomy = runWorker(hog, request, {10.0, 4096}, 0);
+  EXPECT_THAT(roomy.detail, testing::Not(HasSubstr("memory exhausted")));
+}
+
+}  // namespace
+}  // namespace grader::batch

@@ -1,0 +1,1 @@
+grader_test(bind_test SOURCES binding_test.cpp DEPS grader_bind)

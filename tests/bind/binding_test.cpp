@@ -1,0 +1,132 @@
+#include "grader/bind/binding.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "grader/rubric/load.h"
+
+namespace grader::bind {
+namespace {
+
+using rubric::Role;
+using testing::HasSubstr;
+
+InterfaceVariable var(std::string name, GlslType type, int line, bool live = true) {
+  return {std::move(name), type, glslTypeName(type), line, live};
+}
+
+/// The interface of the lab's skeleton, as the validate stage reflects it.
+ShaderInterface labInterface() {
+  ShaderInterface s;
+  s.inputs = {var("vertex", GlslType::Vec3, 3),  var("normal", GlslType::Vec3, 4),
+              var("matamb", GlslType::Vec3, 6),  var("matdiff", GlslType::Vec3, 7),
+              var("matspec", GlslType::Vec3, 8), var("matshin", GlslType::Float, 9)};
+  s.uniforms = {var("proj", GlslType::Mat4, 11),     var("view", GlslType::Mat4, 12),
+                var("TG", GlslType::Mat4, 13),       var("posFocus", GlslType::Vec3, 15),
+                var("colFocus", GlslType::Vec3, 16), var("llumAmbient", GlslType::Vec3, 17)};
+  s.outputs = {var("fcolor", GlslType::Vec3, 19)};
+  return s;
+}
+
+std::vector<rubric::RoleSpec> labRoles() { return rubric::builtInRubric("lab-3.1-phong")->roles; }
+
+TEST(Binding, BindsTheLabSkeleton) {
+  Result<Binding> b = bindInterface(labInterface(), labRoles(), "a.vert");
+  ASSERT_TRUE(b.ok()) << formatDiagnostic(b.diagnostics().front());
+  EXPECT_EQ(b->of(Role::Normal).name, "normal");
+  EXPECT_EQ(b->of(Role::Normal).kind, BindingKind::Attribute);
+  EXPECT_EQ(b->of(Role::Model).kind, BindingKind::Uniform);
+  EXPECT_EQ(b->of(Role::OutputColour).kind, BindingKind::Output);
+  EXPECT_TRUE(b->extraUniforms.empty());
+  EXPECT_TRUE(b->notes.empty());
+  EXPECT_FALSE(b->lightConstants().position);
+}
+
+TEST(Binding, AcceptsAliasesVec4LightAndCapitalisedMatrices) {
+  ShaderInterface s = labInterface();
+  s.inputs[1].name = "N";
+  s.uniforms[0].name = "Proj";
+  s.uniforms[3] = var("posFocus", GlslType::Vec4, 15);
+  s.uniforms[4].name = "colorFocus";
+  Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
+  ASSERT_TRUE(b.ok()) << formatDiagnostic(b.diagnostics().front());
+  EXPECT_EQ(b->of(Role::Normal).name, "N");
+  EXPECT_EQ(b->of(Role::Projection).name, "Proj");
+  EXPECT_EQ(b->of(Role::LightPosition).type, GlslType::Vec4);
+  EXPECT_EQ(b->of(Role::LightColour).name, "colorFocus");
+}
+
+TEST(Binding, MatchesNamesIgnoringCaseWhenNoExactNameExists) {
+  ShaderInterface s = labInterface();
+  s.uniforms[2].name = "tg";
+  Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(b->of(Role::Model).name, "tg");
+}
+
+TEST(Binding, ReadsLightConstantsFromTheShader) {
+  ShaderInterface s = labInterface();
+  s.uniforms.resize(3);  // proj, view, TG only
+  s.constants = {{"colFocus", GlslType::Vec3, {0.8, 0.8, 0.8}, 16, false},
+                 {"llumAmbient", GlslType::Vec3, {0.2, 0.2, 0.2}, 17, false},
+                 {"posFocus", GlslType::Vec3, {1, 0, 1}, 18, true}};
+  Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
+  ASSERT_TRUE(b.ok()) << formatDiagnostic(b.diagnostics().front());
+  EXPECT_EQ(b->of(Role::AmbientLight).kind, BindingKind::Constant);
+  const model::LightConstants c = b->lightConstants();
+  ASSERT_TRUE(c.position && c.colour && c.ambient);
+  EXPECT_EQ(*c.position, glm::dvec3(1, 0, 1));
+  EXPECT_EQ(*c.ambient, glm::dvec3(0.2));
+  ASSERT_EQ(b->notes.size(), 3u);  // in role order: position, colour, ambient
+  EXPECT_EQ(b->notes[1].message,
+            "the light colour is the constant 'colFocus' in your shader: the harness cannot change it, so it is "
+            "graded with your value");
+  EXPECT_EQ(b->notes[1].where.line, 16);
+}
+
+TEST(Binding, AMissingRoleIsAnErrorNamingItAndTheAcceptedNames) {
+  ShaderInterface s = labInterface();
+  s.inputs.erase(s.inputs.begin() + 1);  // no normal
+  Result<Binding> b = bindInterface(s, labRoles(), "shaders/basicLlumShader.vert");
+  ASSERT_FALSE(b.ok());
+  ASSERT_EQ(b.diagnostics().size(), 1u);
+  EXPECT_EQ(b.diagnostics()[0].message,
+            "your shader has no vertex normal input: the harness looks for an input (in) named 'normal' or 'N'");
+  EXPECT_EQ(b.diagnostics()[0].hint, "declare it with the lab's name, e.g. in vec3 normal;");
+  EXPECT_EQ(b.diagnostics()[0].where.file, "shaders/basicLlumShader.vert");
+}
+
+TEST(Binding, AnOptionalRoleMayBeMissing) {
+  ShaderInterface s = labInterface();
+  s.inputs.resize(4);  // no matspec, matshin: optional in the Phong rubric
+  Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(b->of(Role::MaterialSpecular).kind, BindingKind::Absent);
+}
+
+TEST(Binding, AWrongTypeIsAnError) {
+  ShaderInterface s = labInterface();
+  s.uniforms[3] = var("posFocus", GlslType::Float, 15);
+  Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
+  ASSERT_FALSE(b.ok());
+  EXPECT_EQ(b.diagnostics()[0].message,
+            "'posFocus' (the light position) is a float, but the harness needs a vec3 or vec4");
+  EXPECT_EQ(b.diagnostics()[0].where.line, 15);
+}
+
+TEST(Binding, ExtraUniformsAndUnusedRolesAreReported) {
+  ShaderInterface s = labInterface();
+  s.uniforms.push_back(var("stripes", GlslType::Int, 20));
+  s.uniforms[4].live = false;  // colFocus declared, never used
+  Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
+  ASSERT_TRUE(b.ok());
+  ASSERT_EQ(b->extraUniforms.size(), 1u);
+  EXPECT_EQ(b->extraUniforms[0].name, "stripes");
+  std::vector<std::string> messages;
+  for (const Diagnostic& d : b->notes) messages.push_back(d.message);
+  EXPECT_THAT(messages, testing::Contains("'colFocus' (the light colour) is declared but never used"));
+  EXPECT_THAT(messages, testing::Contains(HasSubstr("uniform 'stripes' is not part of the lab's interface")));
+}
+
+}  // namespace
+}  // namespace grader::bind

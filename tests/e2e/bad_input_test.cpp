@@ -1,0 +1,155 @@
+// Bad and hostile input through the real CLI: each case gets one clear message and a defined exit code,
+// and nothing hangs. Exit codes: 0 passed, 1 failed criteria, 2 could not grade, 3 usage error.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
+
+namespace grader::e2e {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using testing::HasSubstr;
+
+class BadInput : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() /
+          ("bad-input-" + std::to_string(::getpid()) + "-" + testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  std::string write(const std::string& name, const std::string& bytes) {
+    const fs::path path = dir / name;
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path.string();
+  }
+
+  /// `grader check FILE --format json`, parsed, with its exit code.
+  json check(const std::string& file, const std::string& extra = "") {
+    const CliRun run = runGrader("check --format json " + extra + " " + shellQuote(file));
+    EXPECT_TRUE(run.err.empty()) << run.err;
+    json report = json::parse(run.out);
+    report["exitCode"] = run.exitCode;
+    return report;
+  }
+
+  static std::string firstMessage(const json& report) {
+    return report.at("diagnostics").empty() ? "" : report.at("diagnostics").at(0).at("message").get<std::string>();
+  }
+
+  /// The lab's Phong shader, from reference/.
+  static std::string phong() {
+    std::ifstream in(std::string(GRADER_SOURCE_DIR) + "/reference/phong.vert");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+
+  fs::path dir;
+};
+
+TEST_F(BadInput, MissingFile) {
+  const json r = check((dir / "nope.vert").string());
+  EXPECT_EQ(r["exitCode"], 2);
+  EXPECT_EQ(r["verdict"], "no-shader");
+  EXPECT_EQ(firstMessage(r), "no such file or folder: " + (dir / "nope.vert").string());
+}
+
+TEST_F(BadInput, EmptyFile) {
+  const json r = check(write("empty.vert", ""));
+  EXPECT_EQ(r["exitCode"], 1);
+  EXPECT_EQ(r["verdict"], "invalid-shader");
+  EXPECT_THAT(firstMessage(r), HasSubstr("empty"));
+  EXPECT_EQ(r["points"], 0);
+}
+
+TEST_F(BadInput, BinaryFile) {
+  const json r = check(write("compiled.vert", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10) + "garbage"));
+  EXPECT_EQ(r["exitCode"], 1);
+  EXPECT_EQ(r["verdict"], "invalid-shader");
+  EXPECT_THAT(firstMessage(r), HasSubstr("not a text file"));
+}
+
+TEST_F(BadInput, FragmentShaderGivenAsVertexShader) {
+  const json r = check(write("basicLlumShader.vert", "#version 330 core\nin vec3 fcolor;\nout vec4 FragColor;\n"
+                                                    "void main() {\n  FragColor = vec4(fcolor, 1);\n  discard;\n}\n"));
+  EXPECT_EQ(r["exitCode"], 1);
+  EXPECT_EQ(r["verdict"], "compile-error");
+  ASSERT_FALSE(r["diagnostics"].empty());
+  EXPECT_GT(r["diagnostics"][0]["line"].get<int>(), 0);
+}
+
+TEST_F(BadInput, NoMain) {
+  std::string source = phong();
+  source.replace(source.find("void main()"), 11, "void mian()");
+  const json r = check(write("nomain.vert", source));
+  EXPECT_EQ(r["exitCode"], 1);
+  EXPECT_EQ(r["verdict"], "compile-error");
+  EXPECT_THAT(r.dump(), HasSubstr("main"));
+}
+
+TEST_F(BadInput, MissingRequiredInput) {
+  std::string source = phong();
+  source.replace(source.find("in vec3 normal;"), 15, "vec3 normal = vec3(0, 1, 0);");
+  const json r = check(write("nonormal.vert", source));
+  EXPECT_EQ(r["exitCode"], 1);
+  EXPECT_EQ(r["verdict"], "interface-error");
+  EXPECT_THAT(r.dump(), HasSubstr("your shader has no vertex normal input: the harness looks for an input (in) "
+                                  "named 'normal' or 'N'"));
+}
+
+TEST_F(BadInput, NaNOutputsAreGradedNotFatal) {
+  std::string source = phong();
+  source.replace(source.find("fcolor = Phong(NormSCO, L, vertexSCO);"), 38, "fcolor = vec3(0.0) / 0.0;");
+  const json r = check(write("nan.vert", source));
+  EXPECT_EQ(r["exitCode"], 1);
+  EXPECT_EQ(r["verdict"], "failed");
+  EXPECT_EQ(r["criteria"][1]["passed"], true);  // gl_Position is right
+  EXPECT_EQ(r["criteria"][2]["passed"], false);
+}
+
+TEST_F(BadInput, AShaderThatHangsTheCompilerTimesOut) {
+  // A huge local array: llvmpipe's first draw takes far longer than any sane limit.
+  std::string source = phong();
+  source.replace(source.find("void main()\n{"), 13,
+                 "void main()\n{\n    float big[100000];\n    for (int i = 0; i < 100000; ++i) big[i] = float(i);\n"
+                 "    if (big[int(vertex.x)] > 1e9) return;");
+  const auto start = std::chrono::steady_clock::now();
+  const json r = check(write("hang.vert", source), "--timeout 2");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r["exitCode"], 2);
+  EXPECT_EQ(r["verdict"], "timed-out");
+  EXPECT_THAT(r["summary"].get<std::string>(), HasSubstr("your shader took longer than 2 s"));
+  EXPECT_LT(seconds, 5.0);
+}
+
+TEST_F(BadInput, UsageErrors) {
+  EXPECT_EQ(runGrader("").exitCode, 3);
+  EXPECT_EQ(runGrader("check").exitCode, 3);
+  EXPECT_EQ(runGrader("frobnicate x").exitCode, 3);
+  const CliRun badFormat = runGrader("check --format xml x.vert");
+  EXPECT_EQ(badFormat.exitCode, 3);
+}
+
+TEST_F(BadInput, ABadRubricIsAUsageErrorNamingFileAndLine) {
+  const std::string rubric = write("rubric.toml", "[assignment]\nid = \"x\"\ncolour = 3\n");
+  const CliRun run = runGrader("check --rubric " + shellQuote(rubric) + " " + shellQuote(write("a.vert", phong())));
+  EXPECT_EQ(run.exitCode, 3);
+  EXPECT_THAT(run.err, HasSubstr(rubric + ":3:1: error: unknown key 'assignment.colour'"));
+  EXPECT_TRUE(run.out.empty());
+}
+
+TEST_F(BadInput, GradeOfAFolderWithoutSubmissionsIsAUsageError) {
+  const CliRun run = runGrader("grade " + shellQuote(dir.string()));
+  EXPECT_EQ(run.exitCode, 3);
+  EXPECT_THAT(run.err, HasSubstr("holds no submission folders"));
+}
+
+}  // namespace
+}  // namespace grader::e2e

@@ -1,0 +1,99 @@
+// End-to-end golden tests: `grader check --format json` on every sample student of submissions-sample/,
+// against the expected outcome beside it (<student>/expected.json). The expectation holds what a student
+// would see: the verdict, the exit code, each criterion's pass/fail and points, and the errors with their
+// lines. Set GRADER_UPDATE_GOLDENS=1 to rewrite the expectations from the current output, on purpose.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli_runner.h"
+
+namespace grader::e2e {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path kSamples = fs::path(GRADER_SOURCE_DIR) / "submissions-sample";
+
+std::vector<std::string> sampleNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(kSamples))
+    if (entry.is_directory()) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+/// The part of a JSON report a golden file fixes.
+json outcomeOf(const json& report, int exitCode, const std::string& rubric) {
+  json criteria = json::object();
+  for (const json& c : report.at("criteria"))
+    criteria[c.at("id").get<std::string>()] = {{"passed", c.at("passed")}, {"points", c.at("points")}};
+  json errors = json::array();
+  for (const json& d : report.at("diagnostics"))
+    if (d.at("severity") == "error") errors.push_back({{"line", d.at("line")}, {"message", d.at("message")}});
+  return {{"rubric", rubric},
+          {"exitCode", exitCode},
+          {"verdict", report.at("verdict")},
+          {"points", report.at("points")},
+          {"criteria", criteria},
+          {"errors", errors}};
+}
+
+class Golden : public testing::TestWithParam<std::string> {};
+
+TEST_P(Golden, MatchesTheExpectedOutcome) {
+  const fs::path student = kSamples / GetParam();
+  const fs::path expectedFile = student / "expected.json";
+  json expected;
+  std::string rubric = "builtin:lab-3.1-phong";
+  if (std::ifstream in(expectedFile); in) {
+    expected = json::parse(in);
+    rubric = expected.at("rubric").get<std::string>();
+  }
+  const CliRun run = runGrader("check --format json --rubric " + shellQuote(rubric) + " " + shellQuote(student.string()));
+  ASSERT_TRUE(run.err.empty()) << run.err;
+  const json actual = outcomeOf(json::parse(run.out), run.exitCode, rubric);
+
+  if (const char* update = std::getenv("GRADER_UPDATE_GOLDENS"); update != nullptr && std::string(update) == "1") {
+    std::ofstream(expectedFile) << actual.dump(2) << "\n";
+    GTEST_SKIP() << "rewrote " << expectedFile;
+  }
+  ASSERT_FALSE(expected.is_null()) << "no " << expectedFile << ": run with GRADER_UPDATE_GOLDENS=1 to write it";
+  EXPECT_EQ(actual.dump(2), expected.dump(2));
+}
+
+INSTANTIATE_TEST_SUITE_P(SubmissionsSample, Golden, testing::ValuesIn(sampleNames()),
+                         [](const testing::TestParamInfo<std::string>& sample) {
+                           std::string name;
+                           for (char c : sample.param) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           return name;
+                         });
+
+/// What the goldens must say, whatever they were rewritten to: a guard against updating them blindly.
+TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriterion) {
+  const auto outcome = [](const std::string& name) {
+    std::ifstream in(kSamples / name / "expected.json");
+    return json::parse(in);
+  };
+  for (const char* correct : {"alba-phong-skeleton", "bernat-phong-compact", "carla-phong-constants", "dani-lambert"}) {
+    const json o = outcome(correct);
+    EXPECT_EQ(o.at("verdict"), "passed") << correct;
+    EXPECT_EQ(o.at("exitCode"), 0) << correct;
+  }
+  EXPECT_EQ(outcome("eva-compile-error").at("verdict"), "compile-error");
+  EXPECT_EQ(outcome("eva-compile-error").at("errors").at(0).at("line"), 61);
+  EXPECT_EQ(outcome("ferran-normal-matrix-no-inverse").at("criteria").at("ambient-diffuse").at("passed"), false);
+  EXPECT_EQ(outcome("gina-l-not-normalised").at("criteria").at("ambient-diffuse").at("passed"), false);
+  EXPECT_EQ(outcome("hugo-light-not-in-eye-space").at("criteria").at("scene-light").at("passed"), false);
+  EXPECT_EQ(outcome("irene-l-reversed").at("criteria").at("ambient-diffuse").at("passed"), false);
+  EXPECT_EQ(outcome("jordi-no-projection").at("criteria").at("position").at("passed"), false);
+  EXPECT_EQ(outcome("jordi-no-projection").at("criteria").at("specular").at("passed"), true);
+}
+
+}  // namespace
+}  // namespace grader::e2e

@@ -1,0 +1,1 @@
+grader_test(rubric_test SOURCES rubric_test.cpp DEPS grader_rubric)

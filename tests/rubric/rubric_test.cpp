@@ -1,0 +1,165 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "grader/rubric/load.h"
+
+namespace grader::rubric {
+namespace {
+
+using testing::HasSubstr;
+
+/// A minimal valid rubric; tests change one line of it.
+std::string validRubric() {
+  return R"(
+[assignment]
+id = "t"
+title = "Test"
+model = "phong"
+total = 3
+
+[files]
+vertex = ["**/*.vert"]
+
+[interface]
+position = ["vertex"]
+normal = ["normal"]
+material_ambient = ["matamb"]
+material_diffuse = ["matdiff"]
+material_specular = ["matspec"]
+material_shininess = ["matshin"]
+projection = ["proj"]
+view = ["view"]
+model = ["TG"]
+light_position = ["posFocus"]
+light_colour = ["colFocus"]
+ambient_light = ["llumAmbient"]
+output_colour = ["fcolor"]
+
+[light]
+space = "world"
+position = [1.0, 2.0, 3.0]
+colour = [0.8, 0.8, 0.8]
+ambient = [0.2, 0.2, 0.2]
+
+[[criteria]]
+id = "compiles"
+title = "Compiles"
+check = "compiles"
+points = 1
+
+[[criteria]]
+id = "colour"
+title = "Colour"
+check = "colour"
+points = 2
+)";
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+/// The single error of parsing `text`, as "line: message".
+std::string onlyError(const std::string& text) {
+  Result<Rubric> r = parseRubric(text, "exam.toml");
+  if (r.ok()) return "(parsed)";
+  EXPECT_EQ(r.diagnostics().size(), 1u);
+  const Diagnostic& d = r.diagnostics().front();
+  EXPECT_EQ(d.where.file, "exam.toml");
+  return std::to_string(d.where.line) + ": " + d.message;
+}
+
+TEST(Rubric, ParsesAValidRubric) {
+  Result<Rubric> r = parseRubric(validRubric(), "exam.toml");
+  ASSERT_TRUE(r.ok()) << formatDiagnostic(r.diagnostics().front());
+  EXPECT_EQ(r->id, "t");
+  EXPECT_EQ(r->lightingModel, model::LightingModel::Phong);
+  EXPECT_EQ(r->spec(Role::LightPosition).names, std::vector<std::string>{"posFocus"});
+  EXPECT_EQ(r->light.position, glm::dvec3(1, 2, 3));
+  ASSERT_EQ(r->criteria.size(), 2u);
+  EXPECT_EQ(r->criteria[1].check, CriterionCheck::Colour);
+  EXPECT_EQ(r->tolerances.colour, kColourTolerance);  // the grader's default when the rubric says nothing
+}
+
+TEST(Rubric, BuiltInRubricsAreValidAndAddUp) {
+  for (const std::string& id : builtInRubricIds()) {
+    Result<Rubric> r = builtInRubric(id);
+    ASSERT_TRUE(r.ok()) << id << ": " << formatDiagnostic(r.diagnostics().front());
+    double sum = 0.0;
+    for (const Criterion& c : r->criteria) sum += c.points;
+    EXPECT_EQ(sum, r->totalPoints) << id;
+    EXPECT_EQ(r->origin, "built-in:" + id);
+  }
+  EXPECT_EQ(builtInRubricIds().front(), kDefaultRubricId);
+  EXPECT_EQ(builtInRubric(kDefaultRubricId)->lightingModel, model::LightingModel::Phong);
+  EXPECT_EQ(builtInRubric("lab-3.1-lambert")->lightingModel, model::LightingModel::Lambert);
+}
+
+TEST(Rubric, BuiltInRubricsAreTheFilesInRubricsFolder) {
+  Result<Rubric> fromFile = loadRubricFile(std::string(GRADER_SOURCE_DIR) + "/rubrics/lab-3.1-phong.toml");
+  ASSERT_TRUE(fromFile.ok());
+  EXPECT_EQ(fromFile->title, builtInRubric("lab-3.1-phong")->title);
+}
+
+TEST(Rubric, UnknownKeyIsNamedWithItsLine) {
+  EXPECT_EQ(onlyError(replaced(validRubric(), "total = 3", "total = 3\ncolour = \"red\"")),
+            "7: unknown key 'assignment.colour'");
+}
+
+TEST(Rubric, WrongTypeIsNamed) {
+  EXPECT_EQ(onlyError(replaced(validRubric(), "total = 3", "total = \"three\"")),
+            "6: 'assignment.total' must be a number");
+}
+
+TEST(Rubric, ImpossibleValuesAreRefused) {
+  EXPECT_EQ(onlyError(replaced(validRubric(), "colour = [0.8, 0.8, 0.8]", "colour = [0.8, 1.8, 0.8]")),
+            "29: 'light.colour' must hold three numbers in 0 .. 1");
+  EXPECT_EQ(onlyError(replaced(validRubric(), "space = \"world\"", "space = \"sco\"")), "27: 'light.space' is \"sco\"");
+  EXPECT_EQ(onlyError(replaced(validRubric(), "check = \"colour\"", "check = \"color\"")),
+            "41: criterion 'colour' has check \"color\"");
+}
+
+TEST(Rubric, PointsMustAddUpToTheTotal) {
+  Result<Rubric> r = parseRubric(replaced(validRubric(), "total = 3", "total = 4"), "exam.toml");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.diagnostics().front().message, "the criteria's points add up to 3, but assignment.total is 4");
+}
+
+TEST(Rubric, MissingRoleIsNamed) {
+  Result<Rubric> r = parseRubric(replaced(validRubric(), "normal = [\"normal\"]\n", ""), "exam.toml");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.diagnostics().front().message, "missing key 'interface.normal' (a list of strings)");
+}
+
+TEST(Rubric, InvalidTomlPointsAtTheLine) {
+  Result<Rubric> r = parseRubric("[assignment]\nid = \n", "bad.toml");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.diagnostics().front().where.line, 2);
+  EXPECT_THAT(r.diagnostics().front().hint, HasSubstr("not valid TOML"));
+}
+
+TEST(Rubric, OptionalRolesAreNotRequired) {
+  Result<Rubric> r = parseRubric(
+      replaced(validRubric(), "output_colour = [\"fcolor\"]", "output_colour = [\"fcolor\"]\noptional = [\"material_specular\"]"),
+      "exam.toml");
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(r->spec(Role::MaterialSpecular).required);
+  EXPECT_TRUE(r->spec(Role::MaterialShininess).required);
+}
+
+TEST(Rubric, MissingFileSaysSo) {
+  Result<Rubric> r = loadRubricFile("/nonexistent/rubric.toml");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.diagnostics().front().message, "cannot read the rubric file /nonexistent/rubric.toml");
+}
+
+TEST(Rubric, UnknownBuiltInListsTheKnownOnes) {
+  Result<Rubric> r = builtInRubric("lab-9");
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.diagnostics().front().hint, HasSubstr("lab-3.1-phong"));
+}
+
+}  // namespace
+}  // namespace grader::rubric

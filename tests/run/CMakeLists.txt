@@ -1,0 +1,1 @@
+grader_test(run_test SOURCES reference_agreement_test.cpp DEPS grader_run grader_model grader_compare grader_rubric)

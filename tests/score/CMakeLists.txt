@@ -1,0 +1,1 @@
+grader_test(score_test SOURCES score_test.cpp DEPS grader_score)
