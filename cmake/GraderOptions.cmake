@@ -1,6 +1,8 @@
 # Compile options shared by every target of the project.
 function(grader_default_options target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion)
+  # -Wno-restrict: GCC 12 reports false -Wrestrict positives inside std::string's operator+ at -O2/-O3
+  # (GCC bug 105329).
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
   if(GRADER_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -35,16 +35,18 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
   std::string bytes(glsl::kMaxShaderBytes + 1, '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   bytes.resize(static_cast<std::size_t>(in.gcount()));
-  Result<std::string> text = glsl::prepareSource(bytes, request.displayPath);
-  if (!text) return failed(WorkerStatus::InvalidSource, text.diagnostics());
+  Result<glsl::PreparedSource> prepared = glsl::prepareSource(bytes, request.displayPath);
+  if (!prepared) return failed(WorkerStatus::InvalidSource, prepared.diagnostics());
+  const std::string& text = prepared->text;
 
   onStage("validate");
   const Clock::time_point validateStart = Clock::now();
   glsl::Validation validation =
-      glsl::validateShader(context.glslang, {request.displayPath, *text}, glsl::ShaderStage::Vertex);
+      glsl::validateShader(context.glslang, {request.displayPath, text}, glsl::ShaderStage::Vertex);
   WorkerResult result;
   result.timings.validateSeconds = secondsSince(validateStart);
-  result.diagnostics = validation.diagnostics;
+  result.diagnostics = prepared->warnings;
+  result.diagnostics.insert(result.diagnostics.end(), validation.diagnostics.begin(), validation.diagnostics.end());
   result.interface = validation.interface;
   if (!validation.compiled) {
     result.status = WorkerStatus::CompileError;
@@ -73,7 +75,7 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
   result.glDescription = context.backend->description();
 
   const Clock::time_point runStart = Clock::now();
-  run::HarnessRun harness = run::runScenarios(*context.backend, *text, request.displayPath, *result.binding,
+  run::HarnessRun harness = run::runScenarios(*context.backend, text, request.displayPath, *result.binding,
                                               context.scene, request.scenarios, onStage);
   result.timings.runSeconds = secondsSince(runStart);
   result.diagnostics.insert(result.diagnostics.end(), harness.diagnostics.begin(), harness.diagnostics.end());

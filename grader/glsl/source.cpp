@@ -72,9 +72,25 @@ std::optional<std::size_t> firstInvalidUtf8(std::string_view text) {
   return std::nullopt;
 }
 
+/// Latin-1 (ISO-8859-1) to UTF-8: every byte is a code point.
+std::string latin1ToUtf8(std::string_view text) {
+  std::string out;
+  out.reserve(text.size() + text.size() / 8);
+  for (char c : text) {
+    const auto byte = static_cast<std::uint8_t>(c);
+    if (byte < 0x80) {
+      out += c;
+    } else {
+      out += static_cast<char>(0xC0 | (byte >> 6));
+      out += static_cast<char>(0x80 | (byte & 0x3F));
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
-Result<std::string> prepareSource(std::string_view bytes, const std::string& path) {
+Result<PreparedSource> prepareSource(std::string_view bytes, const std::string& path) {
   if (bytes.size() > kMaxShaderBytes) {
     return fail(path + " is too large to be a shader (" + std::to_string(bytes.size()) +
                     " bytes; the grader accepts up to " + std::to_string(kMaxShaderBytes / 1024) +
@@ -94,13 +110,18 @@ Result<std::string> prepareSource(std::string_view bytes, const std::string& pat
                     "): hand in the shader source, not a compiled or binary file",
                 {path, line, 0});
   }
+  PreparedSource prepared;
   if (const std::optional<std::size_t> bad = firstInvalidUtf8(text)) {
     const int line = lineAt(text, *bad);
-    return fail(path + " is not UTF-8 text (line " + std::to_string(line) +
-                    " holds bytes that are not UTF-8, as in a file saved as Latin-1): save the file as UTF-8",
-                {path, line, 0});
+    prepared.warnings.push_back(
+        {Severity::Warning, {path, line, 0},
+         path + " is not UTF-8 text (line " + std::to_string(line) +
+             " holds bytes that are not UTF-8): it was read as Latin-1",
+         "save the file as UTF-8; accented letters belong in comments only"});
+    text = latin1ToUtf8(text);
   }
-  return text;
+  prepared.text = std::move(text);
+  return prepared;
 }
 
 }  // namespace grader::glsl

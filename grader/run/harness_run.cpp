@@ -106,6 +106,21 @@ class BatchBuilder {
 
 }  // namespace
 
+std::string withVersionDirective(const std::string& source) {
+  std::size_t lineStart = 0;
+  while (lineStart < source.size()) {
+    std::size_t at = source.find_first_not_of(" \t", lineStart);
+    if (at != std::string::npos && source[at] == '#') {
+      at = source.find_first_not_of(" \t", at + 1);
+      if (at != std::string::npos && source.compare(at, 7, "version") == 0) return source;
+    }
+    const std::size_t end = source.find('\n', lineStart);
+    if (end == std::string::npos) break;
+    lineStart = end + 1;
+  }
+  return "#version 330 core\n#line 1\n" + source;
+}
+
 std::string harnessFragmentShader(const std::string& name, GlslType type) {
   const std::string colour = type == GlslType::Vec4 ? name + ".rgb" : name;
   return "#version 330 core\n"
@@ -126,7 +141,7 @@ HarnessRun runScenarios(gl::GlBackend& backend, const std::string& vertexSource,
                         const std::vector<Scenario>& scenarios, const RunStageListener& onStage) {
   HarnessRun run;
   const bind::RoleBinding& output = binding.of(Role::OutputColour);
-  gl::ProgramSource source{vertexSource, harnessFragmentShader(output.name, output.type),
+  gl::ProgramSource source{withVersionDirective(vertexSource), harnessFragmentShader(output.name, output.type),
                            {output.name, "gl_Position"}};
   onStage("gl-compile");
   const gl::ProgramBuild build = backend.buildProgram(source);

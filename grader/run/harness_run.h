@@ -20,6 +20,11 @@ namespace grader::run {
 /// (vec3 or vec4): it shows the interpolated colour. For fcolor/vec3 it is reference/harness.frag.
 std::string harnessFragmentShader(const std::string& name, GlslType type);
 
+/// The student's source as the GL must see it: unchanged when it has a #version directive; otherwise with
+/// "#version 330 core" and "#line 1" in front (Mesa would compile it as GLSL 1.10, where the lab's `in`
+/// and `out` do not exist), so the GL's line numbers stay the student's.
+std::string withVersionDirective(const std::string& source);
+
 enum class RunStatus {
   Ok,
   GlRejected,  ///< the GL compiler rejected a shader glslang accepted (diagnostics from Mesa's log)

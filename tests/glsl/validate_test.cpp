@@ -245,9 +245,9 @@ TEST_F(ValidateShader, AcceptsByteOrderMarkCrlfSpacedVersionAndNoVersion) {
   const std::string skeleton = kPhongVertexShader;
   std::string crlf = "\xEF\xBB\xBF";
   for (char c : skeleton) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
-  const Result<std::string> prepared = prepareSource(crlf, kVertexPath);
+  const Result<PreparedSource> prepared = prepareSource(crlf, kVertexPath);
   ASSERT_TRUE(prepared.ok());
-  const Validation fromCrlf = vertex(*prepared);
+  const Validation fromCrlf = vertex(prepared->text);
   EXPECT_TRUE(fromCrlf.compiled) << allDiagnostics(fromCrlf);
   EXPECT_EQ(fromCrlf.interface.uniforms.size(), 4u);
   EXPECT_EQ(fromCrlf.interface.outputs.at(0).line, 20);
@@ -441,12 +441,12 @@ std::string readReference(const std::string& name) {
 TEST_F(ValidateShader, CompilesTheProjectsReferenceShaders) {
   for (const char* name : {"phong.vert", "lambert.vert", "harness.frag"}) {
     const std::string bytes = readReference(name);
-    if (bytes.empty()) continue;  // the reference folder is another stage's; absent files are not our failure
-    const Result<std::string> text = prepareSource(bytes, name);
-    ASSERT_TRUE(text.ok()) << name;
+    ASSERT_FALSE(bytes.empty()) << "reference/" << name << " is missing";
+    const Result<PreparedSource> prepared = prepareSource(bytes, name);
+    ASSERT_TRUE(prepared.ok()) << name;
     const bool isFragment = std::string(name).ends_with(".frag");
     const Validation validation =
-        validateShader(*glslang_, {name, *text}, isFragment ? ShaderStage::Fragment : ShaderStage::Vertex);
+        validateShader(*glslang_, {name, prepared->text}, isFragment ? ShaderStage::Fragment : ShaderStage::Vertex);
     EXPECT_TRUE(validation.compiled) << name << "\n" << allDiagnostics(validation);
     EXPECT_FALSE(validation.interface.outputs.empty()) << name;
   }

@@ -105,6 +105,28 @@ TEST_F(ReferenceAgreement, TheOutputsAreNotTrivial) {
   EXPECT_GT(brightest, 2.0);
 }
 
+TEST_F(ReferenceAgreement, AShaderWithoutVersionRunsAsGlsl330AndKeepsItsLineNumbers) {
+  std::string source = readSource("reference/phong.vert");
+  source.erase(0, source.find('\n') + 1);  // no #version line
+  EXPECT_EQ(withVersionDirective(source).rfind("#version 330 core\n#line 1\n", 0), 0u);
+  EXPECT_EQ(withVersionDirective("  # version 330\nvoid main() {}\n"), "  # version 330\nvoid main() {}\n");
+
+  // Line 3 holds an error only the GL sees once the source is complete: an undeclared name.
+  const gl::ProgramBuild broken =
+      backend_->buildProgram({withVersionDirective("in vec3 vertex;\nvoid main() {\n  gl_Position = nope;\n}\n"),
+                              harnessFragmentShader("fcolor", GlslType::Vec3), {}});
+  EXPECT_FALSE(broken.program);
+  EXPECT_THAT(broken.vertexLog, testing::HasSubstr("0:3("));
+
+  bind::Binding binding;
+  const std::string path = "no-version.vert";
+  const glsl::Validation validation = glsl::validateShader(*glslang_, {path, source}, glsl::ShaderStage::Vertex);
+  ASSERT_TRUE(validation.compiled);
+  binding = *bind::bindInterface(validation.interface, rubric.roles, path);
+  const HarnessRun run = runScenarios(*backend_, source, path, binding, scene, {scenarios[0]}, [](const std::string&) {});
+  EXPECT_EQ(run.status, RunStatus::Ok) << (run.diagnostics.empty() ? "" : run.diagnostics.front().message);
+}
+
 TEST(HarnessFragmentShader, IsTheReferenceFileForTheLabsOutput) {
   EXPECT_EQ(harnessFragmentShader("fcolor", GlslType::Vec3), readSource("reference/harness.frag"));
 }
