@@ -9,7 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(GRADER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(GRADER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRADER_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(GRADER_BUILD_BENCH "Build the benchmarks under bench/" OFF)
+option(GRADER_BUILD_BENCH "Build the benchmarks under bench/" ON)
 
 include(cmake/GraderOptions.cmake)
 

@@ -113,11 +113,13 @@ Result<PreparedSource> prepareSource(std::string_view bytes, const std::string& 
   PreparedSource prepared;
   if (const std::optional<std::size_t> bad = firstInvalidUtf8(text)) {
     const int line = lineAt(text, *bad);
-    prepared.warnings.push_back(
-        {Severity::Warning, {path, line, 0},
-         path + " is not UTF-8 text (line " + std::to_string(line) +
-             " holds bytes that are not UTF-8): it was read as Latin-1",
-         "save the file as UTF-8; accented letters belong in comments only"});
+    Diagnostic warning;
+    warning.severity = Severity::Warning;
+    warning.where = {path, line, 0};
+    warning.message = path + " is not UTF-8 text (line " + std::to_string(line) +
+                      " holds bytes that are not UTF-8): it was read as Latin-1";
+    warning.hint = "save the file as UTF-8; accented letters belong in comments only";
+    prepared.warnings.push_back(std::move(warning));
     text = latin1ToUtf8(text);
   }
   prepared.text = std::move(text);

@@ -136,15 +136,28 @@ std::string harnessFragmentShader(const std::string& name, GlslType type) {
          "}\n";
 }
 
+gl::ProgramSource harnessProgram(const std::string& vertexSource, const bind::Binding& binding) {
+  const bind::RoleBinding& output = binding.of(Role::OutputColour);
+  return {withVersionDirective(vertexSource), harnessFragmentShader(output.name, output.type),
+          {output.name, "gl_Position"}};
+}
+
+std::vector<std::vector<gl::DrawBatch>> harnessDrawBatches(const bind::Binding& binding,
+                                                           const scene::HarnessScene& scene,
+                                                           const std::vector<Scenario>& scenarios) {
+  const BatchBuilder builder(binding, scene);
+  std::vector<std::vector<gl::DrawBatch>> batches(scenarios.size());
+  for (std::size_t s = 0; s < scenarios.size(); ++s)
+    for (std::size_t o = 0; o < scene.objects.size(); ++o) batches[s].push_back(builder.build(scenarios[s], o));
+  return batches;
+}
+
 HarnessRun runScenarios(gl::GlBackend& backend, const std::string& vertexSource, const std::string& file,
                         const bind::Binding& binding, const scene::HarnessScene& scene,
                         const std::vector<Scenario>& scenarios, const RunStageListener& onStage) {
   HarnessRun run;
-  const bind::RoleBinding& output = binding.of(Role::OutputColour);
-  gl::ProgramSource source{withVersionDirective(vertexSource), harnessFragmentShader(output.name, output.type),
-                           {output.name, "gl_Position"}};
   onStage("gl-compile");
-  const gl::ProgramBuild build = backend.buildProgram(source);
+  const gl::ProgramBuild build = backend.buildProgram(harnessProgram(vertexSource, binding));
   if (!build.program) {
     run.status = RunStatus::GlRejected;
     run.diagnostics = glsl::parseMesaLog(build.vertexLog, file);
@@ -156,13 +169,13 @@ HarnessRun runScenarios(gl::GlBackend& backend, const std::string& vertexSource,
   }
 
   onStage("gl-draw");
-  const BatchBuilder builder(binding, scene);
-  for (const Scenario& scenario : scenarios) {
+  const std::vector<std::vector<gl::DrawBatch>> batches = harnessDrawBatches(binding, scene, scenarios);
+  for (const std::vector<gl::DrawBatch>& scenarioBatches : batches) {
     VertexOutputs outputs;
     outputs.colour.reserve(scene.vertexCount());
     outputs.clipPosition.reserve(scene.vertexCount());
-    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-      Result<gl::Capture> capture = backend.capture(*build.program, builder.build(scenario, o));
+    for (const gl::DrawBatch& batch : scenarioBatches) {
+      Result<gl::Capture> capture = backend.capture(*build.program, batch);
       if (!capture) {
         run.status = RunStatus::DrawFailed;
         run.diagnostics = capture.diagnostics();

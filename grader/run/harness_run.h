@@ -37,6 +37,16 @@ struct HarnessRun {
   std::vector<VertexOutputs> outputs;  ///< one per scenario when Ok
 };
 
+/// The program the harness builds for a vertex-lit submission: its vertex shader (with a #version), the
+/// harness fragment shader, and the captured varyings {output colour, gl_Position}.
+gl::ProgramSource harnessProgram(const std::string& vertexSource, const bind::Binding& binding);
+
+/// The draws of every scenario, one per harness object (in scene order), with the binding's names:
+/// attributes (positions, normals, per-vertex materials) and uniforms (matrices, light, extra uniforms = 0).
+std::vector<std::vector<gl::DrawBatch>> harnessDrawBatches(const bind::Binding& binding,
+                                                           const scene::HarnessScene& scene,
+                                                           const std::vector<Scenario>& scenarios);
+
 /// Told "gl-compile" before the GL compiles the shader and "gl-draw" before the first draw.
 using RunStageListener = std::function<void(const std::string& stage)>;
 

@@ -1,0 +1,140 @@
+// Benchmarks of grading one submission, as ratios measured in one run (the machine is shared and noisy:
+// every figure is a median over the repetitions, and each ratio compares medians of the same run).
+//
+//   worker job / GL floor   the worker's whole job for one shader (read, prepare, glslang validate, bind,
+//                           build the draws, GL compile + link, every scenario's transform-feedback
+//                           captures) against the bare GL work for the same shader: compile + link, first
+//                           draw, every capture, with the draws prepared beforehand.
+//   grader side             the parent's work after the worker: reference model + compare + score.
+//   cold check              `grader check` of one submission, process start to exit (exec of the worker
+//                           included), against the goal of 1 s.
+//
+// Usage: grading_bench [repetitions]   (default 15). Run the release build with MESA_SHADER_CACHE_DISABLE=true.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "grader/batch/worker_job.h"
+#include "grader/compare/compare.h"
+#include "grader/model/lighting_model.h"
+#include "grader/rubric/load.h"
+#include "grader/run/harness_run.h"
+#include "grader/scene/scenarios.h"
+#include "grader/score/score.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace grader;
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+double seconds(const std::function<void()>& work) {
+  const Clock::time_point start = Clock::now();
+  work();
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Runs `argv` to completion, output discarded.
+void runProcess(const std::vector<std::string>& argv) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    std::freopen("/dev/null", "w", stdout);
+    ::execv(args[0], args.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int repetitions = argc > 1 ? std::max(3, std::atoi(argv[1])) : 15;
+  const std::string sample = std::string(GRADER_SOURCE_DIR) +
+                             "/submissions-sample/alba-phong-skeleton/Lab3-Illuminacio/shaders/basicLlumShader.vert";
+  std::ifstream in(sample);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string source = text.str();
+
+  const rubric::Rubric rubric = *rubric::builtInRubric(rubric::kDefaultRubricId);
+  const scene::HarnessScene scene = scene::makeHarnessScene();
+  const std::vector<Scenario> scenarios = scene::defaultScenarios(scene, rubric.light, rubric.lightSpace);
+  const glsl::GlslangProcess glslang;
+  batch::WorkerContext context{glslang, scene, nullptr};
+  const batch::WorkerRequest request{sample, "basicLlumShader.vert", rubric.roles, scenarios};
+
+  // Warm the worker as a batch would be: glslang's tables and the GL context exist before the first job.
+  batch::WorkerResult warm = batch::performJob(context, request, [](const std::string&) {});
+  if (warm.status != batch::WorkerStatus::Ok) {
+    std::fprintf(stderr, "the sample did not run: %s\n", batch::workerStatusName(warm.status));
+    return 1;
+  }
+  gl::GlBackend& backend = *context.backend;
+  const std::vector<std::vector<gl::DrawBatch>> batches = run::harnessDrawBatches(*warm.binding, scene, scenarios);
+  const gl::ProgramSource program = run::harnessProgram(source, *warm.binding);
+
+  std::vector<double> job, floor, graderSide, cold;
+  for (int i = 0; i < repetitions; ++i) {
+    // Alternate the order, so that neither side always runs on a warmer machine.
+    const auto measureFloor = [&] {
+      floor.push_back(seconds([&] {
+        const gl::ProgramBuild build = backend.buildProgram(program);
+        for (const std::vector<gl::DrawBatch>& scenarioBatches : batches)
+          for (const gl::DrawBatch& b : scenarioBatches) (void)backend.capture(*build.program, b);
+        backend.releaseProgram(*build.program);
+      }));
+    };
+    batch::WorkerResult result;
+    const auto measureJob = [&] {
+      job.push_back(seconds([&] { result = batch::performJob(context, request, [](const std::string&) {}); }));
+    };
+    if (i % 2 == 0) {
+      measureFloor();
+      measureJob();
+    } else {
+      measureJob();
+      measureFloor();
+    }
+    graderSide.push_back(seconds([&] {
+      const model::ReferenceSettings settings{rubric.lightingModel, rubric.lightSpace, result.binding->lightConstants()};
+      std::vector<compare::ScenarioComparison> comparisons;
+      for (std::size_t s = 0; s < scenarios.size(); ++s)
+        comparisons.push_back(compare::compareOutputs(
+            result.outputs[s], model::evaluateScenario(scene, scenarios[s], settings), rubric.tolerances));
+      const score::Score score = score::scoreRun(rubric, scene, {scenarios, result.outputs, comparisons});
+      if (score.points != rubric.totalPoints) std::fprintf(stderr, "unexpected score %g\n", score.points);
+    }));
+  }
+  for (int i = 0; i < repetitions; ++i)
+    cold.push_back(seconds([&] { runProcess({GRADER_EXE, "check", sample}); }));
+
+  const double jobMedian = median(job), floorMedian = median(floor);
+  std::printf("grading_bench: %d repetitions, %zu scenarios, %zu vertices, %s\n", repetitions, scenarios.size(),
+              scene.vertexCount(), backend.description().c_str());
+  std::printf("  worker job (warm)        %8.1f ms\n", jobMedian * 1e3);
+  std::printf("  GL floor (same shader)   %8.1f ms\n", floorMedian * 1e3);
+  std::printf("  ratio job / floor        %8.2f   (goal <= 1.3)\n", jobMedian / floorMedian);
+  std::printf("  grader side (model+compare+score) %8.1f ms = %.2f of the floor\n", median(graderSide) * 1e3,
+              median(graderSide) / floorMedian);
+  std::printf("  cold grader check        %8.1f ms   (goal < 1000)\n", median(cold) * 1e3);
+  return 0;
+}
