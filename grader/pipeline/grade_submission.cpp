@@ -20,14 +20,22 @@ std::string secondsText(double seconds) {
   return text;
 }
 
-/// What a student reads when the worker never finished: which step, and what it means.
+/// What a student reads when the worker never finished: which step it was in.
 std::string stageText(const std::string& stage) {
-  if (stage == "validate") return "while checking it with glslang";
+  if (stage == "validate") return "while glslang checked it";
   if (stage == "gl-compile") return "while the GL compiled it";
   if (stage == "gl-draw") return "while the GL ran it";
-  if (stage == "gl-context") return "while starting the GL";
-  if (stage.empty()) return "while starting";
+  if (stage == "gl-context") return "while the GL started";
+  if (stage.empty()) return "before the worker started";
   return "during '" + stage + "'";
+}
+
+/// Who crashed, named by the step the worker was in.
+std::string crasherText(const std::string& stage) {
+  if (stage == "validate") return "glslang (the shader checker)";
+  if (stage == "gl-compile") return "the GL compiler";
+  if (stage.rfind("gl-", 0) == 0) return "the GL";
+  return "the grader's worker";
 }
 
 void finishNotRun(SubmissionResult& result, const rubric::Rubric& rubric, Verdict verdict, std::string summary) {
@@ -122,8 +130,7 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
       break;
     case batch::WorkerExit::Crashed:
       finishNotRun(result, rubric, Verdict::Crashed,
-                   std::string(run.lastStage == "validate" ? "glslang" : "the GL compiler") + " crashed " +
-                       stageText(run.lastStage) +
+                   crasherText(run.lastStage) + " crashed on your shader " + stageText(run.lastStage) +
                        (run.signal != 0 ? std::string(" (") + strsignal(run.signal) + ")" : std::string()) +
                        ": very long expressions or deep nesting can do this; simplify the shader");
       break;

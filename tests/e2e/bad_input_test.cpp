@@ -129,6 +129,32 @@ TEST_F(BadInput, AShaderThatHangsTheCompilerTimesOut) {
   EXPECT_LT(seconds, 5.0);
 }
 
+/// The lab's shader with one enormous expression of `terms` terms (it feeds gl_Position, so it is live).
+std::string withHugeExpression(const std::string& phongSource, int terms) {
+  std::string sum = "vertex.x";
+  for (int i = 1; i < terms; ++i) sum += " + vertex.x";
+  std::string source = phongSource;
+  const std::string position = "    gl_Position = proj * view * TG * vec4(vertex, 1.0);";
+  source.replace(source.find(position), position.size(),
+                 "    float big = " + sum + ";\n    gl_Position = proj * view * TG * vec4(vertex, 1.0 + 0.0 * big);");
+  return source;
+}
+
+TEST_F(BadInput, AShaderThatCrashesTheGlCompilerGetsAVerdict) {
+  // 20000 terms: glslang copes, Mesa's compiler overflows its stack (measured).
+  const json r = check(write("deep.vert", withHugeExpression(phong(), 20000)));
+  EXPECT_EQ(r["exitCode"], 2);
+  EXPECT_EQ(r["verdict"], "crashed");
+  EXPECT_THAT(r["summary"].get<std::string>(), HasSubstr("the GL compiler crashed on your shader while the GL compiled it"));
+}
+
+TEST_F(BadInput, AShaderThatCrashesGlslangGetsAVerdict) {
+  const json r = check(write("deeper.vert", withHugeExpression(phong(), 65000)));
+  EXPECT_EQ(r["exitCode"], 2);
+  EXPECT_EQ(r["verdict"], "crashed");
+  EXPECT_THAT(r["summary"].get<std::string>(), HasSubstr("glslang (the shader checker) crashed on your shader"));
+}
+
 TEST_F(BadInput, UsageErrors) {
   EXPECT_EQ(runGrader("").exitCode, 3);
   EXPECT_EQ(runGrader("check").exitCode, 3);
