@@ -30,10 +30,8 @@ std::string readForQuoting(const pipeline::SubmissionResult& result) {
 CLI::App* addCheckCommand(CLI::App& app, CheckOptions& options) {
   CLI::App* check = app.add_subcommand("check", "Grade one vertex shader (a .vert file or a submission folder)");
   check->add_option("path", options.path, "the .vert file or the submission folder")->required();
-  check->add_option("--rubric", options.rubric.rubricPath,
-                    "rubric TOML file, or builtin:ID (default: builtin:lab-3.1-phong)");
-  check->add_option("--timeout", options.rubric.timeoutSeconds, "seconds before a shader counts as hanging");
-  check->add_option("--format", options.format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  addRubricOptions(*check, options.rubric);
+  addFormatOption(*check, options.format);
   check->add_flag("-v,--verbose", options.verbose, "show every criterion's explanation and every scenario");
   return check;
 }

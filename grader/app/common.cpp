@@ -10,6 +10,17 @@
 
 namespace grader::app {
 
+void addRubricOptions(CLI::App& command, RubricOptions& options) {
+  command.add_option("--rubric", options.rubricPath,
+                     "rubric TOML file, or builtin:ID (default: builtin:" + std::string(rubric::kDefaultRubricId) + ")");
+  command.add_option("--timeout", options.timeoutSeconds, "seconds before a shader counts as hanging")
+      ->check(CLI::Range(0.5, 600.0));
+}
+
+void addFormatOption(CLI::App& command, std::string& format) {
+  command.add_option("--format", format, "text or json")->check(CLI::IsMember({"text", "json"}));
+}
+
 Result<rubric::Rubric> chooseRubric(const RubricOptions& options) {
   Result<rubric::Rubric> chosen = [&]() -> Result<rubric::Rubric> {
     if (options.rubricPath.empty()) return rubric::builtInRubric(rubric::kDefaultRubricId);

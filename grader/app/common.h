@@ -1,6 +1,7 @@
 #pragma once
 /// What the subcommands share: choosing the rubric, finding the worker, printing diagnostics.
 
+#include <CLI/CLI.hpp>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -15,6 +16,11 @@ struct RubricOptions {
   std::string rubricPath;  ///< empty: the built-in default; "builtin:ID" picks another built-in rubric
   std::optional<double> timeoutSeconds;  ///< overrides the rubric's limit
 };
+
+/// Registers --rubric and --timeout on a grading subcommand.
+void addRubricOptions(CLI::App& command, RubricOptions& options);
+/// Registers --format (text | json).
+void addFormatOption(CLI::App& command, std::string& format);
 
 /// The rubric to grade with, or the diagnostics of a bad one.
 Result<rubric::Rubric> chooseRubric(const RubricOptions& options);

@@ -13,10 +13,8 @@ namespace grader::app {
 CLI::App* addGradeCommand(CLI::App& app, GradeOptions& options) {
   CLI::App* grade = app.add_subcommand("grade", "Grade every submission folder in a directory");
   grade->add_option("directory", options.directory, "a folder holding one sub-folder per student")->required();
-  grade->add_option("--rubric", options.rubric.rubricPath,
-                    "rubric TOML file, or builtin:ID (default: builtin:lab-3.1-phong)");
-  grade->add_option("--timeout", options.rubric.timeoutSeconds, "seconds before a shader counts as hanging");
-  grade->add_option("--format", options.format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  addRubricOptions(*grade, options.rubric);
+  addFormatOption(*grade, options.format);
   return grade;
 }
 

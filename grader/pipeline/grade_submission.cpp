@@ -38,6 +38,25 @@ std::string crasherText(const std::string& stage) {
   return "the grader's worker";
 }
 
+std::string firstError(const Diagnostics& diagnostics) {
+  for (const Diagnostic& d : diagnostics)
+    if (d.severity == Severity::Error) return d.message;
+  return "";
+}
+
+/// "the shader does not compile: 3 errors, the first at line 61".
+std::string compileErrorSummary(const Diagnostics& diagnostics) {
+  std::size_t errors = 0;
+  int firstLine = 0;
+  for (const Diagnostic& d : diagnostics) {
+    if (d.severity != Severity::Error) continue;
+    if (errors++ == 0) firstLine = d.where.line;
+  }
+  std::string summary = "the shader does not compile: " + std::to_string(errors) + (errors == 1 ? " error" : " errors");
+  if (firstLine > 0) summary += std::string(errors == 1 ? ", at line " : ", the first at line ") + std::to_string(firstLine);
+  return summary;
+}
+
 void finishNotRun(SubmissionResult& result, const rubric::Rubric& rubric, Verdict verdict, std::string summary) {
   result.verdict = verdict;
   result.summary = std::move(summary);
@@ -158,16 +177,16 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
       break;
     case batch::WorkerStatus::CompileError:
     case batch::WorkerStatus::GlRejected:
-      finishNotRun(result, rubric, Verdict::CompileError, "the shader does not compile");
+      finishNotRun(result, rubric, Verdict::CompileError, compileErrorSummary(worker.diagnostics));
       break;
     case batch::WorkerStatus::InterfaceError:
       finishNotRun(result, rubric, Verdict::InterfaceError,
-                   "the shader compiles but lacks what the harness needs to run it");
+                   "the shader compiles, but the harness cannot run it: " + firstError(worker.diagnostics));
       break;
     case batch::WorkerStatus::DrawFailed:
     case batch::WorkerStatus::InternalError:
       finishNotRun(result, rubric, Verdict::InternalError,
-                   worker.diagnostics.empty() ? "the worker failed" : worker.diagnostics.back().message);
+                   worker.diagnostics.empty() ? "the worker failed" : firstError(worker.diagnostics));
       break;
   }
   return result;

@@ -48,7 +48,9 @@ std::string textReport(const pipeline::SubmissionResult& result, const rubric::R
   for (const score::CriterionResult& c : result.score.criteria) {
     out += fmt::format("  {} {:<18} {:>5} / {:<3} {}\n", c.passed ? style.good("PASS") : style.bad("FAIL"), c.id,
                        points(c.points), points(c.maxPoints), c.title);
-    if (!c.passed || options.verbose) out += "       " + style.dim(c.explanation) + "\n";
+    // A shader that did not run fails every criterion for the one reason the verdict line gives.
+    const bool sameAsVerdict = c.explanation == result.summary;
+    if ((!c.passed || options.verbose) && !sameAsVerdict) out += "       " + style.dim(c.explanation) + "\n";
   }
 
   bool headed = false;
