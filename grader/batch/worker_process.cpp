@@ -20,6 +20,15 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// AddressSanitizer reserves terabytes of shadow address space at start-up, so an ASan-built worker cannot
+/// start under RLIMIT_AS (nor RLIMIT_DATA). In the asan preset (which builds the worker with ASan too) the
+/// memory limit is therefore not applied; every other build applies it.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kCanLimitAddressSpace = false;
+#else
+constexpr bool kCanLimitAddressSpace = true;
+#endif
+
 /// Largest response accepted from a worker: the outputs of a few hundred scenarios.
 constexpr std::size_t kMaxResponseBytes = 512u * 1024u * 1024u;
 constexpr std::size_t kMaxStderrBytes = 16u * 1024u;
@@ -131,8 +140,10 @@ WorkerRun runWorker(const std::string& workerExecutable, const WorkerRequest& re
   }
   if (pid == 0) {
     ::setpgid(0, 0);
-    const rlimit memory{memoryBytes, memoryBytes};
-    ::setrlimit(RLIMIT_AS, &memory);
+    if (kCanLimitAddressSpace) {
+      const rlimit memory{memoryBytes, memoryBytes};
+      ::setrlimit(RLIMIT_AS, &memory);
+    }
     const rlimit noCore{0, 0};
     ::setrlimit(RLIMIT_CORE, &noCore);
     ::dup2(in.read.get(), STDIN_FILENO);

@@ -10,7 +10,7 @@ namespace grader::batch {
 
 struct WorkerLimits {
   double timeoutSeconds = 20.0;  ///< wall clock, from start to exit
-  double memoryMiB = 2048.0;     ///< RLIMIT_AS of the worker
+  double memoryMiB = 2048.0;     ///< RLIMIT_AS of the worker (not applied in AddressSanitizer builds)
 };
 
 enum class WorkerExit {

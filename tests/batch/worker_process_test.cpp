@@ -80,6 +80,10 @@ TEST_F(WorkerProcessTest, AWorkerThatNeverReadsItsRequestDoesNotBlockTheGrader) 
 }
 
 TEST_F(WorkerProcessTest, TheMemoryLimitApplies) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer builds apply no address-space limit (see worker_process.cpp); the default "
+                  "and dev presets run this test";
+#endif
   // With a 256 MiB address-space limit, dd cannot allocate its 1 GiB buffer; without it, it can.
   const std::string hog = script("hog", "exec dd if=/dev/zero of=/dev/null bs=1G count=1");
   const WorkerRun limited = runWorker(hog, request, {10.0, 256}, 0);
