@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
       measureFloor();
     }
     graderSide.push_back(seconds([&] {
-      const model::ReferenceSettings settings{rubric.lightingModel, rubric.lightSpace, result.binding->lightConstants()};
+      const model::ReferenceSettings settings = rubric::referenceSettings(rubric, result.binding->lightConstants());
       std::vector<compare::ScenarioComparison> comparisons;
       for (std::size_t s = 0; s < scenarios.size(); ++s)
         comparisons.push_back(compare::compareOutputs(

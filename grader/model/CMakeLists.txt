@@ -1,3 +1,3 @@
 grader_stage(model
-  SOURCES lighting_model.cpp
+  SOURCES faults.cpp lighting_model.cpp
   DEPS grader_core grader_scene)

@@ -1,8 +1,24 @@
 #include "grader/model/lighting_model.h"
 
 #include <cmath>
+#include <limits>
 
 namespace grader::model {
+namespace {
+
+glm::dmat3 inverseTranspose(const glm::dmat3& m) { return glm::inverse(glm::transpose(m)); }
+
+/// A float shader's view of a double: beyond FLT_MAX it is infinite.
+double asFloatRange(double v) {
+  constexpr double kFloatMax = static_cast<double>(std::numeric_limits<float>::max());
+  if (v > kFloatMax) return std::numeric_limits<double>::infinity();
+  if (v < -kFloatMax) return -std::numeric_limits<double>::infinity();
+  return v;
+}
+
+glm::dvec3 asFloatRange(const glm::dvec3& v) { return {asFloatRange(v.x), asFloatRange(v.y), asFloatRange(v.z)}; }
+
+}  // namespace
 
 const char* lightingModelName(LightingModel model) { return model == LightingModel::Lambert ? "lambert" : "phong"; }
 
@@ -14,44 +30,102 @@ Light effectiveLight(const Scenario& scenario, const LightConstants& constants) 
   return light;
 }
 
-ShadedVertex shadeVertex(glm::dvec3 position, glm::dvec3 normal, const ObjectPose& object,
-                         const Scenario& scenario, const Light& light, const ReferenceSettings& settings) {
-  const glm::dmat4 modelView = scenario.view * object.model;
-  const glm::dmat3 normalMatrix = glm::inverse(glm::transpose(glm::dmat3(modelView)));
-  const glm::dvec3 n = glm::normalize(normalMatrix * normal);
-  const glm::dvec4 vertexEye = modelView * glm::dvec4(position, 1.0);
-  const glm::dvec4 lightEye = settings.lightSpace == LightSpace::World
-                                  ? scenario.view * glm::dvec4(light.position, 1.0)
-                                  : glm::dvec4(light.position, 1.0);
-  const glm::dvec3 l = glm::normalize(glm::dvec3(lightEye) - glm::dvec3(vertexEye));
-  const Material& m = object.material;
+ObjectShader::ObjectShader(const ObjectPose& object, const Scenario& scenario, const ReferenceSettings& settings)
+    : material_(object.material), settings_(settings) {
+  const FaultSet& f = settings.faults;
+  const glm::dmat4& view = scenario.view;
+  const glm::dmat4& model = object.model;
+  const glm::dmat4 modelView = view * model;
 
+  positionMatrix_ = f.has(FaultId::PositionWithoutProjection) ? modelView
+                    : f.has(FaultId::PositionWithoutView)     ? scenario.projection * model
+                    : f.has(FaultId::PositionWithoutModel)    ? scenario.projection * view
+                                                              : scenario.projection * modelView;
+
+  lightingMatrix_ = f.has(FaultId::VertexInObjectSpace)    ? glm::dmat4(1.0)
+                    : f.has(FaultId::VertexInWorldSpace)   ? model
+                    : f.has(FaultId::VertexWithProjection) ? scenario.projection * modelView
+                                                           : modelView;
+  vertexW_ = f.has(FaultId::VertexAsDirection) ? 0.0 : 1.0;
+
+  normalMatrix_ = f.has(FaultId::NormalNotTransformed)             ? glm::dmat3(1.0)
+                  : f.has(FaultId::NormalMatrixNoInverseTranspose) ? glm::dmat3(modelView)
+                  : f.has(FaultId::NormalMatrixFromModelOnly)      ? inverseTranspose(glm::dmat3(model))
+                  : f.has(FaultId::NormalMatrixWrongOrder)         ? inverseTranspose(glm::dmat3(model * view))
+                                                                   : inverseTranspose(glm::dmat3(modelView));
+
+  Light light = effectiveLight(scenario, settings.constants);
+  if (f.has(FaultId::LightColourIgnored)) light.colour = settings.rubricLight.colour;
+  if (f.has(FaultId::AmbientLightIgnored)) light.ambient = settings.rubricLight.ambient;
+  lightColour_ = f.has(FaultId::LightColourAndAmbientSwapped) ? light.ambient : light.colour;
+  ambientLight_ = f.has(FaultId::LightColourAndAmbientSwapped) ? light.colour : light.ambient;
+
+  const glm::dvec4 lightPoint(light.position, f.has(FaultId::LightAsDirection) ? 0.0 : 1.0);
+  // The correct eye-space light: view * p for a scene light, p itself for a camera light.
+  glm::dmat4 toEye = settings.lightSpace == LightSpace::World ? view : glm::dmat4(1.0);
+  if (f.has(FaultId::LightNotInEyeSpace)) toEye = glm::dmat4(1.0);
+  if (f.has(FaultId::LightTransformedTwice)) toEye = view * toEye;
+  if (f.has(FaultId::LightTimesModel)) toEye = view * model;
+  lightEye_ = glm::dvec3(toEye * lightPoint);
+}
+
+ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
+  const FaultSet& f = settings_.faults;
+  const Material& m = material_;
   ShadedVertex out;
-  out.clipPosition = scenario.projection * vertexEye;
-  out.ambient = light.ambient * m.ambient;
-  const double nDotL = glm::dot(l, n);
-  if (nDotL > 0.0) out.diffuse = light.colour * m.diffuse * nDotL;
-  if (settings.model == LightingModel::Lambert || nDotL < 0.0) return out;
+  out.clipPosition = positionMatrix_ * glm::dvec4(position, 1.0);
 
-  const glm::dvec3 r = glm::reflect(-l, n);
-  const glm::dvec3 v = glm::normalize(-glm::dvec3(vertexEye));
-  const double rDotV = glm::dot(r, v);
-  if (rDotV < 0.0 || m.shininess == 0.0) return out;
-  out.specular = m.specular * light.colour * std::pow(rDotV, m.shininess);
+  glm::dvec3 n = normalMatrix_ * normal;
+  if (!f.has(FaultId::NormalNotNormalised)) n = glm::normalize(n);
+  const glm::dvec3 vertex = glm::dvec3(lightingMatrix_ * glm::dvec4(position, vertexW_));
+  glm::dvec3 l = f.has(FaultId::LightPositionAsL) ? lightEye_
+                 : f.has(FaultId::LReversed)      ? vertex - lightEye_
+                                                  : lightEye_ - vertex;
+  if (!f.has(FaultId::LNotNormalised)) l = glm::normalize(l);
+
+  if (!f.has(FaultId::NoAmbient)) out.ambient = ambientLight_ * m.ambient;
+  const double nDotL = asFloatRange(glm::dot(l, n));
+  if (nDotL > 0.0 || f.has(FaultId::NegativeDiffuse)) out.diffuse = asFloatRange(lightColour_ * m.diffuse * nDotL);
+
+  const bool specular = settings_.model == LightingModel::Phong && !f.has(FaultId::NoSpecular);
+  if (specular && nDotL >= 0.0) {
+    const glm::dvec3 v = f.has(FaultId::VConstant)         ? glm::dvec3(0.0, 0.0, 1.0)
+                         : f.has(FaultId::VNotNormalised) ? -vertex
+                                                          : glm::normalize(-vertex);
+    double s = 0.0;
+    if (f.has(FaultId::BlinnPhong)) {
+      s = glm::dot(n, glm::normalize(l + v));
+    } else {
+      s = glm::dot(glm::reflect(f.has(FaultId::ReflectWrongSign) ? l : -l, n), v);
+    }
+    s = asFloatRange(s);
+    if (s >= 0.0 && (m.shininess != 0.0 || f.has(FaultId::NoShininessZeroCheck))) {
+      const glm::dvec3& colour = f.has(FaultId::SpecularUsesDiffuseColour) ? m.diffuse : m.specular;
+      out.specular = asFloatRange(colour * lightColour_ * asFloatRange(std::pow(s, m.shininess)));
+    }
+  }
+  if (f.has(FaultId::LambertAndPhongSummed)) {
+    out.ambient *= 2.0;
+    out.diffuse *= 2.0;
+  }
   return out;
+}
+
+ShadedVertex shadeVertex(glm::dvec3 position, glm::dvec3 normal, const ObjectPose& object,
+                         const Scenario& scenario, const ReferenceSettings& settings) {
+  return ObjectShader(object, scenario, settings).shade(position, normal);
 }
 
 VertexOutputs evaluateScenario(const scene::HarnessScene& scene, const Scenario& scenario,
                                const ReferenceSettings& settings) {
-  const Light light = effectiveLight(scenario, settings.constants);
   VertexOutputs out;
   out.colour.reserve(scene.vertexCount());
   out.clipPosition.reserve(scene.vertexCount());
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
     const scene::Mesh& mesh = scene.objects[o].mesh;
+    const ObjectShader shader(scenario.objects[o], scenario, settings);
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-      const ShadedVertex shaded =
-          shadeVertex(mesh.positions[v], mesh.normals[v], scenario.objects[o], scenario, light, settings);
+      const ShadedVertex shaded = shader.shade(mesh.positions[v], mesh.normals[v]);
       out.colour.push_back(shaded.colour());
       out.clipPosition.push_back(shaded.clipPosition);
     }

@@ -1,18 +1,22 @@
 #pragma once
 /// The CPU reference model: the lab's Lambert and Phong equations, per vertex, in eye space (SCO), in
-/// double precision. It mirrors reference/phong.vert line for line:
+/// double precision, with every catalogue fault (faults.h) as a switch. With no fault it mirrors
+/// reference/phong.vert line for line:
 ///   N = normalize(inverse(transpose(mat3(view*TG))) * normal)   vertexSCO = view*TG*vec4(vertex,1)
 ///   focusSCO = view*vec4(posFocus,1) for a world light, posFocus for an eye light
 ///   L = normalize(focusSCO - vertexSCO)   R = reflect(-L, N)   V = normalize(-vertexSCO)
 ///   colour = llumAmbient*matamb + [dot(L,N) > 0] colFocus*matdiff*dot(L,N)
 ///          + [dot(N,L) >= 0 and dot(R,V) >= 0 and matshin != 0] matspec*colFocus*dot(R,V)^matshin
 ///   gl_Position = proj*view*TG*vec4(vertex,1)
+/// Values that overflow a float become infinite, as they do in the student's float shader (so that an
+/// unnormalised L raised to a high shininess gives the same inf, and 0 * inf the same NaN).
 
 #include <glm/glm.hpp>
 #include <optional>
 
 #include "grader/core/scenario.h"
 #include "grader/core/vertex_outputs.h"
+#include "grader/model/faults.h"
 #include "grader/scene/harness_scene.h"
 
 namespace grader::model {
@@ -33,6 +37,8 @@ struct ReferenceSettings {
   LightingModel model = LightingModel::Phong;
   LightSpace lightSpace = LightSpace::World;
   LightConstants constants;
+  FaultSet faults;          ///< none: the correct reference
+  Light rubricLight;        ///< the rubric's light: what LightColourIgnored / AmbientLightIgnored keep
 };
 
 /// The light the reference sees in `scenario`: the scenario's, with the shader's constants in their place.
@@ -48,11 +54,32 @@ struct ShadedVertex {
   glm::dvec3 colour() const { return ambient + diffuse + specular; }
 };
 
-/// Shades one vertex (object-space position and normal) of an object with pose `object`.
-ShadedVertex shadeVertex(glm::dvec3 position, glm::dvec3 normal, const ObjectPose& object,
-                         const Scenario& scenario, const Light& light, const ReferenceSettings& settings);
+/// Everything the shading of one object's vertices in one scenario needs, computed once: the matrices
+/// (with the faults' variants applied) and the light in eye space.
+class ObjectShader {
+ public:
+  ObjectShader(const ObjectPose& object, const Scenario& scenario, const ReferenceSettings& settings);
 
-/// The reference outputs for every vertex of the scene in one scenario (VertexOutputs order).
+  /// Shades one vertex (object-space position and normal).
+  ShadedVertex shade(glm::dvec3 position, glm::dvec3 normal) const;
+
+ private:
+  const Material& material_;
+  const ReferenceSettings& settings_;
+  glm::dmat4 positionMatrix_;  ///< object -> clip, for gl_Position
+  glm::dmat4 lightingMatrix_;  ///< object -> the space the vertex is lit in (eye space when correct)
+  double vertexW_ = 1.0;
+  glm::dmat3 normalMatrix_;
+  glm::dvec3 lightEye_;
+  glm::dvec3 lightColour_;
+  glm::dvec3 ambientLight_;
+};
+
+/// Shades one vertex of an object with pose `object` (a convenience for tests; loops use ObjectShader).
+ShadedVertex shadeVertex(glm::dvec3 position, glm::dvec3 normal, const ObjectPose& object,
+                         const Scenario& scenario, const ReferenceSettings& settings);
+
+/// The model's outputs for every vertex of the scene in one scenario (VertexOutputs order).
 VertexOutputs evaluateScenario(const scene::HarnessScene& scene, const Scenario& scenario,
                                const ReferenceSettings& settings);
 

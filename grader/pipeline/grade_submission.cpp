@@ -64,8 +64,8 @@ void finishNotRun(SubmissionResult& result, const rubric::Rubric& rubric, Verdic
 }
 
 void gradeOutputs(const GradingSetup& setup, const batch::WorkerResult& worker, SubmissionResult& result) {
-  const model::ReferenceSettings reference{setup.rubric.lightingModel, setup.rubric.lightSpace,
-                                           worker.binding->lightConstants()};
+  const model::ReferenceSettings reference =
+      rubric::referenceSettings(setup.rubric, worker.binding->lightConstants());
   std::vector<compare::ScenarioComparison> comparisons;
   for (std::size_t s = 0; s < setup.scenarios.size(); ++s) {
     const VertexOutputs expected = model::evaluateScenario(setup.scene, setup.scenarios[s], reference);

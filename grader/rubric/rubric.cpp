@@ -52,4 +52,13 @@ const char* criterionCheckName(CriterionCheck check) {
   return "compiles";
 }
 
+model::ReferenceSettings referenceSettings(const Rubric& rubric, const model::LightConstants& constants) {
+  model::ReferenceSettings settings;
+  settings.model = rubric.lightingModel;
+  settings.lightSpace = rubric.lightSpace;
+  settings.constants = constants;
+  settings.rubricLight = rubric.light;
+  return settings;
+}
+
 }  // namespace grader::rubric

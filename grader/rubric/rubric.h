@@ -92,4 +92,7 @@ struct Rubric {
   const RoleSpec& spec(Role role) const { return roles[static_cast<std::size_t>(role)]; }
 };
 
+/// The correct reference for this rubric, for a shader holding `constants` (no fault switched on).
+model::ReferenceSettings referenceSettings(const Rubric& rubric, const model::LightConstants& constants);
+
 }  // namespace grader::rubric

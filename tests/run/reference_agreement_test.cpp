@@ -55,7 +55,7 @@ class ReferenceAgreement : public testing::Test {
     return run.outputs;
   }
 
-  void expectAgreement(const std::string& shaderPath, model::LightingModel lightingModel) {
+  void expectAgreement(const std::string& shaderPath, const rubric::Rubric& reference) {
     bind::Binding binding;
     const std::vector<VertexOutputs> outputs = runShader(shaderPath, scenarios, binding);
     ASSERT_EQ(outputs.size(), scenarios.size());
@@ -65,7 +65,7 @@ class ReferenceAgreement : public testing::Test {
     agreement.vertexShare = 1.0;
     for (std::size_t s = 0; s < scenarios.size(); ++s) {
       const VertexOutputs expected =
-          model::evaluateScenario(scene, scenarios[s], {lightingModel, LightSpace::World, binding.lightConstants()});
+          model::evaluateScenario(scene, scenarios[s], rubric::referenceSettings(reference, binding.lightConstants()));
       ASSERT_EQ(outputs[s].size(), expected.size());
       const compare::ScenarioComparison c = compare::compareOutputs(outputs[s], expected, agreement);
       EXPECT_TRUE(c.colour.matches) << scenarios[s].id << ": colour off by " << c.colour.maxError;
@@ -84,11 +84,11 @@ std::unique_ptr<glsl::GlslangProcess> ReferenceAgreement::glslang_;
 std::unique_ptr<gl::GlBackend> ReferenceAgreement::backend_;
 
 TEST_F(ReferenceAgreement, PhongShaderMatchesTheModelOnEveryScenario) {
-  expectAgreement("reference/phong.vert", model::LightingModel::Phong);
+  expectAgreement("reference/phong.vert", rubric);
 }
 
 TEST_F(ReferenceAgreement, LambertShaderMatchesTheModelOnEveryScenario) {
-  expectAgreement("reference/lambert.vert", model::LightingModel::Lambert);
+  expectAgreement("reference/lambert.vert", *rubric::builtInRubric("lab-3.1-lambert"));
 }
 
 TEST_F(ReferenceAgreement, TheOutputsAreNotTrivial) {
