@@ -1,5 +1,5 @@
 # One library per pipeline stage (DESIGN.md). Each depends only on core and on stages before it:
-# core -> scene -> model -> rubric -> locate -> glsl -> bind -> gl -> run -> compare -> score
+# core -> scene -> model -> rubric -> locate -> glsl -> bind -> gl -> run -> compare -> diagnose -> score
 #      -> batch (protocol, worker processes) -> pipeline (one submission) -> report -> app
 add_subdirectory(core)
 add_subdirectory(scene)
@@ -11,6 +11,7 @@ add_subdirectory(bind)
 add_subdirectory(gl)
 add_subdirectory(run)
 add_subdirectory(compare)
+add_subdirectory(diagnose)
 add_subdirectory(score)
 add_subdirectory(batch)
 add_subdirectory(pipeline)

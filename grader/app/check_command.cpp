@@ -31,7 +31,7 @@ CLI::App* addCheckCommand(CLI::App& app, CheckOptions& options) {
   CLI::App* check = app.add_subcommand("check", "Grade one vertex shader (a .vert file or a submission folder)");
   check->add_option("path", options.path, "the .vert file or the submission folder")->required();
   addRubricOptions(*check, options.rubric);
-  addFormatOption(*check, options.format);
+  addOutputOptions(*check, options.output);
   check->add_flag("-v,--verbose", options.verbose, "show every criterion's explanation and every scenario");
   return check;
 }
@@ -42,14 +42,19 @@ int runCheck(const CheckOptions& options) {
     printDiagnostics(std::cerr, rubric.diagnostics());
     return toInt(ExitCode::UsageError);
   }
+  Result<diagnose::Catalogue> catalogue = diagnose::Catalogue::builtIn();
+  if (!catalogue) {
+    printDiagnostics(std::cerr, catalogue.diagnostics());
+    return toInt(ExitCode::CouldNotGrade);
+  }
   const pipeline::GradingSetup setup = pipeline::makeGradingSetup(std::move(rubric).value(), workerExecutable());
   const pipeline::SubmissionResult result = pipeline::gradeSubmission(setup, options.path);
 
-  if (options.format == "json") {
-    std::cout << report::jsonReport(result, setup.rubric);
+  const report::ReportContext context{setup.rubric, *catalogue, reportLanguage(options.output, setup.rubric)};
+  if (options.output.format == "json") {
+    std::cout << report::jsonReport(result, context);
   } else {
-    std::cout << report::textReport(result, setup.rubric, readForQuoting(result),
-                                    {stdoutIsColourTerminal(), options.verbose});
+    std::cout << report::textReport(result, context, readForQuoting(result), {stdoutIsColourTerminal(), options.verbose});
   }
   if (result.verdict == pipeline::Verdict::Passed) return toInt(ExitCode::Passed);
   return toInt(pipeline::isGraded(result.verdict) ? ExitCode::FailedCriteria : ExitCode::CouldNotGrade);

@@ -11,7 +11,7 @@ namespace grader::app {
 struct CheckOptions {
   std::string path;
   RubricOptions rubric;
-  std::string format = "text";  ///< text | json
+  OutputOptions output;
   bool verbose = false;
 };
 

@@ -17,8 +17,15 @@ void addRubricOptions(CLI::App& command, RubricOptions& options) {
       ->check(CLI::Range(0.5, 600.0));
 }
 
-void addFormatOption(CLI::App& command, std::string& format) {
-  command.add_option("--format", format, "text or json")->check(CLI::IsMember({"text", "json"}));
+void addOutputOptions(CLI::App& command, OutputOptions& options) {
+  command.add_option("--format", options.format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  command.add_option("--lang", options.language, "feedback language: en, ca or es (default: the rubric's)")
+      ->check(CLI::IsMember({"en", "ca", "es"}));
+}
+
+diagnose::Language reportLanguage(const OutputOptions& options, const rubric::Rubric& rubric) {
+  return diagnose::parseLanguage(options.language.empty() ? rubric.language : options.language)
+      .value_or(diagnose::Language::English);
 }
 
 Result<rubric::Rubric> chooseRubric(const RubricOptions& options) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "grader/core/result.h"
+#include "grader/diagnose/catalogue.h"
 #include "grader/rubric/rubric.h"
 
 namespace grader::app {
@@ -19,8 +20,17 @@ struct RubricOptions {
 
 /// Registers --rubric and --timeout on a grading subcommand.
 void addRubricOptions(CLI::App& command, RubricOptions& options);
-/// Registers --format (text | json).
-void addFormatOption(CLI::App& command, std::string& format);
+/// How results are shown.
+struct OutputOptions {
+  std::string format = "text";  ///< text | json
+  std::string language;         ///< en | ca | es; empty: the rubric's
+};
+
+/// Registers --format and --lang.
+void addOutputOptions(CLI::App& command, OutputOptions& options);
+
+/// The language to report in: --lang, else the rubric's.
+diagnose::Language reportLanguage(const OutputOptions& options, const rubric::Rubric& rubric);
 
 /// The rubric to grade with, or the diagnostics of a bad one.
 Result<rubric::Rubric> chooseRubric(const RubricOptions& options);

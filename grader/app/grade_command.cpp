@@ -14,7 +14,7 @@ CLI::App* addGradeCommand(CLI::App& app, GradeOptions& options) {
   CLI::App* grade = app.add_subcommand("grade", "Grade every submission folder in a directory");
   grade->add_option("directory", options.directory, "a folder holding one sub-folder per student")->required();
   addRubricOptions(*grade, options.rubric);
-  addFormatOption(*grade, options.format);
+  addOutputOptions(*grade, options.output);
   return grade;
 }
 
@@ -39,14 +39,20 @@ int runGrade(const GradeOptions& options) {
     return toInt(ExitCode::UsageError);
   }
 
+  Result<diagnose::Catalogue> catalogue = diagnose::Catalogue::builtIn();
+  if (!catalogue) {
+    printDiagnostics(std::cerr, catalogue.diagnostics());
+    return toInt(ExitCode::CouldNotGrade);
+  }
   const pipeline::GradingSetup setup = pipeline::makeGradingSetup(std::move(rubric).value(), workerExecutable());
   std::vector<pipeline::SubmissionResult> results;
   for (const std::filesystem::path& submission : submissions) {
     results.push_back(pipeline::gradeSubmission(setup, submission));
     results.back().submission = submission.filename().string();
   }
-  std::cout << (options.format == "json" ? report::jsonBatchReport(results, setup.rubric)
-                                         : report::textTable(results, setup.rubric));
+  const report::ReportContext context{setup.rubric, *catalogue, reportLanguage(options.output, setup.rubric)};
+  std::cout << (options.output.format == "json" ? report::jsonBatchReport(results, context)
+                                                : report::textTable(results, context));
   const bool allGraded = std::all_of(results.begin(), results.end(),
                                      [](const pipeline::SubmissionResult& r) { return pipeline::isGraded(r.verdict); });
   return toInt(allGraded ? ExitCode::Passed : ExitCode::CouldNotGrade);

@@ -11,7 +11,7 @@ namespace grader::app {
 struct GradeOptions {
   std::string directory;
   RubricOptions rubric;
-  std::string format = "text";  ///< text | json
+  OutputOptions output;
 };
 
 CLI::App* addGradeCommand(CLI::App& app, GradeOptions& options);

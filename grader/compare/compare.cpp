@@ -8,12 +8,37 @@
 namespace grader::compare {
 namespace {
 
-double channelError(double actual, double expected) {
-  if (std::isnan(actual) || std::isnan(expected)) return 1.0;
+double channelError(double actual, double expected, NanPolicy nan) {
+  if (std::isnan(actual) || std::isnan(expected)) {
+    return nan == NanPolicy::EqualToNan && std::isnan(actual) && std::isnan(expected) ? 0.0 : 1.0;
+  }
   return std::abs(actual - expected);
 }
 
 }  // namespace
+
+double vertexColourError(const glm::dvec3& actual, const glm::dvec3& expected, NanPolicy nan) {
+  const glm::dvec3 a = clampColour(actual);
+  const glm::dvec3 e = clampColour(expected);
+  return std::max({channelError(a.x, e.x, nan), channelError(a.y, e.y, nan), channelError(a.z, e.z, nan)});
+}
+
+double vertexPositionError(const glm::dvec4& actual, const glm::dvec4& expected, NanPolicy nan) {
+  double worst = 0.0;
+  double scale = 1.0;
+  for (int c = 0; c < 4; ++c)
+    if (std::isfinite(expected[c])) scale = std::max(scale, std::abs(expected[c]));
+  for (int c = 0; c < 4; ++c) {
+    if (nan == NanPolicy::EqualToNan && !std::isfinite(actual[c]) &&
+        (actual[c] == expected[c] || (std::isnan(actual[c]) && std::isnan(expected[c])))) {
+      continue;
+    }
+    const double error = std::abs(actual[c] - expected[c]) / scale;
+    if (!std::isfinite(error)) return std::numeric_limits<double>::infinity();
+    worst = std::max(worst, error);
+  }
+  return worst;
+}
 
 glm::dvec3 clampColour(const glm::dvec3& c) {
   const auto clamp01 = [](double v) { return std::isnan(v) ? v : std::clamp(v, 0.0, 1.0); };
@@ -30,12 +55,11 @@ ColourComparison compareColours(const std::vector<glm::dvec3>& actual, const std
   for (std::size_t v = 0; v < expected.size(); ++v) {
     const glm::dvec3 a = clampColour(actual[v]);
     const glm::dvec3 e = clampColour(expected[v]);
-    double worst = 0.0;
     for (int c = 0; c < 3; ++c) {
-      const double error = channelError(a[c], e[c]);
+      const double error = channelError(a[c], e[c], NanPolicy::LargestError);
       sumSquares += error * error;
-      worst = std::max(worst, error);
     }
+    const double worst = vertexColourError(actual[v], expected[v], NanPolicy::LargestError);
     if (worst <= tolerances.colour) ++within;
     if (worst > out.maxError) {
       out.maxError = worst;
@@ -55,13 +79,7 @@ PositionComparison comparePositions(const std::vector<glm::dvec4>& actual,
   if (expected.empty()) return out;
   std::size_t within = 0;
   for (std::size_t v = 0; v < expected.size(); ++v) {
-    const double scale = std::max({1.0, std::abs(expected[v].x), std::abs(expected[v].y), std::abs(expected[v].z),
-                                   std::abs(expected[v].w)});
-    double worst = 0.0;
-    for (int c = 0; c < 4; ++c) {
-      const double error = std::abs(actual[v][c] - expected[v][c]) / scale;
-      worst = std::isfinite(error) ? std::max(worst, error) : std::numeric_limits<double>::infinity();
-    }
+    const double worst = vertexPositionError(actual[v], expected[v], NanPolicy::LargestError);
     if (worst <= tolerances.position) ++within;
     if (worst > out.maxError) {
       out.maxError = worst;

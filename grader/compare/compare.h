@@ -35,6 +35,16 @@ struct ScenarioComparison {
 /// Clamps each channel to [0,1]; NaN stays NaN.
 glm::dvec3 clampColour(const glm::dvec3& colour);
 
+/// How a NaN counts. Grading: as the largest error (a viewer sees garbage where the reference has a
+/// colour). Fault matching: a NaN the faulty model predicts explains a NaN the student's shader produced.
+enum class NanPolicy { LargestError, EqualToNan };
+
+/// The error at one vertex: the largest channel difference of the clamped colours, in [0,1].
+double vertexColourError(const glm::dvec3& actual, const glm::dvec3& expected, NanPolicy nan);
+/// The error at one vertex: the largest clip-coordinate difference / max(1, |expected|); infinite for a
+/// non-finite position (unless both are the same non-finite value and nan is EqualToNan).
+double vertexPositionError(const glm::dvec4& actual, const glm::dvec4& expected, NanPolicy nan);
+
 ColourComparison compareColours(const std::vector<glm::dvec3>& actual, const std::vector<glm::dvec3>& expected,
                                 const Tolerances& tolerances);
 PositionComparison comparePositions(const std::vector<glm::dvec4>& actual,

@@ -75,6 +75,7 @@ void gradeOutputs(const GradingSetup& setup, const batch::WorkerResult& worker, 
                                 c.position.maxError, c.colour.matches, c.position.matches});
   }
   result.score = score::scoreRun(setup.rubric, setup.scene, {setup.scenarios, worker.outputs, comparisons});
+  result.diagnosis = diagnose::matchFaults(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances);
   const bool passed = result.score.passedAll();
   result.verdict = passed ? Verdict::Passed : Verdict::Failed;
   std::size_t failedCriteria = 0;

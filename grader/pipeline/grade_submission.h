@@ -9,6 +9,7 @@
 #include "grader/batch/worker_process.h"
 #include "grader/core/diagnostic.h"
 #include "grader/core/scenario.h"
+#include "grader/diagnose/fault_matching.h"
 #include "grader/rubric/rubric.h"
 #include "grader/scene/harness_scene.h"
 #include "grader/score/score.h"
@@ -60,6 +61,7 @@ struct SubmissionResult {
   Diagnostics diagnostics;  ///< compile errors, interface problems, notes, in the student's terms
   score::Score score;
   std::vector<ScenarioSummary> scenarios;  ///< when the shader ran
+  std::optional<diagnose::Diagnosis> diagnosis;  ///< when the shader ran: the named faults that explain it
   std::string glDescription;
   double seconds = 0.0;           ///< wall clock for this submission
   batch::WorkerTimings workerTimings;

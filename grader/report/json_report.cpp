@@ -11,7 +11,26 @@ using nlohmann::json;
 /// JSON cannot hold NaN or infinity: such errors are written as null.
 json finite(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-json resultJson(const pipeline::SubmissionResult& r) {
+json faultSetJson(const model::FaultSet& faults, const ReportContext& context) {
+  json out = json::array();
+  for (const model::FaultId fault : faults.list()) {
+    const diagnose::FaultText& text = context.catalogue.entry(fault).text(context.language);
+    out.push_back({{"id", model::faultKey(fault)},
+                   {"title", text.title},
+                   {"explanation", text.explanation},
+                   {"fix", text.fix}});
+  }
+  return out;
+}
+
+json outputDiagnosisJson(const diagnose::OutputDiagnosis& d, const ReportContext& context) {
+  json matches = json::array();
+  for (const diagnose::FaultMatch& m : d.matches)
+    matches.push_back({{"faults", faultSetJson(m.faults, context)}, {"residual", finite(m.residual)}});
+  return {{"correct", d.correct()}, {"explained", d.explained()}, {"ambiguous", d.ambiguous()}, {"matches", matches}};
+}
+
+json resultJson(const pipeline::SubmissionResult& r, const ReportContext& context) {
   json criteria = json::array();
   for (const score::CriterionResult& c : r.score.criteria) {
     json item{{"id", c.id},
@@ -51,6 +70,13 @@ json resultJson(const pipeline::SubmissionResult& r) {
                          {"positionMaxError", finite(s.positionMaxError)},
                          {"positionMatches", s.positionMatches}});
   }
+  json diagnosis = nullptr;
+  if (r.diagnosis) {
+    diagnosis = {{"colour", outputDiagnosisJson(r.diagnosis->colour, context)},
+                 {"position", outputDiagnosisJson(r.diagnosis->position, context)},
+                 {"candidatesTried", r.diagnosis->candidatesTried},
+                 {"language", diagnose::languageCode(context.language)}};
+  }
   return {{"submission", r.submission},
           {"shader", r.shaderPath},
           {"verdict", pipeline::verdictName(r.verdict)},
@@ -60,6 +86,7 @@ json resultJson(const pipeline::SubmissionResult& r) {
           {"maxPoints", r.score.maxPoints},
           {"criteria", criteria},
           {"diagnostics", diagnostics},
+          {"diagnosis", diagnosis},
           {"scenarios", scenarios},
           {"gl", r.glDescription},
           {"seconds", r.seconds}};
@@ -71,17 +98,17 @@ json rubricJson(const rubric::Rubric& rubric) {
 
 }  // namespace
 
-std::string jsonReport(const pipeline::SubmissionResult& result, const rubric::Rubric& rubric) {
-  json j = resultJson(result);
+std::string jsonReport(const pipeline::SubmissionResult& result, const ReportContext& context) {
+  json j = resultJson(result, context);
   j["schema"] = "grader-result/1";
-  j["rubric"] = rubricJson(rubric);
+  j["rubric"] = rubricJson(context.rubric);
   return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
-std::string jsonBatchReport(const std::vector<pipeline::SubmissionResult>& results, const rubric::Rubric& rubric) {
+std::string jsonBatchReport(const std::vector<pipeline::SubmissionResult>& results, const ReportContext& context) {
   json submissions = json::array();
-  for (const pipeline::SubmissionResult& r : results) submissions.push_back(resultJson(r));
-  return json{{"schema", "grader-batch/1"}, {"rubric", rubricJson(rubric)}, {"submissions", submissions}}.dump(2, ' ', false, json::error_handler_t::replace) +
+  for (const pipeline::SubmissionResult& r : results) submissions.push_back(resultJson(r, context));
+  return json{{"schema", "grader-batch/1"}, {"rubric", rubricJson(context.rubric)}, {"submissions", submissions}}.dump(2, ' ', false, json::error_handler_t::replace) +
          "\n";
 }
 

@@ -5,9 +5,17 @@
 #include <string>
 #include <vector>
 
+#include "grader/diagnose/catalogue.h"
 #include "grader/pipeline/grade_submission.h"
 
 namespace grader::report {
+
+/// What every writer needs besides the result: the rubric it was graded with and the fault texts.
+struct ReportContext {
+  const rubric::Rubric& rubric;
+  const diagnose::Catalogue& catalogue;
+  diagnose::Language language = diagnose::Language::English;
+};
 
 struct TextOptions {
   bool colour = false;    ///< ANSI colours (a terminal)
@@ -17,15 +25,18 @@ struct TextOptions {
 /// One submission for a person at a terminal: verdict, per-criterion pass/fail and points, the worst
 /// scenario of each failed criterion, then the diagnostics with the offending source line.
 /// `source` is the shader's text (for quoting lines); may be empty.
-std::string textReport(const pipeline::SubmissionResult& result, const rubric::Rubric& rubric,
+std::string textReport(const pipeline::SubmissionResult& result, const ReportContext& context,
                        const std::string& source, const TextOptions& options);
 
 /// A table of many submissions: one line each, then totals.
-std::string textTable(const std::vector<pipeline::SubmissionResult>& results, const rubric::Rubric& rubric);
+std::string textTable(const std::vector<pipeline::SubmissionResult>& results, const ReportContext& context);
 
 /// The same as textReport as JSON (schema "grader-result/1"); `results` of a batch as a JSON array
 /// under "submissions" (schema "grader-batch/1").
-std::string jsonReport(const pipeline::SubmissionResult& result, const rubric::Rubric& rubric);
-std::string jsonBatchReport(const std::vector<pipeline::SubmissionResult>& results, const rubric::Rubric& rubric);
+std::string jsonReport(const pipeline::SubmissionResult& result, const ReportContext& context);
+std::string jsonBatchReport(const std::vector<pipeline::SubmissionResult>& results, const ReportContext& context);
+
+/// "NormalMatrix without the inverse transpose + gl_Position without the projection", or "" for none.
+std::string faultTitles(const model::FaultSet& faults, const ReportContext& context);
 
 }  // namespace grader::report

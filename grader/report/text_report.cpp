@@ -30,10 +30,48 @@ std::string sourceLine(const std::string& source, int line) {
   return "";
 }
 
+/// The source line `line` quoted under a message, as compilers do.
+std::string quote(const std::string& source, int line) {
+  const std::string text = sourceLine(source, line);
+  return text.empty() ? "" : fmt::format("  {:>4} | {}\n", line, text);
+}
+
+std::string diagnosisSection(const diagnose::OutputDiagnosis& output, const char* what, const ReportContext& context,
+                             const std::string& source, const Style& style) {
+  if (output.correct()) return "";
+  std::string out;
+  if (!output.explained()) {
+    return fmt::format("  {}: no fault of the catalogue, alone or with another, explains your shader's {}\n",
+                       style.bold("unexplained"), what);
+  }
+  if (output.ambiguous()) {
+    out += fmt::format("  the scenarios cannot tell these apart; your shader's {} fit each of:\n", what);
+    for (const diagnose::FaultMatch& m : output.matches) out += "    - " + faultTitles(m.faults, context) + "\n";
+  }
+  const diagnose::FaultMatch& best = output.matches.front();
+  for (const model::FaultId fault : best.faults.list()) {
+    const diagnose::FaultEntry& entry = context.catalogue.entry(fault);
+    const diagnose::FaultText& text = entry.text(context.language);
+    out += fmt::format("  {} [{}]\n", style.bad(text.title), model::faultKey(fault));
+    out += "      " + text.explanation + "\n";
+    out += "      fix: " + text.fix + "\n";
+    (void)source;
+  }
+  return out;
+}
+
 }  // namespace
 
-std::string textReport(const pipeline::SubmissionResult& result, const rubric::Rubric& rubric,
+std::string faultTitles(const model::FaultSet& faults, const ReportContext& context) {
+  std::string out;
+  for (const model::FaultId fault : faults.list())
+    out += (out.empty() ? "" : " + ") + context.catalogue.entry(fault).text(context.language).title;
+  return out;
+}
+
+std::string textReport(const pipeline::SubmissionResult& result, const ReportContext& context,
                        const std::string& source, const TextOptions& options) {
+  const rubric::Rubric& rubric = context.rubric;
   const Style style{options.colour};
   std::string out;
   const bool passed = result.verdict == pipeline::Verdict::Passed;
@@ -53,6 +91,12 @@ std::string textReport(const pipeline::SubmissionResult& result, const rubric::R
     if ((!c.passed || options.verbose) && !sameAsVerdict) out += "       " + style.dim(c.explanation) + "\n";
   }
 
+  if (result.diagnosis) {
+    const std::string colour = diagnosisSection(result.diagnosis->colour, "colours", context, source, style);
+    const std::string position = diagnosisSection(result.diagnosis->position, "gl_Position", context, source, style);
+    if (!colour.empty() || !position.empty()) out += "\ndiagnosis:\n" + colour + position;
+  }
+
   bool headed = false;
   for (const Diagnostic& d : result.diagnostics) {
     if (!headed) {
@@ -60,11 +104,10 @@ std::string textReport(const pipeline::SubmissionResult& result, const rubric::R
       headed = true;
     }
     out += formatDiagnostic(d) + "\n";
-    const std::string line = sourceLine(source, d.where.line);
-    if (!line.empty()) {
-      out += fmt::format("  {:>4} | {}\n", d.where.line, line);
-      if (d.where.column > 0) out += "       | " + std::string(static_cast<std::size_t>(d.where.column - 1), ' ') + "^\n";
-    }
+    const std::string quoted = quote(source, d.where.line);
+    out += quoted;
+    if (!quoted.empty() && d.where.column > 0)
+      out += "       | " + std::string(static_cast<std::size_t>(d.where.column - 1), ' ') + "^\n";
   }
 
   if (options.verbose && !result.scenarios.empty()) {
@@ -77,16 +120,28 @@ std::string textReport(const pipeline::SubmissionResult& result, const rubric::R
   return out;
 }
 
-std::string textTable(const std::vector<pipeline::SubmissionResult>& results, const rubric::Rubric& rubric) {
-  std::string out = fmt::format("{:<40} {:<16} {:>7}  {}\n", "submission", "verdict", "points", "failed criteria");
+std::string textTable(const std::vector<pipeline::SubmissionResult>& results, const ReportContext& context) {
+  const rubric::Rubric& rubric = context.rubric;
+  std::string out = fmt::format("{:<40} {:<16} {:>7}  {:<40} {}\n", "submission", "verdict", "points",
+                                "failed criteria", "diagnosis");
   double total = 0.0;
   std::size_t passed = 0;
   for (const pipeline::SubmissionResult& r : results) {
     std::string failed;
     for (const score::CriterionResult& c : r.score.criteria)
       if (!c.passed) failed += (failed.empty() ? "" : ", ") + c.id;
-    out += fmt::format("{:<40} {:<16} {:>7}  {}\n", r.submission, pipeline::verdictName(r.verdict),
-                       points(r.score.points) + "/" + points(r.score.maxPoints), failed.empty() ? "-" : failed);
+    std::string diagnosis;
+    if (r.diagnosis) {
+      for (const diagnose::OutputDiagnosis* o : {&r.diagnosis->colour, &r.diagnosis->position}) {
+        if (o->correct()) continue;
+        std::string named = o->explained() ? faultTitles(o->matches.front().faults, context) : "unexplained";
+        if (o->ambiguous()) named += " (or " + std::to_string(o->matches.size() - 1) + " other)";
+        diagnosis += (diagnosis.empty() ? "" : "; ") + named;
+      }
+    }
+    out += fmt::format("{:<40} {:<16} {:>7}  {:<40} {}\n", r.submission, pipeline::verdictName(r.verdict),
+                       points(r.score.points) + "/" + points(r.score.maxPoints), failed.empty() ? "-" : failed,
+                       diagnosis.empty() ? "-" : diagnosis);
     total += r.score.points;
     passed += r.verdict == pipeline::Verdict::Passed ? 1 : 0;
   }

@@ -1,5 +1,7 @@
 #include "grader/rubric/load.h"
 
+#include "grader/rubric/builtin.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -160,7 +162,7 @@ class Reader {
 void readAssignment(Reader& r, const toml::table& root, Rubric& rubric) {
   const toml::table* t = r.table(root, "", "assignment", true);
   if (t == nullptr) return;
-  r.onlyKeys(*t, "assignment", {"id", "title", "model", "total"});
+  r.onlyKeys(*t, "assignment", {"id", "title", "model", "total", "language"});
   rubric.id = r.string(*t, "assignment", "id", true).value_or("");
   rubric.title = r.string(*t, "assignment", "title", true).value_or("");
   if (std::optional<std::string> m = r.string(*t, "assignment", "model", true)) {
@@ -173,6 +175,14 @@ void readAssignment(Reader& r, const toml::table& root, Rubric& rubric) {
     }
   }
   rubric.totalPoints = r.number(*t, "assignment", "total", true, 0.0, 1000.0).value_or(0.0);
+  if (std::optional<std::string> language = r.string(*t, "assignment", "language", false)) {
+    if (*language == "en" || *language == "ca" || *language == "es") {
+      rubric.language = *language;
+    } else {
+      r.error(t->get("language"), "'assignment.language' is \"" + *language + "\"",
+              "use \"en\" (English), \"ca\" (Catalan) or \"es\" (Spanish)");
+    }
+  }
 }
 
 void readFiles(Reader& r, const toml::table& root, Rubric& rubric) {
@@ -331,6 +341,21 @@ Result<Rubric> parseRubric(std::string_view text, const std::string& origin) {
   readLimits(r, root, rubric);
   if (r.failed()) return Failure{r.take()};
   return rubric;
+}
+
+Result<Rubric> builtInRubric(std::string_view id) {
+  std::string known;
+  for (const EmbeddedFile& embedded : embeddedRubrics()) {
+    if (embedded.id == id) return parseRubric(embedded.text, "built-in:" + std::string(id));
+    known += (known.empty() ? "" : ", ") + std::string(embedded.id);
+  }
+  return fail("there is no built-in rubric '" + std::string(id) + "'", {}, "built-in rubrics: " + known);
+}
+
+std::vector<std::string> builtInRubricIds() {
+  std::vector<std::string> ids;
+  for (const EmbeddedFile& embedded : embeddedRubrics()) ids.emplace_back(embedded.id);
+  return ids;
 }
 
 Result<Rubric> loadRubricFile(const std::string& path) {

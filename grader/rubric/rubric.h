@@ -78,6 +78,7 @@ struct Rubric {
   std::string origin;  ///< file path, or "built-in:lab-3.1-phong"
   std::string id;
   std::string title;
+  std::string language = "en";  ///< default feedback language: "en", "ca" or "es"
   model::LightingModel lightingModel = model::LightingModel::Phong;
   double totalPoints = 0.0;
   std::vector<std::string> vertexShaderGlobs;  ///< in order of preference, relative to the submission

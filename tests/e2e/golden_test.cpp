@@ -36,11 +36,26 @@ json outcomeOf(const json& report, int exitCode, const std::string& rubric) {
   json errors = json::array();
   for (const json& d : report.at("diagnostics"))
     if (d.at("severity") == "error") errors.push_back({{"line", d.at("line")}, {"message", d.at("message")}});
+  json diagnosis = nullptr;
+  if (!report.at("diagnosis").is_null()) {
+    diagnosis = json::object();
+    for (const char* output : {"colour", "position"}) {
+      const json& d = report.at("diagnosis").at(output);
+      json sets = json::array();
+      for (const json& m : d.at("matches")) {
+        json ids = json::array();
+        for (const json& f : m.at("faults")) ids.push_back(f.at("id"));
+        sets.push_back(ids);
+      }
+      diagnosis[output] = d.at("explained").get<bool>() ? sets : json("unexplained");
+    }
+  }
   return {{"rubric", rubric},
           {"exitCode", exitCode},
           {"verdict", report.at("verdict")},
           {"points", report.at("points")},
           {"criteria", criteria},
+          {"diagnosis", diagnosis},
           {"errors", errors}};
 }
 
@@ -93,6 +108,17 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
   EXPECT_EQ(outcome("irene-l-reversed").at("criteria").at("ambient-diffuse").at("passed"), false);
   EXPECT_EQ(outcome("jordi-no-projection").at("criteria").at("position").at("passed"), false);
   EXPECT_EQ(outcome("jordi-no-projection").at("criteria").at("specular").at("passed"), true);
+  // Each faulty sample is diagnosed with its own fault, and nothing else.
+  for (const auto& [sample, output, fault] :
+       {std::tuple{"ferran-normal-matrix-no-inverse", "colour", "normal-matrix-no-inverse-transpose"},
+        std::tuple{"gina-l-not-normalised", "colour", "l-not-normalised"},
+        std::tuple{"hugo-light-not-in-eye-space", "colour", "light-not-in-eye-space"},
+        std::tuple{"irene-l-reversed", "colour", "l-reversed"},
+        std::tuple{"jordi-no-projection", "position", "position-without-proj"}}) {
+    EXPECT_EQ(outcome(sample).at("diagnosis").at(output), json::array({json::array({fault})})) << sample;
+  }
+  for (const char* correct : {"alba-phong-skeleton", "bernat-phong-compact", "carla-phong-constants", "dani-lambert"})
+    EXPECT_EQ(outcome(correct).at("diagnosis").at("colour"), json::array({json::array()})) << correct;
 }
 
 }  // namespace

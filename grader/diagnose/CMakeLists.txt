@@ -1,0 +1,9 @@
+grader_embed_files(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/catalogue_file.cpp
+  HEADER grader/diagnose/catalogue_file.h
+  FUNCTION grader::diagnose::embeddedCatalogue
+  FILES catalogue=${CMAKE_CURRENT_SOURCE_DIR}/catalogue.toml)
+
+grader_stage(diagnose
+  SOURCES fault_matching.cpp catalogue.cpp ${CMAKE_CURRENT_BINARY_DIR}/catalogue_file.cpp
+  DEPS grader_core grader_model grader_compare grader_scene tomlplusplus::tomlplusplus)

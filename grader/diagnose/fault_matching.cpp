@@ -1,0 +1,159 @@
+#include "grader/diagnose/fault_matching.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <optional>
+
+#include "grader/compare/compare.h"
+
+namespace grader::diagnose {
+namespace {
+
+using model::FaultId;
+using model::FaultSet;
+
+enum class Output { Colour, Position };
+
+/// Faults that only touch the specular term: no-ops for a Lambert rubric.
+bool specularOnly(FaultId f) {
+  switch (f) {
+    case FaultId::NoSpecular:
+    case FaultId::NoShininessZeroCheck:
+    case FaultId::ReflectWrongSign:
+    case FaultId::VNotNormalised:
+    case FaultId::VConstant:
+    case FaultId::SpecularUsesDiffuseColour:
+    case FaultId::BlinnPhong: return true;
+    default: return false;
+  }
+}
+
+/// Evaluates candidate fault sets against the student, one output kind at a time.
+class Matcher {
+ public:
+  Matcher(const scene::HarnessScene& scene, const std::vector<Scenario>& scenarios,
+          const std::vector<VertexOutputs>& student, const model::ReferenceSettings& correct,
+          const Tolerances& tolerances)
+      : scene_(scene), scenarios_(scenarios), student_(student), correct_(correct), tolerances_(tolerances) {
+    const std::size_t n = scene.vertexCount();
+    for (std::size_t o = 0; o < scene.objects.size(); ++o)
+      for (std::size_t i = 0; i < scene.objects[o].mesh.positions.size(); ++i) vertexObject_.push_back({o, i});
+    // A stride coprime with n visits every vertex once, hopping across objects from the start.
+    std::size_t stride = 7919 % n;
+    while (stride == 0 || std::gcd(stride, n) != 1) ++stride;
+    for (std::size_t k = 0; k < n; ++k) order_.push_back((k * stride) % n);
+    allowedMisses_ = static_cast<std::size_t>(std::floor((1.0 - tolerances.vertexShare) * static_cast<double>(n)));
+    scenarioOrder_.resize(scenarios.size());
+    std::iota(scenarioOrder_.begin(), scenarioOrder_.end(), std::size_t{0});
+  }
+
+  /// The RMS error when `faults` explains `output` in every scenario; nullopt as soon as one scenario
+  /// has more disagreeing vertices than the tolerance allows.
+  std::optional<double> explains(const FaultSet& faults, Output output) {
+    ++tried_;
+    model::ReferenceSettings settings = correct_;
+    settings.faults = faults;
+    double sumSquares = 0.0;
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < scenarioOrder_.size(); ++k) {
+      const std::size_t s = scenarioOrder_[k];
+      const Scenario& scenario = scenarios_[s];
+      std::vector<model::ObjectShader> shaders;
+      shaders.reserve(scene_.objects.size());
+      for (std::size_t o = 0; o < scene_.objects.size(); ++o) shaders.emplace_back(scenario.objects[o], scenario, settings);
+      std::size_t misses = 0;
+      for (std::size_t v : order_) {
+        const auto [o, i] = vertexObject_[v];
+        const scene::Mesh& mesh = scene_.objects[o].mesh;
+        const model::ShadedVertex predicted = shaders[o].shade(mesh.positions[i], mesh.normals[i]);
+        const double error =
+            output == Output::Colour
+                ? compare::vertexColourError(student_[s].colour[v], predicted.colour(), compare::NanPolicy::EqualToNan)
+                : compare::vertexPositionError(student_[s].clipPosition[v], predicted.clipPosition,
+                                               compare::NanPolicy::EqualToNan);
+        const double tolerance = output == Output::Colour ? tolerances_.colour : tolerances_.position;
+        if (!(error <= tolerance) && ++misses > allowedMisses_) {
+          // Try this scenario first next time: it tells candidates apart.
+          std::rotate(scenarioOrder_.begin(), scenarioOrder_.begin() + static_cast<std::ptrdiff_t>(k),
+                      scenarioOrder_.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+          return std::nullopt;
+        }
+        if (std::isfinite(error)) {
+          sumSquares += error * error;
+          ++count;
+        }
+      }
+    }
+    return count == 0 ? 0.0 : std::sqrt(sumSquares / static_cast<double>(count));
+  }
+
+  /// Every smallest set (up to maxFaults) of `faults` that explains `output`.
+  OutputDiagnosis search(const std::vector<FaultId>& faults, Output output, std::size_t maxFaults) {
+    OutputDiagnosis result;
+    const auto tryCandidate = [&](const FaultSet& candidate) {
+      if (std::optional<double> residual = explains(candidate, output))
+        result.matches.push_back({candidate, *residual});
+    };
+    tryCandidate({});
+    if (result.matches.empty() && maxFaults >= 1) {
+      // Every single is tried, to report each one that explains the outputs.
+      for (FaultId f : faults) tryCandidate({f});
+    }
+    if (result.matches.empty() && maxFaults >= 2) {
+      for (std::size_t a = 0; a < faults.size(); ++a)
+        for (std::size_t b = a + 1; b < faults.size(); ++b) tryCandidate({faults[a], faults[b]});
+    }
+    std::stable_sort(result.matches.begin(), result.matches.end(),
+                     [](const FaultMatch& x, const FaultMatch& y) { return x.residual < y.residual; });
+    return result;
+  }
+
+  std::size_t tried() const { return tried_; }
+
+ private:
+  struct VertexRef {
+    std::size_t object;
+    std::size_t index;
+  };
+
+  const scene::HarnessScene& scene_;
+  const std::vector<Scenario>& scenarios_;
+  const std::vector<VertexOutputs>& student_;
+  const model::ReferenceSettings& correct_;
+  const Tolerances& tolerances_;
+  std::vector<VertexRef> vertexObject_;
+  std::vector<std::size_t> order_;
+  std::vector<std::size_t> scenarioOrder_;
+  std::size_t allowedMisses_ = 0;
+  std::size_t tried_ = 0;
+};
+
+}  // namespace
+
+std::vector<FaultId> applicableFaults(const model::ReferenceSettings& settings) {
+  std::vector<FaultId> faults;
+  for (FaultId f : model::allFaults()) {
+    if (settings.model == model::LightingModel::Lambert && specularOnly(f)) continue;
+    if (settings.lightSpace == LightSpace::Eye && f == FaultId::LightNotInEyeSpace) continue;
+    if (settings.constants.colour && f == FaultId::LightColourIgnored) continue;
+    if (settings.constants.ambient && f == FaultId::AmbientLightIgnored) continue;
+    faults.push_back(f);
+  }
+  return faults;
+}
+
+Diagnosis matchFaults(const scene::HarnessScene& scene, const std::vector<Scenario>& scenarios,
+                      const std::vector<VertexOutputs>& student, const model::ReferenceSettings& correct,
+                      const Tolerances& tolerances, const MatchOptions& options) {
+  std::vector<FaultId> colourFaults, positionFaults;
+  for (FaultId f : applicableFaults(correct)) (model::affectsPositionOnly(f) ? positionFaults : colourFaults).push_back(f);
+  Matcher matcher(scene, scenarios, student, correct, tolerances);
+  Diagnosis diagnosis;
+  diagnosis.colour = matcher.search(colourFaults, Output::Colour, options.maxFaults);
+  diagnosis.position = matcher.search(positionFaults, Output::Position, options.maxFaults);
+  diagnosis.candidatesTried = matcher.tried();
+  return diagnosis;
+}
+
+}  // namespace grader::diagnose

@@ -1,0 +1,95 @@
+#include "grader/diagnose/fault_matching.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "grader/rubric/load.h"
+#include "grader/scene/scenarios.h"
+
+namespace grader::diagnose {
+namespace {
+
+using model::FaultId;
+using model::FaultSet;
+
+/// A student whose shader is the model with `faults`, in float precision as a GL would give it.
+class FaultMatchingTest : public testing::Test {
+ protected:
+  std::vector<VertexOutputs> studentWith(const FaultSet& faults) const {
+    model::ReferenceSettings settings = correct;
+    settings.faults = faults;
+    std::vector<VertexOutputs> outputs;
+    for (const Scenario& s : scenarios) {
+      VertexOutputs o = model::evaluateScenario(scene, s, settings);
+      for (glm::dvec3& c : o.colour) c = glm::dvec3(glm::vec3(c));
+      for (glm::dvec4& p : o.clipPosition) p = glm::dvec4(glm::vec4(p));
+      outputs.push_back(std::move(o));
+    }
+    return outputs;
+  }
+
+  Diagnosis diagnose(const FaultSet& faults) const {
+    return matchFaults(scene, scenarios, studentWith(faults), correct, rubric.tolerances);
+  }
+
+  static std::vector<std::string> keys(const OutputDiagnosis& d) {
+    std::vector<std::string> out;
+    for (const FaultMatch& m : d.matches) {
+      std::string key;
+      for (FaultId f : m.faults.list()) key += (key.empty() ? "" : "+") + std::string(model::faultKey(f));
+      out.push_back(key.empty() ? "none" : key);
+    }
+    return out;
+  }
+
+  rubric::Rubric rubric = *rubric::builtInRubric("lab-3.1-phong");
+  scene::HarnessScene scene = scene::makeHarnessScene();
+  std::vector<Scenario> scenarios = scene::defaultScenarios(scene, rubric.light, rubric.lightSpace);
+  model::ReferenceSettings correct = rubric::referenceSettings(rubric, {});
+};
+
+TEST_F(FaultMatchingTest, ACorrectShaderHasNoFault) {
+  const Diagnosis d = diagnose({});
+  EXPECT_TRUE(d.colour.correct());
+  EXPECT_TRUE(d.position.correct());
+  EXPECT_THAT(keys(d.colour), testing::ElementsAre("none"));
+}
+
+TEST_F(FaultMatchingTest, EverySingleFaultIsRecognisedByTheDefaultScenarios) {
+  for (FaultId fault : applicableFaults(correct)) {
+    const Diagnosis d = diagnose({fault});
+    const OutputDiagnosis& output = model::affectsPositionOnly(fault) ? d.position : d.colour;
+    const OutputDiagnosis& other = model::affectsPositionOnly(fault) ? d.colour : d.position;
+    EXPECT_FALSE(output.correct()) << model::faultKey(fault) << " is invisible in every scenario";
+    EXPECT_THAT(keys(output), testing::Contains(std::string(model::faultKey(fault)))) << model::faultKey(fault);
+    EXPECT_EQ(output.matches.size(), 1u) << model::faultKey(fault) << " is confused with " << testing::PrintToString(keys(output));
+    EXPECT_TRUE(other.correct()) << model::faultKey(fault);
+  }
+}
+
+TEST_F(FaultMatchingTest, PairsAreRecognised) {
+  const Diagnosis d = diagnose({FaultId::NoAmbient, FaultId::LNotNormalised});
+  EXPECT_THAT(keys(d.colour), testing::Contains("l-not-normalised+no-ambient"));
+  const Diagnosis both = diagnose({FaultId::NormalMatrixNoInverseTranspose, FaultId::PositionWithoutProjection});
+  EXPECT_THAT(keys(both.colour), testing::ElementsAre("normal-matrix-no-inverse-transpose"));
+  EXPECT_THAT(keys(both.position), testing::ElementsAre("position-without-proj"));
+}
+
+TEST_F(FaultMatchingTest, OutputsNoFaultExplainsAreSaidToBeUnexplained) {
+  std::vector<VertexOutputs> student = studentWith({});
+  for (VertexOutputs& o : student)
+    for (std::size_t v = 0; v < o.size(); v += 3) o.colour[v] = glm::dvec3(0.5, 0.1, 0.9);  // noise
+  const Diagnosis d = matchFaults(scene, scenarios, student, correct, rubric.tolerances);
+  EXPECT_FALSE(d.colour.explained());
+  EXPECT_TRUE(d.position.correct());
+}
+
+TEST_F(FaultMatchingTest, ALambertRubricDoesNotTrySpecularFaults) {
+  rubric::Rubric lambert = *rubric::builtInRubric("lab-3.1-lambert");
+  const std::vector<FaultId> faults = applicableFaults(rubric::referenceSettings(lambert, {}));
+  EXPECT_THAT(faults, testing::Not(testing::Contains(FaultId::NoSpecular)));
+  EXPECT_THAT(faults, testing::Contains(FaultId::NoAmbient));
+}
+
+}  // namespace
+}  // namespace grader::diagnose
