@@ -1,6 +1,6 @@
 # Benchmarks: ratios measured in one run, medians. Run: build/default/bench/grading_bench [repetitions]
 add_executable(grading_bench grading_bench.cpp)
-target_link_libraries(grading_bench PRIVATE grader_worker_job grader_model grader_compare grader_score grader_rubric)
+target_link_libraries(grading_bench PRIVATE grader_worker_job grader_model grader_compare grader_diagnose grader_score grader_rubric)
 target_compile_definitions(grading_bench PRIVATE GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                  GRADER_EXE="$<TARGET_FILE:grader>")
 add_dependencies(grading_bench grader grader-worker)

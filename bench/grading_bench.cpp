@@ -6,6 +6,8 @@
 //                           captures) against the bare GL work for the same shader: compile + link, first
 //                           draw, every capture, with the draws prepared beforehand.
 //   grader side             the parent's work after the worker: reference model + compare + score.
+//   diagnosis search        fault matching alone (every single fault and every pair, colour and position)
+//                           for a correct shader, a one-fault shader and outputs no fault explains.
 //   cold check              `grader check` of one submission, process start to exit (exec of the worker
 //                           included), against the goal of 1 s.
 //
@@ -26,6 +28,7 @@
 
 #include "grader/batch/worker_job.h"
 #include "grader/compare/compare.h"
+#include "grader/diagnose/fault_matching.h"
 #include "grader/model/lighting_model.h"
 #include "grader/rubric/load.h"
 #include "grader/run/harness_run.h"
@@ -93,6 +96,18 @@ int main(int argc, char** argv) {
   const gl::ProgramSource program = run::harnessProgram(source, *warm.binding);
 
   std::vector<double> job, floor, graderSide, cold;
+  std::vector<double> searchCorrect, searchOneFault, searchUnexplained;
+  const model::ReferenceSettings correct = rubric::referenceSettings(rubric, warm.binding->lightConstants());
+  // Outputs of a one-fault shader and outputs nothing explains, made from the correct shader's.
+  std::vector<VertexOutputs> oneFault, unexplained = warm.outputs;
+  {
+    model::ReferenceSettings faulty = correct;
+    faulty.faults = model::FaultSet{model::FaultId::LNotNormalised};
+    for (const Scenario& s : scenarios) oneFault.push_back(model::evaluateScenario(scene, s, faulty));
+    for (VertexOutputs& o : unexplained)
+      for (std::size_t v = 0; v < o.size(); v += 3) o.colour[v] = glm::dvec3(0.5, 0.1, 0.9);
+  }
+  std::size_t candidates[3] = {0, 0, 0};
   for (int i = 0; i < repetitions; ++i) {
     // Alternate the order, so that neither side always runs on a warmer machine.
     const auto measureFloor = [&] {
@@ -121,8 +136,19 @@ int main(int argc, char** argv) {
         comparisons.push_back(compare::compareOutputs(
             result.outputs[s], model::evaluateScenario(scene, scenarios[s], settings), rubric.tolerances));
       const score::Score score = score::scoreRun(rubric, scene, {scenarios, result.outputs, comparisons});
+      (void)diagnose::matchFaults(scene, scenarios, result.outputs, settings, rubric.tolerances);
       if (score.points != rubric.totalPoints) std::fprintf(stderr, "unexpected score %g\n", score.points);
     }));
+  }
+  for (int i = 0; i < repetitions; ++i) {
+    const auto search = [&](const std::vector<VertexOutputs>& student, std::vector<double>& times, std::size_t& tried) {
+      times.push_back(seconds([&] {
+        tried = diagnose::matchFaults(scene, scenarios, student, correct, rubric.tolerances).candidatesTried;
+      }));
+    };
+    search(warm.outputs, searchCorrect, candidates[0]);
+    search(oneFault, searchOneFault, candidates[1]);
+    search(unexplained, searchUnexplained, candidates[2]);
   }
   for (int i = 0; i < repetitions; ++i)
     cold.push_back(seconds([&] { runProcess({GRADER_EXE, "check", sample}); }));
@@ -133,8 +159,14 @@ int main(int argc, char** argv) {
   std::printf("  worker job (warm)        %8.1f ms\n", jobMedian * 1e3);
   std::printf("  GL floor (same shader)   %8.1f ms\n", floorMedian * 1e3);
   std::printf("  ratio job / floor        %8.2f   (goal <= 1.3)\n", jobMedian / floorMedian);
-  std::printf("  grader side (model+compare+score) %8.1f ms = %.2f of the floor\n", median(graderSide) * 1e3,
+  std::printf("  grader side (model+compare+score+diagnosis) %8.1f ms = %.2f of the floor\n", median(graderSide) * 1e3,
               median(graderSide) / floorMedian);
+  std::printf("  diagnosis search, correct shader    %6.2f ms = %.3f of the floor (%zu candidates)\n",
+              median(searchCorrect) * 1e3, median(searchCorrect) / floorMedian, candidates[0]);
+  std::printf("  diagnosis search, one fault        %6.2f ms = %.3f of the floor (%zu candidates)\n",
+              median(searchOneFault) * 1e3, median(searchOneFault) / floorMedian, candidates[1]);
+  std::printf("  diagnosis search, unexplained      %6.2f ms = %.3f of the floor (%zu candidates)\n",
+              median(searchUnexplained) * 1e3, median(searchUnexplained) / floorMedian, candidates[2]);
   std::printf("  cold grader check        %8.1f ms   (goal < 1000)\n", median(cold) * 1e3);
   return 0;
 }

@@ -88,6 +88,32 @@ ShaderInterface interfaceFrom(const json& j) {
   return s;
 }
 
+const char* factKindName(SourceFact::Kind kind) {
+  switch (kind) {
+    case SourceFact::Kind::Use: return "use";
+    case SourceFact::Kind::Call: return "call";
+    case SourceFact::Kind::Assign: return "assign";
+  }
+  return "use";
+}
+
+json factsJson(const SourceFacts& facts) {
+  json out = json::array();
+  for (const SourceFact& f : facts)
+    out.push_back(json::array({factKindName(f.kind), f.name, f.line, f.function}));
+  return out;
+}
+
+SourceFacts factsFrom(const json& j) {
+  SourceFacts facts;
+  for (const json& f : j) {
+    const std::string kind = f.at(0).get<std::string>();
+    facts.push_back({kind == "call" ? SourceFact::Kind::Call : kind == "assign" ? SourceFact::Kind::Assign : SourceFact::Kind::Use,
+                     f.at(1).get<std::string>(), f.at(2).get<int>(), f.at(3).get<std::string>()});
+  }
+  return facts;
+}
+
 json bindingJson(const bind::Binding& b) {
   json roles = json::array();
   for (const bind::RoleBinding& r : b.roles)
@@ -205,6 +231,7 @@ std::string encodeResult(const WorkerResult& result) {
   json j{{"status", workerStatusName(result.status)},
          {"diagnostics", diagnosticsJson(result.diagnostics)},
          {"interface", interfaceJson(result.interface)},
+         {"facts", factsJson(result.facts)},
          {"gl", result.glDescription},
          {"timings", {{"validate", result.timings.validateSeconds}, {"run", result.timings.runSeconds}}}};
   if (result.binding) j["binding"] = bindingJson(*result.binding);
@@ -260,6 +287,7 @@ Result<WorkerResult> decodeResponse(std::string_view stream, std::size_t scenari
           if (status == workerStatusName(s)) r.status = s;
         r.diagnostics = diagnosticsFrom(j.at("diagnostics"));
         r.interface = interfaceFrom(j.at("interface"));
+        r.facts = factsFrom(j.at("facts"));
         r.glDescription = j.at("gl").get<std::string>();
         r.timings = {j.at("timings").at("validate").get<double>(), j.at("timings").at("run").get<double>()};
         if (j.contains("binding")) r.binding = bindingFrom(j.at("binding"));

@@ -19,6 +19,7 @@
 #include "grader/core/result.h"
 #include "grader/core/scenario.h"
 #include "grader/core/shader_interface.h"
+#include "grader/core/source_facts.h"
 #include "grader/core/vertex_outputs.h"
 #include "grader/rubric/rubric.h"
 
@@ -51,6 +52,7 @@ struct WorkerResult {
   WorkerStatus status = WorkerStatus::InternalError;
   Diagnostics diagnostics;
   ShaderInterface interface;
+  SourceFacts facts;  ///< uses, calls and assignments of the code, for source pointers
   std::optional<bind::Binding> binding;
   std::string glDescription;
   WorkerTimings timings;

@@ -48,6 +48,7 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
   result.diagnostics = prepared->warnings;
   result.diagnostics.insert(result.diagnostics.end(), validation.diagnostics.begin(), validation.diagnostics.end());
   result.interface = validation.interface;
+  result.facts = validation.facts;
   if (!validation.compiled) {
     result.status = WorkerStatus::CompileError;
     return result;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "grader/glsl/ast_facts.h"
 #include "grader/glsl/ast_interface.h"
 #include "grader/glsl/explain.h"
 #include "grader/glsl/info_log.h"
@@ -85,6 +86,7 @@ Validation validateShader(const GlslangProcess& /*glslang: proof of initialisati
     if (linked && program->buildReflection(kReflectionOptions)) {
       const glslang::TIntermediate& ast = *shader->getIntermediate();
       validation.interface = readShaderInterface(ast, *program, source.text);
+      validation.facts = readSourceFacts(ast);
       if (stage == ShaderStage::Vertex) {
         if (std::optional<Diagnostic> missing = checkVertexShaderSetsPosition(ast, source.path)) {
           validation.diagnostics.push_back(std::move(*missing));

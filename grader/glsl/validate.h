@@ -7,6 +7,7 @@
 
 #include "grader/core/diagnostic.h"
 #include "grader/core/shader_interface.h"
+#include "grader/core/source_facts.h"
 
 namespace grader::glsl {
 
@@ -36,6 +37,8 @@ struct Validation {
   /// Filled whenever glslang linked the shader (so also beside the gl_Position error): declared inputs,
   /// uniforms and outputs, live or not, in declaration order, and constant globals.
   ShaderInterface interface;
+  /// Filled with the interface: the uses, calls and assignments of the code that runs, with their lines.
+  SourceFacts facts;
 };
 
 /// Never throws. Files without #version are compiled as `#version 330 core`. Uses in functions main() never

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "grader/compare/compare.h"
+#include "grader/diagnose/source_pointers.h"
 #include "grader/locate/locate.h"
 #include "grader/model/lighting_model.h"
 #include "grader/scene/scenarios.h"
@@ -76,6 +77,11 @@ void gradeOutputs(const GradingSetup& setup, const batch::WorkerResult& worker, 
   }
   result.score = score::scoreRun(setup.rubric, setup.scene, {setup.scenarios, worker.outputs, comparisons});
   result.diagnosis = diagnose::matchFaults(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances);
+  for (const diagnose::OutputDiagnosis* output : {&result.diagnosis->colour, &result.diagnosis->position})
+    for (const diagnose::FaultMatch& match : output->matches)
+      for (const model::FaultId fault : match.faults.list())
+        if (std::optional<int> line = diagnose::faultLine(fault, worker.facts, *worker.binding))
+          result.faultLines[fault] = *line;
   const bool passed = result.score.passedAll();
   result.verdict = passed ? Verdict::Passed : Verdict::Failed;
   std::size_t failedCriteria = 0;

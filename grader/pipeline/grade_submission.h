@@ -3,6 +3,7 @@
 /// The one function the CLI's check and grade (and later the batch scheduler) call.
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,8 @@ struct SubmissionResult {
   score::Score score;
   std::vector<ScenarioSummary> scenarios;  ///< when the shader ran
   std::optional<diagnose::Diagnosis> diagnosis;  ///< when the shader ran: the named faults that explain it
+  /// For every fault in the diagnosis, the line of the shader to look at (absent when the AST gives none).
+  std::map<model::FaultId, int> faultLines;
   std::string glDescription;
   double seconds = 0.0;           ///< wall clock for this submission
   batch::WorkerTimings workerTimings;

@@ -11,22 +11,27 @@ using nlohmann::json;
 /// JSON cannot hold NaN or infinity: such errors are written as null.
 json finite(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-json faultSetJson(const model::FaultSet& faults, const ReportContext& context) {
+json faultSetJson(const model::FaultSet& faults, const pipeline::SubmissionResult& r, const ReportContext& context) {
   json out = json::array();
   for (const model::FaultId fault : faults.list()) {
     const diagnose::FaultText& text = context.catalogue.entry(fault).text(context.language);
-    out.push_back({{"id", model::faultKey(fault)},
-                   {"title", text.title},
-                   {"explanation", text.explanation},
-                   {"fix", text.fix}});
+    json item{{"id", model::faultKey(fault)},
+              {"title", text.title},
+              {"explanation", text.explanation},
+              {"fix", text.fix},
+              {"file", r.shaderPath},
+              {"line", nullptr}};
+    if (const auto line = r.faultLines.find(fault); line != r.faultLines.end()) item["line"] = line->second;
+    out.push_back(std::move(item));
   }
   return out;
 }
 
-json outputDiagnosisJson(const diagnose::OutputDiagnosis& d, const ReportContext& context) {
+json outputDiagnosisJson(const diagnose::OutputDiagnosis& d, const pipeline::SubmissionResult& r,
+                         const ReportContext& context) {
   json matches = json::array();
   for (const diagnose::FaultMatch& m : d.matches)
-    matches.push_back({{"faults", faultSetJson(m.faults, context)}, {"residual", finite(m.residual)}});
+    matches.push_back({{"faults", faultSetJson(m.faults, r, context)}, {"residual", finite(m.residual)}});
   return {{"correct", d.correct()}, {"explained", d.explained()}, {"ambiguous", d.ambiguous()}, {"matches", matches}};
 }
 
@@ -72,8 +77,8 @@ json resultJson(const pipeline::SubmissionResult& r, const ReportContext& contex
   }
   json diagnosis = nullptr;
   if (r.diagnosis) {
-    diagnosis = {{"colour", outputDiagnosisJson(r.diagnosis->colour, context)},
-                 {"position", outputDiagnosisJson(r.diagnosis->position, context)},
+    diagnosis = {{"colour", outputDiagnosisJson(r.diagnosis->colour, r, context)},
+                 {"position", outputDiagnosisJson(r.diagnosis->position, r, context)},
                  {"candidatesTried", r.diagnosis->candidatesTried},
                  {"language", diagnose::languageCode(context.language)}};
   }

@@ -37,7 +37,8 @@ std::string quote(const std::string& source, int line) {
 }
 
 std::string diagnosisSection(const diagnose::OutputDiagnosis& output, const char* what, const ReportContext& context,
-                             const std::string& source, const Style& style) {
+                             const pipeline::SubmissionResult& result, const std::string& source,
+                             const Style& style) {
   if (output.correct()) return "";
   std::string out;
   if (!output.explained()) {
@@ -55,7 +56,11 @@ std::string diagnosisSection(const diagnose::OutputDiagnosis& output, const char
     out += fmt::format("  {} [{}]\n", style.bad(text.title), model::faultKey(fault));
     out += "      " + text.explanation + "\n";
     out += "      fix: " + text.fix + "\n";
-    (void)source;
+    if (const auto line = result.faultLines.find(fault); line != result.faultLines.end()) {
+      out += fmt::format("      at {}:{}\n", result.shaderPath, line->second);
+      const std::string quoted = quote(source, line->second);
+      if (!quoted.empty()) out += "    " + quoted;
+    }
   }
   return out;
 }
@@ -92,8 +97,9 @@ std::string textReport(const pipeline::SubmissionResult& result, const ReportCon
   }
 
   if (result.diagnosis) {
-    const std::string colour = diagnosisSection(result.diagnosis->colour, "colours", context, source, style);
-    const std::string position = diagnosisSection(result.diagnosis->position, "gl_Position", context, source, style);
+    const std::string colour = diagnosisSection(result.diagnosis->colour, "colours", context, result, source, style);
+    const std::string position =
+        diagnosisSection(result.diagnosis->position, "gl_Position", context, result, source, style);
     if (!colour.empty() || !position.empty()) out += "\ndiagnosis:\n" + colour + position;
   }
 

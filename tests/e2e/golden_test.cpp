@@ -44,7 +44,9 @@ json outcomeOf(const json& report, int exitCode, const std::string& rubric) {
       json sets = json::array();
       for (const json& m : d.at("matches")) {
         json ids = json::array();
-        for (const json& f : m.at("faults")) ids.push_back(f.at("id"));
+        // "fault-id:line": the named mistake and the line it points at.
+        for (const json& f : m.at("faults"))
+          ids.push_back(f.at("id").get<std::string>() + ":" + (f.at("line").is_null() ? "?" : f.at("line").dump()));
         sets.push_back(ids);
       }
       diagnosis[output] = d.at("explained").get<bool>() ? sets : json("unexplained");
@@ -110,11 +112,11 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
   EXPECT_EQ(outcome("jordi-no-projection").at("criteria").at("specular").at("passed"), true);
   // Each faulty sample is diagnosed with its own fault, and nothing else.
   for (const auto& [sample, output, fault] :
-       {std::tuple{"ferran-normal-matrix-no-inverse", "colour", "normal-matrix-no-inverse-transpose"},
-        std::tuple{"gina-l-not-normalised", "colour", "l-not-normalised"},
-        std::tuple{"hugo-light-not-in-eye-space", "colour", "light-not-in-eye-space"},
-        std::tuple{"irene-l-reversed", "colour", "l-reversed"},
-        std::tuple{"jordi-no-projection", "position", "position-without-proj"}}) {
+       {std::tuple{"ferran-normal-matrix-no-inverse", "colour", "normal-matrix-no-inverse-transpose:59"},
+        std::tuple{"gina-l-not-normalised", "colour", "l-not-normalised:63"},
+        std::tuple{"hugo-light-not-in-eye-space", "colour", "light-not-in-eye-space:62"},
+        std::tuple{"irene-l-reversed", "colour", "l-reversed:63"},
+        std::tuple{"jordi-no-projection", "position", "position-without-proj:66"}}) {
     EXPECT_EQ(outcome(sample).at("diagnosis").at(output), json::array({json::array({fault})})) << sample;
   }
   for (const char* correct : {"alba-phong-skeleton", "bernat-phong-compact", "carla-phong-constants", "dani-lambert"})

@@ -452,5 +452,27 @@ TEST_F(ValidateShader, CompilesTheProjectsReferenceShaders) {
   }
 }
 
+
+/// The fact of `kind` named `name`, "" when there is none; else "line in function".
+std::string factAt(const SourceFacts& facts, SourceFact::Kind kind, const std::string& name) {
+  for (const SourceFact& f : facts)
+    if (f.kind == kind && f.name == name) return std::to_string(f.line) + " in " + f.function;
+  return "";
+}
+
+TEST_F(ValidateShader, ReadsUsesCallsAndAssignmentsWithTheirLines) {
+  const Validation v = vertex(readReference("phong.vert"));
+  ASSERT_TRUE(v.compiled) << allDiagnostics(v);
+  using Kind = SourceFact::Kind;
+  EXPECT_EQ(factAt(v.facts, Kind::Call, "reflect"), "36 in Phong");
+  EXPECT_EQ(factAt(v.facts, Kind::Call, "inverse"), "46 in main");
+  EXPECT_EQ(factAt(v.facts, Kind::Call, "Phong"), "51 in main");
+  EXPECT_EQ(factAt(v.facts, Kind::Use, "posFocus"), "49 in main");
+  EXPECT_EQ(factAt(v.facts, Kind::Assign, "gl_Position"), "52 in main");
+  EXPECT_EQ(factAt(v.facts, Kind::Assign, "fcolor"), "51 in main");
+  EXPECT_EQ(factAt(v.facts, Kind::Assign, "L"), "50 in main");
+  EXPECT_EQ(factAt(v.facts, Kind::Use, "anon@0"), "");  // the gl_PerVertex block is not a variable of the student's
+}
+
 }  // namespace
 }  // namespace grader::glsl

@@ -1,0 +1,134 @@
+#include "grader/glsl/ast_facts.h"
+
+#include <string_view>
+
+namespace grader::glsl {
+namespace {
+
+/// "Phong(vf3;vf3;vf4;" -> "Phong".
+std::string unmangled(const glslang::TString& name) {
+  const std::string_view text(name.c_str(), name.size());
+  return std::string(text.substr(0, text.find('(')));
+}
+
+/// The names glslang gives the built-in functions students call, by operator.
+const char* builtInName(glslang::TOperator op) {
+  switch (op) {
+    case glslang::EOpNormalize: return "normalize";
+    case glslang::EOpMatrixInverse: return "inverse";
+    case glslang::EOpTranspose: return "transpose";
+    case glslang::EOpReflect: return "reflect";
+    case glslang::EOpPow: return "pow";
+    case glslang::EOpDot: return "dot";
+    case glslang::EOpMax: return "max";
+    case glslang::EOpMin: return "min";
+    case glslang::EOpClamp: return "clamp";
+    case glslang::EOpLength: return "length";
+    default: return nullptr;
+  }
+}
+
+/// The variable an l-value names: `L` for `L = ...`, `gl_Position` for the gl_PerVertex block member,
+/// `v` for `v.xyz = ...`.
+std::string assignedName(glslang::TIntermTyped* target) {
+  while (target != nullptr) {
+    if (glslang::TIntermSymbol* symbol = target->getAsSymbolNode()) return std::string(symbol->getName().c_str());
+    glslang::TIntermBinary* binary = target->getAsBinaryNode();
+    if (binary == nullptr) return "";
+    if (binary->getOp() == glslang::EOpIndexDirectStruct) {
+      const glslang::TTypeList* members = binary->getLeft()->getType().getStruct();
+      const glslang::TIntermConstantUnion* index = binary->getRight()->getAsConstantUnion();
+      if (members != nullptr && index != nullptr) {
+        const int i = index->getConstArray()[0].getIConst();
+        if (i >= 0 && static_cast<std::size_t>(i) < members->size())
+          return std::string((*members)[static_cast<std::size_t>(i)].type->getFieldName().c_str());
+      }
+    }
+    target = binary->getLeft();
+  }
+  return "";
+}
+
+bool isAssignment(glslang::TOperator op) {
+  switch (op) {
+    case glslang::EOpAssign:
+    case glslang::EOpAddAssign:
+    case glslang::EOpSubAssign:
+    case glslang::EOpMulAssign:
+    case glslang::EOpDivAssign:
+    case glslang::EOpVectorTimesScalarAssign:
+    case glslang::EOpVectorTimesMatrixAssign:
+    case glslang::EOpMatrixTimesScalarAssign:
+    case glslang::EOpMatrixTimesMatrixAssign: return true;
+    default: return false;
+  }
+}
+
+class FactCollector : public glslang::TIntermTraverser {
+ public:
+  explicit FactCollector(SourceFacts& facts) : facts_(facts) {}
+
+  bool visitAggregate(glslang::TVisit visit, glslang::TIntermAggregate* node) override {
+    const glslang::TOperator op = node->getOp();
+    if (op == glslang::EOpFunction) {
+      function_ = visit == glslang::EvPreVisit ? unmangled(node->getName()) : "";
+      return true;
+    }
+    if (op == glslang::EOpLinkerObjects) return false;  // declarations, not code
+    if (visit != glslang::EvPreVisit) return true;
+    if (op == glslang::EOpFunctionCall) {
+      add(SourceFact::Kind::Call, unmangled(node->getName()), node->getLoc().line);
+    } else if (const char* name = builtInName(op)) {
+      add(SourceFact::Kind::Call, name, node->getLoc().line);
+    }
+    return true;
+  }
+
+  bool visitUnary(glslang::TVisit visit, glslang::TIntermUnary* node) override {
+    if (visit == glslang::EvPreVisit) {
+      if (const char* name = builtInName(node->getOp())) add(SourceFact::Kind::Call, name, node->getLoc().line);
+    }
+    return true;
+  }
+
+  bool visitBinary(glslang::TVisit visit, glslang::TIntermBinary* node) override {
+    if (visit == glslang::EvPreVisit && isAssignment(node->getOp())) {
+      const std::string target = assignedName(node->getLeft());
+      if (!target.empty()) add(SourceFact::Kind::Assign, target, node->getLoc().line);
+    }
+    if (visit == glslang::EvPreVisit && node->getOp() == glslang::EOpIndexDirectStruct) {
+      // gl_Position and other block members: one use of the member, not of the anonymous block.
+      const std::string member = assignedName(node);
+      if (!member.empty() && node->getLeft()->getAsSymbolNode() != nullptr) {
+        add(SourceFact::Kind::Use, member, node->getLoc().line);
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void visitSymbol(glslang::TIntermSymbol* node) override {
+    if (function_.empty()) return;  // global initialisers: declarations, not code
+    add(SourceFact::Kind::Use, std::string(node->getName().c_str()), node->getLoc().line);
+  }
+
+ private:
+  void add(SourceFact::Kind kind, std::string name, int line) {
+    if (line > 0) facts_.push_back({kind, std::move(name), line, function_});
+  }
+
+  SourceFacts& facts_;
+  std::string function_;
+};
+
+}  // namespace
+
+SourceFacts readSourceFacts(const glslang::TIntermediate& ast) {
+  SourceFacts facts;
+  if (ast.getTreeRoot() == nullptr) return facts;
+  FactCollector collector(facts);
+  ast.getTreeRoot()->traverse(&collector);
+  return facts;
+}
+
+}  // namespace grader::glsl
