@@ -82,6 +82,9 @@ void gradeOutputs(const GradingSetup& setup, const batch::WorkerResult& worker, 
       for (const model::FaultId fault : match.faults.list())
         if (std::optional<int> line = diagnose::faultLine(fault, worker.facts, *worker.binding))
           result.faultLines[fault] = *line;
+  result.checks =
+      diagnose::metamorphicChecks(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances);
+  result.terms = diagnose::splitTerms(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances);
   const bool passed = result.score.passedAll();
   result.verdict = passed ? Verdict::Passed : Verdict::Failed;
   std::size_t failedCriteria = 0;

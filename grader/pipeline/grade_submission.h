@@ -11,6 +11,8 @@
 #include "grader/core/diagnostic.h"
 #include "grader/core/scenario.h"
 #include "grader/diagnose/fault_matching.h"
+#include "grader/diagnose/metamorphic.h"
+#include "grader/diagnose/terms.h"
 #include "grader/rubric/rubric.h"
 #include "grader/scene/harness_scene.h"
 #include "grader/score/score.h"
@@ -65,6 +67,8 @@ struct SubmissionResult {
   std::optional<diagnose::Diagnosis> diagnosis;  ///< when the shader ran: the named faults that explain it
   /// For every fault in the diagnosis, the line of the shader to look at (absent when the AST gives none).
   std::map<model::FaultId, int> faultLines;
+  std::vector<diagnose::MetamorphicCheck> checks;  ///< when the shader ran
+  std::vector<diagnose::TermCheck> terms;          ///< when the shader ran: ambient, diffuse, specular
   std::string glDescription;
   double seconds = 0.0;           ///< wall clock for this submission
   batch::WorkerTimings workerTimings;

@@ -82,6 +82,18 @@ json resultJson(const pipeline::SubmissionResult& r, const ReportContext& contex
                  {"candidatesTried", r.diagnosis->candidatesTried},
                  {"language", diagnose::languageCode(context.language)}};
   }
+  json checks = json::array();
+  for (const diagnose::MetamorphicCheck& c : r.checks) {
+    checks.push_back({{"id", c.id},
+                      {"relation", c.relation},
+                      {"applicable", c.applicable},
+                      {"holds", c.holds},
+                      {"scenario", c.scenario},
+                      {"explanation", c.explanation}});
+  }
+  json terms = json::object();
+  for (const diagnose::TermCheck& t : r.terms)
+    terms[t.term] = {{"verdict", diagnose::termVerdictName(t.verdict)}, {"shareWithin", t.shareWithin}};
   return {{"submission", r.submission},
           {"shader", r.shaderPath},
           {"verdict", pipeline::verdictName(r.verdict)},
@@ -92,6 +104,8 @@ json resultJson(const pipeline::SubmissionResult& r, const ReportContext& contex
           {"criteria", criteria},
           {"diagnostics", diagnostics},
           {"diagnosis", diagnosis},
+          {"terms", terms},
+          {"checks", checks},
           {"scenarios", scenarios},
           {"gl", r.glDescription},
           {"seconds", r.seconds}};

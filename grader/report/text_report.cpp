@@ -96,12 +96,33 @@ std::string textReport(const pipeline::SubmissionResult& result, const ReportCon
     if ((!c.passed || options.verbose) && !sameAsVerdict) out += "       " + style.dim(c.explanation) + "\n";
   }
 
+  if (!result.terms.empty()) {
+    std::string terms;
+    for (const diagnose::TermCheck& t : result.terms) {
+      if (t.verdict == diagnose::TermVerdict::NotChecked) continue;
+      const std::string text = t.term + " " + diagnose::termVerdictName(t.verdict);
+      terms += (terms.empty() ? "" : ", ") + (t.verdict == diagnose::TermVerdict::Right ? style.good(text) : style.bad(text));
+    }
+    if (!terms.empty()) out += "\nterms: " + terms + "\n";
+  }
+
   if (result.diagnosis) {
     const std::string colour = diagnosisSection(result.diagnosis->colour, "colours", context, result, source, style);
     const std::string position =
         diagnosisSection(result.diagnosis->position, "gl_Position", context, result, source, style);
     if (!colour.empty() || !position.empty()) out += "\ndiagnosis:\n" + colour + position;
   }
+
+  std::string checks;
+  for (const diagnose::MetamorphicCheck& c : result.checks) {
+    if (!c.applicable) continue;
+    if (!c.holds) {
+      checks += fmt::format("  {} {} (in {})\n", style.bad("x"), c.explanation, c.scenario);
+    } else if (options.verbose) {
+      checks += fmt::format("  {} {}\n", style.good("ok"), c.relation);
+    }
+  }
+  if (!checks.empty()) out += "\nchecks:\n" + checks;
 
   bool headed = false;
   for (const Diagnostic& d : result.diagnostics) {

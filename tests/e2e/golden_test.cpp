@@ -52,8 +52,16 @@ json outcomeOf(const json& report, int exitCode, const std::string& rubric) {
       diagnosis[output] = d.at("explained").get<bool>() ? sets : json("unexplained");
     }
   }
+  std::string terms;
+  for (const auto& [term, verdict] : report.at("terms").items())
+    terms += (terms.empty() ? "" : ", ") + term + " " + verdict.at("verdict").get<std::string>();
+  json violated = json::array();
+  for (const json& c : report.at("checks"))
+    if (c.at("applicable").get<bool>() && !c.at("holds").get<bool>()) violated.push_back(c.at("id"));
   return {{"rubric", rubric},
           {"exitCode", exitCode},
+          {"terms", terms},
+          {"checksViolated", violated},
           {"verdict", report.at("verdict")},
           {"points", report.at("points")},
           {"criteria", criteria},

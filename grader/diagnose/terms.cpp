@@ -1,0 +1,84 @@
+#include "grader/diagnose/terms.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "grader/compare/compare.h"
+
+namespace grader::diagnose {
+namespace {
+
+std::optional<std::size_t> find(const std::vector<Scenario>& scenarios, const std::string& id) {
+  for (std::size_t s = 0; s < scenarios.size(); ++s)
+    if (scenarios[s].id == id) return s;
+  return std::nullopt;
+}
+
+std::vector<glm::dvec3> difference(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b) {
+  std::vector<glm::dvec3> out(a.size());
+  for (std::size_t v = 0; v < a.size(); ++v) out[v] = a[v] - b[v];
+  return out;
+}
+
+/// Share of vertices where the two raw colours agree within the tolerance (NaN only matches NaN).
+double shareAgreeing(const std::vector<glm::dvec3>& actual, const std::vector<glm::dvec3>& expected, double tolerance) {
+  if (expected.empty()) return 1.0;
+  std::size_t within = 0;
+  for (std::size_t v = 0; v < expected.size(); ++v) {
+    bool agrees = true;
+    for (int c = 0; c < 3; ++c) {
+      const double a = actual[v][c], e = expected[v][c];
+      agrees = agrees && ((std::isnan(a) && std::isnan(e)) || std::abs(a - e) <= tolerance * std::max(1.0, std::abs(e)));
+    }
+    within += agrees ? 1 : 0;
+  }
+  return static_cast<double>(within) / static_cast<double>(expected.size());
+}
+
+}  // namespace
+
+const char* termVerdictName(TermVerdict verdict) {
+  switch (verdict) {
+    case TermVerdict::Right: return "right";
+    case TermVerdict::Wrong: return "wrong";
+    case TermVerdict::NotChecked: return "not-checked";
+  }
+  return "not-checked";
+}
+
+std::vector<TermCheck> splitTerms(const scene::HarnessScene& scene, const std::vector<Scenario>& scenarios,
+                                  const std::vector<VertexOutputs>& student, const model::ReferenceSettings& correct,
+                                  const Tolerances& tolerances) {
+  std::vector<TermCheck> terms{{"ambient"}, {"diffuse"}, {"specular"}};
+  const std::optional<std::size_t> base = find(scenarios, "base");
+  const std::optional<std::size_t> black = find(scenarios, "light-colour-black");
+  const std::optional<std::size_t> lambert = find(scenarios, "lambert-base");
+  if (!base || !black || !lambert || correct.constants.colour) return terms;
+
+  // The reference's terms, shaded in the same scenarios.
+  std::vector<glm::dvec3> ambient;
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    const model::ObjectShader shader(scenarios[*black].objects[o], scenarios[*black], correct);
+    const scene::Mesh& mesh = scene.objects[o].mesh;
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+      ambient.push_back(shader.shade(mesh.positions[v], mesh.normals[v]).ambient);
+  }
+  const VertexOutputs referenceLambert = model::evaluateScenario(scene, scenarios[*lambert], correct);
+  const VertexOutputs referenceBase = model::evaluateScenario(scene, scenarios[*base], correct);
+
+  const auto judge = [&](TermCheck& term, const std::vector<glm::dvec3>& actual, const std::vector<glm::dvec3>& expected) {
+    term.shareWithin = shareAgreeing(actual, expected, tolerances.colour);
+    term.verdict = term.shareWithin >= tolerances.vertexShare ? TermVerdict::Right : TermVerdict::Wrong;
+  };
+  judge(terms[0], student[*black].colour, ambient);
+  judge(terms[1], difference(student[*lambert].colour, student[*black].colour),
+        difference(referenceLambert.colour, ambient));
+  if (correct.model == model::LightingModel::Phong) {
+    judge(terms[2], difference(student[*base].colour, student[*lambert].colour),
+          difference(referenceBase.colour, referenceLambert.colour));
+  }
+  return terms;
+}
+
+}  // namespace grader::diagnose
