@@ -6,6 +6,7 @@
 
 #include "grader/app/check_command.h"
 #include "grader/app/exit_codes.h"
+#include "grader/app/explain_command.h"
 #include "grader/app/grade_command.h"
 
 int main(int argc, char** argv) {
@@ -14,8 +15,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   CheckOptions check;
   GradeOptions grade;
+  ExplainOptions explain;
   CLI::App* checkCommand = addCheckCommand(app, check);
   CLI::App* gradeCommand = addGradeCommand(app, grade);
+  CLI::App* explainCommand = addExplainCommand(app, explain);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -27,6 +30,7 @@ int main(int argc, char** argv) {
   try {
     if (checkCommand->parsed()) return runCheck(check);
     if (gradeCommand->parsed()) return runGrade(grade);
+    if (explainCommand->parsed()) return runExplain(explain);
   } catch (const std::exception& e) {
     std::cerr << "grader: internal error: " << e.what() << "\n";
     return toInt(ExitCode::CouldNotGrade);

@@ -26,6 +26,15 @@ std::optional<Language> parseLanguage(std::string_view code) {
   return std::nullopt;
 }
 
+const ReportWords& reportWords(Language language) {
+  static constexpr std::array<ReportWords, kLanguageCount> kWords{{
+      {"fix", "look for", "seen in real submissions"},
+      {"com arreglar-ho", "què cal buscar", "vist en entregues reals"},
+      {"cómo arreglarlo", "qué buscar", "visto en entregas reales"},
+  }};
+  return kWords[static_cast<std::size_t>(language)];
+}
+
 Result<Catalogue> Catalogue::builtIn() {
   const std::string origin = "built-in:catalogue.toml";
   toml::table root;

@@ -19,6 +19,14 @@ inline constexpr std::size_t kLanguageCount = 3;
 const char* languageCode(Language language);
 std::optional<Language> parseLanguage(std::string_view code);
 
+/// The few words around catalogue texts in reports, in each language.
+struct ReportWords {
+  const char* fix;       ///< "fix"
+  const char* lookFor;   ///< "look for"
+  const char* observed;  ///< "seen in real submissions"
+};
+const ReportWords& reportWords(Language language);
+
 struct FaultText {
   std::string title;        ///< one line: "NormalMatrix without the inverse transpose"
   std::string explanation;  ///< the misconception, and what it does to the picture

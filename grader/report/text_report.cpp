@@ -55,7 +55,7 @@ std::string diagnosisSection(const diagnose::OutputDiagnosis& output, const char
     const diagnose::FaultText& text = entry.text(context.language);
     out += fmt::format("  {} [{}]\n", style.bad(text.title), model::faultKey(fault));
     out += "      " + text.explanation + "\n";
-    out += "      fix: " + text.fix + "\n";
+    out += std::string("      ") + diagnose::reportWords(context.language).fix + ": " + text.fix + "\n";
     if (const auto line = result.faultLines.find(fault); line != result.faultLines.end()) {
       out += fmt::format("      at {}:{}\n", result.shaderPath, line->second);
       const std::string quoted = quote(source, line->second);

@@ -171,6 +171,19 @@ TEST_F(BadInput, ABadRubricIsAUsageErrorNamingFileAndLine) {
   EXPECT_TRUE(run.out.empty());
 }
 
+TEST(Explain, ListsTheCatalogueAndExplainsOneFaultInTheCoursesLanguages) {
+  const CliRun list = runGrader("explain");
+  EXPECT_EQ(list.exitCode, 0);
+  EXPECT_THAT(list.out, HasSubstr("normal-matrix-no-inverse-transpose     NormalMatrix without the inverse transpose"));
+  const CliRun one = runGrader("explain light-w-zero --lang ca");
+  EXPECT_EQ(one.exitCode, 0);
+  EXPECT_THAT(one.out, HasSubstr("La posició del focus té w = 0 [light-w-zero] (vist en entregues reals)"));
+  EXPECT_THAT(one.out, HasSubstr("com arreglar-ho: Una posició és un punt: view * vec4(posFocus, 1.0)."));
+  const CliRun unknown = runGrader("explain light");
+  EXPECT_EQ(unknown.exitCode, 3);
+  EXPECT_THAT(unknown.err, HasSubstr("did you mean one of: light-not-in-eye-space, light-transformed-twice"));
+}
+
 TEST_F(BadInput, GradeOfAFolderWithoutSubmissionsIsAUsageError) {
   const CliRun run = runGrader("grade " + shellQuote(dir.string()));
   EXPECT_EQ(run.exitCode, 3);
