@@ -56,7 +56,17 @@ class Facts {
     const std::string name = binding_.of(Role::Position).name;
     return first([&](const SourceFact& f) { return f.kind == Kind::Use && f.name == name && f.line != position; });
   }
-  const bind::Binding& binding() const { return binding_; }
+  /// The first assignment in the helper function that computes the diffuse term (where Lambert() starts
+  /// its colour): where a missing term belongs. nullopt when the lighting is inlined in main.
+  std::optional<int> colourStartInLightingFunction() const {
+    const std::string diffuse = binding_.of(Role::MaterialDiffuse).name;
+    const auto use = std::find_if(facts_.begin(), facts_.end(), [&](const SourceFact& f) {
+      return f.kind == Kind::Use && f.name == diffuse;
+    });
+    if (use == facts_.end() || use->function == "main" || use->function.empty()) return std::nullopt;
+    const std::string function = use->function;
+    return first([&](const SourceFact& f) { return f.kind == Kind::Assign && f.function == function; });
+  }
 
  private:
   const SourceFacts& facts_;
@@ -108,7 +118,8 @@ std::optional<int> faultLine(FaultId fault, const SourceFacts& sourceFacts, cons
     case FaultId::VertexWithProjection:
     case FaultId::VertexAsDirection: return facts.vertexForLighting();
     case FaultId::NoAmbient:
-    case FaultId::AmbientLightIgnored: return orElse(facts.useOf(Role::AmbientLight), output());
+    case FaultId::AmbientLightIgnored:
+      return orElse(facts.useOf(Role::AmbientLight), orElse(facts.colourStartInLightingFunction(), output()));
     case FaultId::LambertAndPhongSummed:
     case FaultId::NoSpecular: return output();
     case FaultId::NegativeDiffuse: return orElse(facts.useOf(Role::MaterialDiffuse), facts.call("dot"));

@@ -105,11 +105,8 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
     std::ifstream in(kSamples / name / "expected.json");
     return json::parse(in);
   };
-  for (const char* correct : {"alba-phong-skeleton", "bernat-phong-compact", "carla-phong-constants", "dani-lambert"}) {
-    const json o = outcome(correct);
-    EXPECT_EQ(o.at("verdict"), "passed") << correct;
-    EXPECT_EQ(o.at("exitCode"), 0) << correct;
-  }
+  EXPECT_EQ(outcome("dani-lambert").at("verdict"), "passed");  // with the Lambert rubric
+  EXPECT_EQ(outcome("dani-lambert").at("exitCode"), 0);
   EXPECT_EQ(outcome("eva-compile-error").at("verdict"), "compile-error");
   EXPECT_EQ(outcome("eva-compile-error").at("errors").at(0).at("line"), 61);
   EXPECT_EQ(outcome("ferran-normal-matrix-no-inverse").at("criteria").at("ambient-diffuse").at("passed"), false);
@@ -118,17 +115,40 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
   EXPECT_EQ(outcome("irene-l-reversed").at("criteria").at("ambient-diffuse").at("passed"), false);
   EXPECT_EQ(outcome("jordi-no-projection").at("criteria").at("position").at("passed"), false);
   EXPECT_EQ(outcome("jordi-no-projection").at("criteria").at("specular").at("passed"), true);
-  // Each faulty sample is diagnosed with its own fault, and nothing else.
-  for (const auto& [sample, output, fault] :
-       {std::tuple{"ferran-normal-matrix-no-inverse", "colour", "normal-matrix-no-inverse-transpose:59"},
-        std::tuple{"gina-l-not-normalised", "colour", "l-not-normalised:63"},
-        std::tuple{"hugo-light-not-in-eye-space", "colour", "light-not-in-eye-space:62"},
-        std::tuple{"irene-l-reversed", "colour", "l-reversed:63"},
-        std::tuple{"jordi-no-projection", "position", "position-without-proj:66"}}) {
-    EXPECT_EQ(outcome(sample).at("diagnosis").at(output), json::array({json::array({fault})})) << sample;
+  // Each faulty sample is diagnosed with its own fault, at its line, and nothing else.
+  for (const auto& [sample, output, fault] : {
+           std::tuple{"ferran-normal-matrix-no-inverse", "colour", "normal-matrix-no-inverse-transpose:59"},
+           std::tuple{"gina-l-not-normalised", "colour", "l-not-normalised:63"},
+           std::tuple{"hugo-light-not-in-eye-space", "colour", "light-not-in-eye-space:62"},
+           std::tuple{"irene-l-reversed", "colour", "l-reversed:63"},
+           std::tuple{"jordi-no-projection", "position", "position-without-proj:66"},
+           std::tuple{"fault-l-is-light-position", "colour", "l-is-light-position:63"},
+           std::tuple{"fault-lambert-and-phong-summed", "colour", "lambert-and-phong-summed:65"},
+           std::tuple{"fault-light-times-tg", "colour", "light-times-tg:62"},
+           std::tuple{"fault-light-view-twice", "colour", "light-transformed-twice:62"},
+           std::tuple{"fault-light-w-zero", "colour", "light-w-zero:62"},
+           std::tuple{"fault-no-ambient", "colour", "no-ambient:27"},
+           std::tuple{"fault-no-shininess-zero-check", "colour", "no-shininess-zero-check:53"},
+           std::tuple{"fault-normal-matrix-from-tg", "colour", "normal-matrix-from-tg-only:59"},
+           std::tuple{"fault-normal-matrix-wrong-order", "colour", "normal-matrix-wrong-order:59"},
+           std::tuple{"fault-normal-not-normalised", "colour", "normal-not-normalised:60"},
+           std::tuple{"fault-normal-not-transformed", "colour", "normal-not-transformed:60"},
+           std::tuple{"fault-reflect-wrong-sign", "colour", "reflect-wrong-sign:46"},
+           std::tuple{"fault-vertex-in-object-space", "colour", "vertex-in-object-space:61"},
+           std::tuple{"dani-lambert", "colour", ""},
+       }) {
+    const json expectedSets = std::string(fault).empty() ? json::array({json::array()})
+                                                         : json::array({json::array({fault})});
+    EXPECT_EQ(outcome(sample).at("diagnosis").at(output), expectedSets) << sample;
   }
-  for (const char* correct : {"alba-phong-skeleton", "bernat-phong-compact", "carla-phong-constants", "dani-lambert"})
-    EXPECT_EQ(outcome(correct).at("diagnosis").at("colour"), json::array({json::array()})) << correct;
+  // Correct shaders in every style: full marks and no fault.
+  for (const char* correct : {"alba-phong-skeleton", "bernat-phong-compact", "carla-phong-constants",
+                              "style-mat4-normal-matrix", "style-newer-skeleton", "style-transpose-inverse"}) {
+    const json o = outcome(correct);
+    EXPECT_EQ(o.at("verdict"), "passed") << correct;
+    EXPECT_EQ(o.at("diagnosis"), json({{"colour", json::array({json::array()})}, {"position", json::array({json::array()})}}))
+        << correct;
+  }
 }
 
 }  // namespace
