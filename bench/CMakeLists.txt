@@ -5,3 +5,8 @@ target_compile_definitions(grading_bench PRIVATE GRADER_SOURCE_DIR="${PROJECT_SO
                                                  GRADER_EXE="$<TARGET_FILE:grader>")
 add_dependencies(grading_bench grader grader-worker)
 grader_default_options(grading_bench)
+
+# The default scenarios' power over the fault catalogue (singles and pairs). Run: build/default/bench/fault_power
+add_executable(fault_power fault_power.cpp)
+target_link_libraries(fault_power PRIVATE grader_diagnose grader_rubric)
+grader_default_options(fault_power)

@@ -1,8 +1,9 @@
 # Compile options shared by every target of the project.
 function(grader_default_options target)
-  # -Wno-restrict: GCC 12 reports false -Wrestrict positives inside std::string's operator+ at -O2/-O3
-  # (GCC bug 105329).
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
+  # -Wno-restrict, -Wno-maybe-uninitialized: at -O2/-O3 GCC 12 reports false positives inside std::string
+  # (operator+, and brace-initialised structs holding strings; GCC bugs 105329 and 107919).
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict
+                                           -Wno-maybe-uninitialized)
   if(GRADER_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -20,6 +20,7 @@ bool specularOnly(FaultId f) {
   switch (f) {
     case FaultId::NoSpecular:
     case FaultId::NoShininessZeroCheck:
+    case FaultId::NoRDotVCheck:
     case FaultId::ReflectWrongSign:
     case FaultId::VNotNormalised:
     case FaultId::VConstant:

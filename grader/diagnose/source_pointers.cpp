@@ -124,6 +124,7 @@ std::optional<int> faultLine(FaultId fault, const SourceFacts& sourceFacts, cons
     case FaultId::NoSpecular: return output();
     case FaultId::NegativeDiffuse: return orElse(facts.useOf(Role::MaterialDiffuse), facts.call("dot"));
     case FaultId::NoShininessZeroCheck:
+    case FaultId::NoRDotVCheck:
     case FaultId::SpecularUsesDiffuseColour:
     case FaultId::BlinnPhong: return specular();
     case FaultId::ReflectWrongSign: return orElse(facts.call("reflect"), specular());

@@ -28,6 +28,7 @@ constexpr std::array<std::pair<FaultId, std::string_view>, kFaultCount> kKeys{{
     {FaultId::NoSpecular, "no-specular"},
     {FaultId::NegativeDiffuse, "negative-diffuse"},
     {FaultId::NoShininessZeroCheck, "no-shininess-zero-check"},
+    {FaultId::NoRDotVCheck, "no-r-dot-v-check"},
     {FaultId::ReflectWrongSign, "reflect-wrong-sign"},
     {FaultId::VNotNormalised, "v-not-normalised"},
     {FaultId::VConstant, "v-constant"},

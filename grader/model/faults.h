@@ -36,6 +36,7 @@ enum class FaultId {
   NoSpecular,                     ///< Lambert only: the specular term is missing
   NegativeDiffuse,                ///< no dot(N,L) > 0 check: faces turned away get negative diffuse
   NoShininessZeroCheck,           ///< pow(x, 0) = 1: full specular where matshin == 0
+  NoRDotVCheck,                   ///< no dot(R,V) < 0 check: pow of a negative number, NaN in Mesa
   ReflectWrongSign,               ///< R = reflect(L, N) instead of reflect(-L, N)
   VNotNormalised,                 ///< V = -vertexSCO.xyz, no normalize()
   VConstant,                      ///< V = (0, 0, 1) everywhere
@@ -50,7 +51,7 @@ enum class FaultId {
   PositionWithoutView,            ///< gl_Position = proj * TG * vertex
   PositionWithoutModel,           ///< gl_Position = proj * view * vertex
 };
-inline constexpr std::size_t kFaultCount = 32;
+inline constexpr std::size_t kFaultCount = 33;
 
 /// "normal-matrix-no-inverse-transpose": stable, kebab-case.
 std::string_view faultKey(FaultId fault);

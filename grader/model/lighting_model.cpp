@@ -99,9 +99,12 @@ ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
       s = glm::dot(glm::reflect(f.has(FaultId::ReflectWrongSign) ? l : -l, n), v);
     }
     s = asFloatRange(s);
-    if (s >= 0.0 && (m.shininess != 0.0 || f.has(FaultId::NoShininessZeroCheck))) {
+    const bool facing = s >= 0.0 || f.has(FaultId::NoRDotVCheck);
+    if (facing && (m.shininess != 0.0 || f.has(FaultId::NoShininessZeroCheck))) {
       const glm::dvec3& colour = f.has(FaultId::SpecularUsesDiffuseColour) ? m.diffuse : m.specular;
-      out.specular = asFloatRange(colour * lightColour_ * asFloatRange(std::pow(s, m.shininess)));
+      // GLSL's pow(x, y) is exp2(y * log2(x)) in Mesa: NaN for x < 0, as std::pow gives for a non-integer y.
+      const double shine = s < 0.0 ? std::numeric_limits<double>::quiet_NaN() : std::pow(s, m.shininess);
+      out.specular = asFloatRange(colour * lightColour_ * asFloatRange(shine));
     }
   }
   if (f.has(FaultId::LambertAndPhongSummed)) {

@@ -129,6 +129,7 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
            std::tuple{"fault-light-w-zero", "colour", "light-w-zero:62"},
            std::tuple{"fault-no-ambient", "colour", "no-ambient:27"},
            std::tuple{"fault-no-shininess-zero-check", "colour", "no-shininess-zero-check:53"},
+           std::tuple{"fault-no-r-dot-v-check", "colour", "no-r-dot-v-check:53"},
            std::tuple{"fault-normal-matrix-from-tg", "colour", "normal-matrix-from-tg-only:59"},
            std::tuple{"fault-normal-matrix-wrong-order", "colour", "normal-matrix-wrong-order:59"},
            std::tuple{"fault-normal-not-normalised", "colour", "normal-not-normalised:60"},
