@@ -1,8 +1,9 @@
 # Benchmarks: ratios measured in one run, medians. Run: build/default/bench/grading_bench [repetitions]
 add_executable(grading_bench grading_bench.cpp)
-target_link_libraries(grading_bench PRIVATE grader_worker_job grader_model grader_compare grader_diagnose grader_score grader_rubric)
+target_link_libraries(grading_bench PRIVATE grader_worker_job grader_pipeline)
 target_compile_definitions(grading_bench PRIVATE GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                 GRADER_EXE="$<TARGET_FILE:grader>")
+                                                 GRADER_EXE="$<TARGET_FILE:grader>"
+                                                 GRADER_WORKER_EXE="$<TARGET_FILE:grader-worker>")
 add_dependencies(grading_bench grader grader-worker)
 grader_default_options(grading_bench)
 

@@ -5,7 +5,8 @@
 //                           build the draws, GL compile + link, every scenario's transform-feedback
 //                           captures) against the bare GL work for the same shader: compile + link, first
 //                           draw, every capture, with the draws prepared beforehand.
-//   grader side             the parent's work after the worker: reference model + compare + score.
+//   grader side             the parent's work after the worker (pipeline::judgeOutputs): reference model,
+//                           compare, score, diagnosis, metamorphic checks, per-term split.
 //   diagnosis search        fault matching alone (every single fault and every pair, colour and position)
 //                           for a correct shader, a one-fault shader and outputs no fault explains.
 //   cold check              `grader check` of one submission, process start to exit (exec of the worker
@@ -27,13 +28,12 @@
 #include <vector>
 
 #include "grader/batch/worker_job.h"
-#include "grader/compare/compare.h"
 #include "grader/diagnose/fault_matching.h"
+#include "grader/pipeline/grade_submission.h"
 #include "grader/model/lighting_model.h"
 #include "grader/rubric/load.h"
 #include "grader/run/harness_run.h"
 #include "grader/scene/scenarios.h"
-#include "grader/score/score.h"
 
 namespace {
 
@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
   const rubric::Rubric rubric = *rubric::builtInRubric(rubric::kDefaultRubricId);
   const scene::HarnessScene scene = scene::makeHarnessScene();
   const std::vector<Scenario> scenarios = scene::defaultScenarios(scene, rubric.light, rubric.lightSpace);
+  const pipeline::GradingSetup setup = pipeline::makeGradingSetup(rubric, GRADER_WORKER_EXE);
   const glsl::GlslangProcess glslang;
   batch::WorkerContext context{glslang, scene, nullptr};
   const batch::WorkerRequest request{sample, "basicLlumShader.vert", rubric.roles, scenarios};
@@ -130,14 +131,9 @@ int main(int argc, char** argv) {
       measureFloor();
     }
     graderSide.push_back(seconds([&] {
-      const model::ReferenceSettings settings = rubric::referenceSettings(rubric, result.binding->lightConstants());
-      std::vector<compare::ScenarioComparison> comparisons;
-      for (std::size_t s = 0; s < scenarios.size(); ++s)
-        comparisons.push_back(compare::compareOutputs(
-            result.outputs[s], model::evaluateScenario(scene, scenarios[s], settings), rubric.tolerances));
-      const score::Score score = score::scoreRun(rubric, scene, {scenarios, result.outputs, comparisons});
-      (void)diagnose::matchFaults(scene, scenarios, result.outputs, settings, rubric.tolerances);
-      if (score.points != rubric.totalPoints) std::fprintf(stderr, "unexpected score %g\n", score.points);
+      pipeline::SubmissionResult judged;
+      pipeline::judgeOutputs(setup, result, judged);
+      if (judged.score.points != rubric.totalPoints) std::fprintf(stderr, "unexpected score %g\n", judged.score.points);
     }));
   }
   for (int i = 0; i < repetitions; ++i) {
@@ -159,7 +155,7 @@ int main(int argc, char** argv) {
   std::printf("  worker job (warm)        %8.1f ms\n", jobMedian * 1e3);
   std::printf("  GL floor (same shader)   %8.1f ms\n", floorMedian * 1e3);
   std::printf("  ratio job / floor        %8.2f   (goal <= 1.3)\n", jobMedian / floorMedian);
-  std::printf("  grader side (model+compare+score+diagnosis) %8.1f ms = %.2f of the floor\n", median(graderSide) * 1e3,
+  std::printf("  grader side (judgeOutputs)  %8.1f ms = %.2f of the floor\n", median(graderSide) * 1e3,
               median(graderSide) / floorMedian);
   std::printf("  diagnosis search, correct shader    %6.2f ms = %.3f of the floor (%zu candidates)\n",
               median(searchCorrect) * 1e3, median(searchCorrect) / floorMedian, candidates[0]);

@@ -64,7 +64,9 @@ void finishNotRun(SubmissionResult& result, const rubric::Rubric& rubric, Verdic
   result.score = score::scoreNotRun(rubric, result.summary);
 }
 
-void gradeOutputs(const GradingSetup& setup, const batch::WorkerResult& worker, SubmissionResult& result) {
+}  // namespace
+
+void judgeOutputs(const GradingSetup& setup, const batch::WorkerResult& worker, SubmissionResult& result) {
   const model::ReferenceSettings reference =
       rubric::referenceSettings(setup.rubric, worker.binding->lightConstants());
   std::vector<compare::ScenarioComparison> comparisons;
@@ -93,8 +95,6 @@ void gradeOutputs(const GradingSetup& setup, const batch::WorkerResult& worker, 
                           : std::to_string(failedCriteria) + " of " + std::to_string(result.score.criteria.size()) +
                                 " criteria failed";
 }
-
-}  // namespace
 
 const char* verdictName(Verdict verdict) {
   switch (verdict) {
@@ -181,7 +181,7 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
     result.diagnostics.insert(result.diagnostics.end(), worker.binding->notes.begin(), worker.binding->notes.end());
   }
   switch (worker.status) {
-    case batch::WorkerStatus::Ok: gradeOutputs(setup, worker, result); break;
+    case batch::WorkerStatus::Ok: judgeOutputs(setup, worker, result); break;
     case batch::WorkerStatus::InvalidSource:
       finishNotRun(result, rubric, Verdict::InvalidShader, worker.diagnostics.front().message);
       break;

@@ -76,4 +76,9 @@ struct SubmissionResult {
 
 SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesystem::path& submission);
 
+/// The parent's work once a worker ran the shader in every scenario (worker.status Ok): reference,
+/// comparison, score, diagnosis, checks and terms, into `result`. Part of gradeSubmission; public for the
+/// benchmarks.
+void judgeOutputs(const GradingSetup& setup, const batch::WorkerResult& worker, SubmissionResult& result);
+
 }  // namespace grader::pipeline
