@@ -37,20 +37,13 @@ CLI::App* addCheckCommand(CLI::App& app, CheckOptions& options) {
 }
 
 int runCheck(const CheckOptions& options) {
-  Result<rubric::Rubric> rubric = chooseRubric(options.rubric);
-  if (!rubric) {
-    printDiagnostics(std::cerr, rubric.diagnostics());
-    return toInt(ExitCode::UsageError);
-  }
-  Result<diagnose::Catalogue> catalogue = diagnose::Catalogue::builtIn();
-  if (!catalogue) {
-    printDiagnostics(std::cerr, catalogue.diagnostics());
-    return toInt(ExitCode::CouldNotGrade);
-  }
-  const pipeline::GradingSetup setup = pipeline::makeGradingSetup(std::move(rubric).value(), workerExecutable());
-  const pipeline::SubmissionResult result = pipeline::gradeSubmission(setup, options.path);
+  std::variant<Grading, ExitCode> prepared = prepareGrading(options.rubric);
+  if (const ExitCode* failed = std::get_if<ExitCode>(&prepared)) return toInt(*failed);
+  const Grading& grading = std::get<Grading>(prepared);
+  const pipeline::SubmissionResult result = pipeline::gradeSubmission(grading.setup, options.path);
 
-  const report::ReportContext context{setup.rubric, *catalogue, reportLanguage(options.output, setup.rubric)};
+  const report::ReportContext context{grading.setup.rubric, grading.catalogue,
+                                      reportLanguage(options.output, grading.setup.rubric)};
   if (options.output.format == "json") {
     std::cout << report::jsonReport(result, context);
   } else {

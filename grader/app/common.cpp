@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <ostream>
 
 #include "grader/rubric/load.h"
@@ -36,6 +37,20 @@ Result<rubric::Rubric> chooseRubric(const RubricOptions& options) {
   }();
   if (chosen && options.timeoutSeconds) chosen->limits.timeoutSeconds = *options.timeoutSeconds;
   return chosen;
+}
+
+std::variant<Grading, ExitCode> prepareGrading(const RubricOptions& options) {
+  Result<rubric::Rubric> rubric = chooseRubric(options);
+  if (!rubric) {
+    printDiagnostics(std::cerr, rubric.diagnostics());
+    return ExitCode::UsageError;
+  }
+  Result<diagnose::Catalogue> catalogue = diagnose::Catalogue::builtIn();
+  if (!catalogue) {
+    printDiagnostics(std::cerr, catalogue.diagnostics());
+    return ExitCode::CouldNotGrade;
+  }
+  return Grading{pipeline::makeGradingSetup(std::move(rubric).value(), workerExecutable()), std::move(catalogue).value()};
 }
 
 std::string workerExecutable() {

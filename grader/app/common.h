@@ -5,9 +5,12 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <variant>
 
 #include "grader/core/result.h"
+#include "grader/app/exit_codes.h"
 #include "grader/diagnose/catalogue.h"
+#include "grader/pipeline/grade_submission.h"
 #include "grader/rubric/rubric.h"
 
 namespace grader::app {
@@ -34,6 +37,16 @@ diagnose::Language reportLanguage(const OutputOptions& options, const rubric::Ru
 
 /// The rubric to grade with, or the diagnostics of a bad one.
 Result<rubric::Rubric> chooseRubric(const RubricOptions& options);
+
+/// Everything a grading subcommand needs: the set-up for the rubric, and the fault texts.
+struct Grading {
+  pipeline::GradingSetup setup;
+  diagnose::Catalogue catalogue;
+};
+
+/// The grading set-up for `options`, or the exit code to return after the reasons were printed to stderr
+/// (a bad rubric is a usage error).
+std::variant<Grading, ExitCode> prepareGrading(const RubricOptions& options);
 
 /// The worker executable: $GRADER_WORKER, else grader-worker beside this executable.
 std::string workerExecutable();

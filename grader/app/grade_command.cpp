@@ -19,11 +19,10 @@ CLI::App* addGradeCommand(CLI::App& app, GradeOptions& options) {
 }
 
 int runGrade(const GradeOptions& options) {
-  Result<rubric::Rubric> rubric = chooseRubric(options.rubric);
-  if (!rubric) {
-    printDiagnostics(std::cerr, rubric.diagnostics());
-    return toInt(ExitCode::UsageError);
-  }
+  std::variant<Grading, ExitCode> prepared = prepareGrading(options.rubric);
+  if (const ExitCode* failed = std::get_if<ExitCode>(&prepared)) return toInt(*failed);
+  const Grading& grading = std::get<Grading>(prepared);
+  const pipeline::GradingSetup& setup = grading.setup;
   std::error_code ec;
   if (!std::filesystem::is_directory(options.directory, ec)) {
     std::cerr << "grader: " << options.directory << " is not a folder: give the folder that holds one folder per "
@@ -39,18 +38,12 @@ int runGrade(const GradeOptions& options) {
     return toInt(ExitCode::UsageError);
   }
 
-  Result<diagnose::Catalogue> catalogue = diagnose::Catalogue::builtIn();
-  if (!catalogue) {
-    printDiagnostics(std::cerr, catalogue.diagnostics());
-    return toInt(ExitCode::CouldNotGrade);
-  }
-  const pipeline::GradingSetup setup = pipeline::makeGradingSetup(std::move(rubric).value(), workerExecutable());
   std::vector<pipeline::SubmissionResult> results;
   for (const std::filesystem::path& submission : submissions) {
     results.push_back(pipeline::gradeSubmission(setup, submission));
     results.back().submission = submission.filename().string();
   }
-  const report::ReportContext context{setup.rubric, *catalogue, reportLanguage(options.output, setup.rubric)};
+  const report::ReportContext context{setup.rubric, grading.catalogue, reportLanguage(options.output, setup.rubric)};
   std::cout << (options.output.format == "json" ? report::jsonBatchReport(results, context)
                                                 : report::textTable(results, context));
   const bool allGraded = std::all_of(results.begin(), results.end(),

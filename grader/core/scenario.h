@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace grader {
@@ -50,5 +51,8 @@ struct Scenario {
 
   bool hasTag(const std::string& tag) const;
 };
+
+/// The index of the scenario with `id`, or nullopt.
+std::optional<std::size_t> findScenario(const std::vector<Scenario>& scenarios, std::string_view id);
 
 }  // namespace grader

@@ -9,12 +9,6 @@
 namespace grader::diagnose {
 namespace {
 
-std::optional<std::size_t> find(const std::vector<Scenario>& scenarios, const std::string& id) {
-  for (std::size_t s = 0; s < scenarios.size(); ++s)
-    if (scenarios[s].id == id) return s;
-  return std::nullopt;
-}
-
 MetamorphicCheck notApplicable(std::string id, std::string relation) {
   return {std::move(id), std::move(relation), false, true, "", ""};
 }
@@ -48,15 +42,10 @@ MetamorphicCheck blackLight(const scene::HarnessScene& scene, const std::vector<
                             const Tolerances& tolerances) {
   const std::string id = "black-light-leaves-ambient";
   const std::string relation = "with a black light colour only the ambient term llumAmbient * matamb remains";
-  const std::optional<std::size_t> black = find(scenarios, "light-colour-black");
+  const std::optional<std::size_t> black = findScenario(scenarios, "light-colour-black");
   if (!black || correct.constants.colour) return notApplicable(id, relation);
   std::vector<glm::dvec3> ambient;
-  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-    const model::ObjectShader shader(scenarios[*black].objects[o], scenarios[*black], correct);
-    const scene::Mesh& mesh = scene.objects[o].mesh;
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v)
-      ambient.push_back(shader.shade(mesh.positions[v], mesh.normals[v]).ambient);
-  }
+  for (const model::ShadedVertex& v : model::shadeScenario(scene, scenarios[*black], correct)) ambient.push_back(v.ambient);
   MetamorphicCheck check{id, relation, true, true, "", ""};
   if (compare::compareColours(student[*black].colour, ambient, tolerances).matches) return check;
   check.holds = false;
@@ -76,12 +65,12 @@ MetamorphicCheck linearInLightColour(const std::vector<Scenario>& scenarios, con
                                      const model::ReferenceSettings& correct, const Tolerances& tolerances) {
   const std::string id = "linear-in-light-colour";
   const std::string relation = "the diffuse and specular terms scale with the light colour";
-  const std::optional<std::size_t> base = find(scenarios, "base");
-  const std::optional<std::size_t> black = find(scenarios, "light-colour-black");
+  const std::optional<std::size_t> base = findScenario(scenarios, "base");
+  const std::optional<std::size_t> black = findScenario(scenarios, "light-colour-black");
   if (!base || !black || correct.constants.colour) return notApplicable(id, relation);
   MetamorphicCheck check{id, relation, false, true, "", ""};
   for (const char* coloured : {"light-colour-warm", "light-colour-blue"}) {
-    const std::optional<std::size_t> s = find(scenarios, coloured);
+    const std::optional<std::size_t> s = findScenario(scenarios, coloured);
     if (!s) continue;
     const glm::dvec3 baseColour = scenarios[*base].light.colour;
     if (baseColour.x <= 0.0 || baseColour.y <= 0.0 || baseColour.z <= 0.0) continue;  // no ratio to scale by
@@ -119,7 +108,7 @@ MetamorphicCheck lightMatters(const std::vector<Scenario>& scenarios, const std:
                               const model::ReferenceSettings& correct, const Tolerances& tolerances) {
   const std::string id = "light-position-matters";
   const std::string relation = "moving the light changes the shading";
-  const std::optional<std::size_t> base = find(scenarios, "base");
+  const std::optional<std::size_t> base = findScenario(scenarios, "base");
   if (!base || correct.constants.position) return notApplicable(id, relation);
   bool any = false;
   for (std::size_t s = 0; s < scenarios.size(); ++s) {

@@ -9,12 +9,6 @@
 namespace grader::diagnose {
 namespace {
 
-std::optional<std::size_t> find(const std::vector<Scenario>& scenarios, const std::string& id) {
-  for (std::size_t s = 0; s < scenarios.size(); ++s)
-    if (scenarios[s].id == id) return s;
-  return std::nullopt;
-}
-
 std::vector<glm::dvec3> difference(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b) {
   std::vector<glm::dvec3> out(a.size());
   for (std::size_t v = 0; v < a.size(); ++v) out[v] = a[v] - b[v];
@@ -51,19 +45,14 @@ std::vector<TermCheck> splitTerms(const scene::HarnessScene& scene, const std::v
                                   const std::vector<VertexOutputs>& student, const model::ReferenceSettings& correct,
                                   const Tolerances& tolerances) {
   std::vector<TermCheck> terms{{"ambient"}, {"diffuse"}, {"specular"}};
-  const std::optional<std::size_t> base = find(scenarios, "base");
-  const std::optional<std::size_t> black = find(scenarios, "light-colour-black");
-  const std::optional<std::size_t> lambert = find(scenarios, "lambert-base");
+  const std::optional<std::size_t> base = findScenario(scenarios, "base");
+  const std::optional<std::size_t> black = findScenario(scenarios, "light-colour-black");
+  const std::optional<std::size_t> lambert = findScenario(scenarios, "lambert-base");
   if (!base || !black || !lambert || correct.constants.colour) return terms;
 
   // The reference's terms, shaded in the same scenarios.
   std::vector<glm::dvec3> ambient;
-  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-    const model::ObjectShader shader(scenarios[*black].objects[o], scenarios[*black], correct);
-    const scene::Mesh& mesh = scene.objects[o].mesh;
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v)
-      ambient.push_back(shader.shade(mesh.positions[v], mesh.normals[v]).ambient);
-  }
+  for (const model::ShadedVertex& v : model::shadeScenario(scene, scenarios[*black], correct)) ambient.push_back(v.ambient);
   const VertexOutputs referenceLambert = model::evaluateScenario(scene, scenarios[*lambert], correct);
   const VertexOutputs referenceBase = model::evaluateScenario(scene, scenarios[*base], correct);
 

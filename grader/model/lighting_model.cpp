@@ -119,19 +119,26 @@ ShadedVertex shadeVertex(glm::dvec3 position, glm::dvec3 normal, const ObjectPos
   return ObjectShader(object, scenario, settings).shade(position, normal);
 }
 
+std::vector<ShadedVertex> shadeScenario(const scene::HarnessScene& scene, const Scenario& scenario,
+                                        const ReferenceSettings& settings) {
+  std::vector<ShadedVertex> out;
+  out.reserve(scene.vertexCount());
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    const scene::Mesh& mesh = scene.objects[o].mesh;
+    const ObjectShader shader(scenario.objects[o], scenario, settings);
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) out.push_back(shader.shade(mesh.positions[v], mesh.normals[v]));
+  }
+  return out;
+}
+
 VertexOutputs evaluateScenario(const scene::HarnessScene& scene, const Scenario& scenario,
                                const ReferenceSettings& settings) {
   VertexOutputs out;
   out.colour.reserve(scene.vertexCount());
   out.clipPosition.reserve(scene.vertexCount());
-  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-    const scene::Mesh& mesh = scene.objects[o].mesh;
-    const ObjectShader shader(scenario.objects[o], scenario, settings);
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-      const ShadedVertex shaded = shader.shade(mesh.positions[v], mesh.normals[v]);
-      out.colour.push_back(shaded.colour());
-      out.clipPosition.push_back(shaded.clipPosition);
-    }
+  for (const ShadedVertex& shaded : shadeScenario(scene, scenario, settings)) {
+    out.colour.push_back(shaded.colour());
+    out.clipPosition.push_back(shaded.clipPosition);
   }
   return out;
 }

@@ -79,6 +79,10 @@ class ObjectShader {
 ShadedVertex shadeVertex(glm::dvec3 position, glm::dvec3 normal, const ObjectPose& object,
                          const Scenario& scenario, const ReferenceSettings& settings);
 
+/// Every vertex of the scene in one scenario, split by term (VertexOutputs order).
+std::vector<ShadedVertex> shadeScenario(const scene::HarnessScene& scene, const Scenario& scenario,
+                                        const ReferenceSettings& settings);
+
 /// The model's outputs for every vertex of the scene in one scenario (VertexOutputs order).
 VertexOutputs evaluateScenario(const scene::HarnessScene& scene, const Scenario& scenario,
                                const ReferenceSettings& settings);
