@@ -301,6 +301,7 @@ Result<WorkerResult> decodeResponse(std::string_view stream, std::size_t scenari
   }
   if (!result) return fail("worker response has no result");
   if (result->status == WorkerStatus::Ok) {
+    if (!result->binding) return fail("worker result is ok but has no binding");
     const std::size_t expected = scenarioCount * vertexCount * kFloatsPerVertex * sizeof(float);
     if (!outputs || outputs->size() != expected) {
       return fail("worker outputs have " + std::to_string(outputs ? outputs->size() : 0) + " bytes, expected " +

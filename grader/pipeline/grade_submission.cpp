@@ -42,7 +42,7 @@ std::string crasherText(const std::string& stage) {
 std::string firstError(const Diagnostics& diagnostics) {
   for (const Diagnostic& d : diagnostics)
     if (d.severity == Severity::Error) return d.message;
-  return "";
+  return "the worker gave no reason";
 }
 
 /// "the shader does not compile: 3 errors, the first at line 61".
@@ -183,7 +183,7 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
   switch (worker.status) {
     case batch::WorkerStatus::Ok: judgeOutputs(setup, worker, result); break;
     case batch::WorkerStatus::InvalidSource:
-      finishNotRun(result, rubric, Verdict::InvalidShader, worker.diagnostics.front().message);
+      finishNotRun(result, rubric, Verdict::InvalidShader, firstError(worker.diagnostics));
       break;
     case batch::WorkerStatus::CompileError:
     case batch::WorkerStatus::GlRejected:
@@ -196,7 +196,7 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
     case batch::WorkerStatus::DrawFailed:
     case batch::WorkerStatus::InternalError:
       finishNotRun(result, rubric, Verdict::InternalError,
-                   worker.diagnostics.empty() ? "the worker failed" : firstError(worker.diagnostics));
+                   firstError(worker.diagnostics));
       break;
   }
   return result;
