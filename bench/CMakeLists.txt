@@ -9,5 +9,5 @@ grader_default_options(grading_bench)
 
 # The default scenarios' power over the fault catalogue (singles and pairs). Run: build/default/bench/fault_power
 add_executable(fault_power fault_power.cpp)
-target_link_libraries(fault_power PRIVATE grader_diagnose grader_rubric)
+target_link_libraries(fault_power PRIVATE grader_score)
 grader_default_options(fault_power)

@@ -1,5 +1,5 @@
 # grader: the CLI. No GL and no glslang: those live in grader-worker.
-add_executable(grader main.cpp common.cpp check_command.cpp grade_command.cpp explain_command.cpp)
+add_executable(grader main.cpp common.cpp check_command.cpp grade_command.cpp explain_command.cpp rubric_command.cpp)
 target_link_libraries(grader PRIVATE grader_report grader_pipeline CLI11::CLI11)
 grader_default_options(grader)
 

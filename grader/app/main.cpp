@@ -8,6 +8,7 @@
 #include "grader/app/exit_codes.h"
 #include "grader/app/explain_command.h"
 #include "grader/app/grade_command.h"
+#include "grader/app/rubric_command.h"
 
 int main(int argc, char** argv) {
   using namespace grader::app;
@@ -16,9 +17,11 @@ int main(int argc, char** argv) {
   CheckOptions check;
   GradeOptions grade;
   ExplainOptions explain;
+  RubricCheckOptions rubricCheck;
   CLI::App* checkCommand = addCheckCommand(app, check);
   CLI::App* gradeCommand = addGradeCommand(app, grade);
   CLI::App* explainCommand = addExplainCommand(app, explain);
+  CLI::App* rubricCheckCommand = addRubricCommand(app, rubricCheck);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -31,6 +34,7 @@ int main(int argc, char** argv) {
     if (checkCommand->parsed()) return runCheck(check);
     if (gradeCommand->parsed()) return runGrade(grade);
     if (explainCommand->parsed()) return runExplain(explain);
+    if (rubricCheckCommand->parsed()) return runRubricCheck(rubricCheck);
   } catch (const std::exception& e) {
     std::cerr << "grader: internal error: " << e.what() << "\n";
     return toInt(ExitCode::CouldNotGrade);

@@ -1,0 +1,73 @@
+#include "grader/score/power.h"
+
+#include <chrono>
+
+#include "grader/compare/compare.h"
+#include "grader/score/score.h"
+
+namespace grader::score {
+namespace {
+
+FaultPower analyse(const model::FaultSet& truth, const rubric::Rubric& rubric, const scene::HarnessScene& scene,
+                   const std::vector<Scenario>& scenarios, const model::ReferenceSettings& correct,
+                   const std::vector<VertexOutputs>& reference) {
+  model::ReferenceSettings settings = correct;
+  settings.faults = truth;
+  std::vector<VertexOutputs> student;
+  std::vector<compare::ScenarioComparison> comparisons;
+  for (std::size_t s = 0; s < scenarios.size(); ++s) {
+    VertexOutputs o = model::evaluateScenario(scene, scenarios[s], settings);
+    for (glm::dvec3& c : o.colour) c = glm::dvec3(glm::vec3(c));  // as a GL gives them: floats
+    for (glm::dvec4& p : o.clipPosition) p = glm::dvec4(glm::vec4(p));
+    comparisons.push_back(compare::compareOutputs(o, reference[s], rubric.tolerances));
+    student.push_back(std::move(o));
+  }
+
+  FaultPower power;
+  power.faults = truth;
+  const auto start = std::chrono::steady_clock::now();
+  const diagnose::Diagnosis d = diagnose::matchFaults(scene, scenarios, student, correct, rubric.tolerances);
+  power.searchSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  power.detected = !d.colour.correct() || !d.position.correct();
+  model::FaultSet found;
+  bool unique = true, explained = true;
+  for (const diagnose::OutputDiagnosis* o : {&d.colour, &d.position}) {
+    if (!o->explained()) {
+      explained = false;
+      continue;
+    }
+    for (model::FaultId f : o->matches.front().faults.list()) found.add(f);
+    unique = unique && !o->ambiguous();
+    for (std::size_t m = 1; m < o->matches.size(); ++m) power.alternatives.push_back(o->matches[m].faults);
+  }
+  power.recognised = explained && unique && found == truth;
+  power.explainedBySmaller = explained && found.size() < truth.size();
+
+  const Score score = scoreRun(rubric, scene, {scenarios, student, comparisons});
+  for (const CriterionResult& c : score.criteria)
+    if (!c.passed) power.failedCriteria.push_back(c.id);
+  power.pointsLost = score.maxPoints - score.points;
+  return power;
+}
+
+}  // namespace
+
+PowerAnalysis analysePower(const rubric::Rubric& rubric, const scene::HarnessScene& scene,
+                           const std::vector<Scenario>& scenarios, bool includePairs) {
+  const model::ReferenceSettings correct = rubric::referenceSettings(rubric, {});
+  std::vector<VertexOutputs> reference;
+  for (const Scenario& s : scenarios) reference.push_back(model::evaluateScenario(scene, s, correct));
+  const std::vector<model::FaultId> faults = diagnose::applicableFaults(correct);
+
+  PowerAnalysis analysis;
+  for (model::FaultId f : faults) analysis.singles.push_back(analyse({f}, rubric, scene, scenarios, correct, reference));
+  if (includePairs) {
+    for (std::size_t a = 0; a < faults.size(); ++a)
+      for (std::size_t b = a + 1; b < faults.size(); ++b)
+        analysis.pairs.push_back(analyse({faults[a], faults[b]}, rubric, scene, scenarios, correct, reference));
+  }
+  return analysis;
+}
+
+}  // namespace grader::score
