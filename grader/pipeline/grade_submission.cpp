@@ -77,7 +77,6 @@ void judgeOutputs(const GradingSetup& setup, const batch::WorkerResult& worker, 
     result.scenarios.push_back({setup.scenarios[s].id, c.colour.maxError, c.colour.rmsError, c.colour.shareWithin,
                                 c.position.maxError, c.colour.matches, c.position.matches});
   }
-  result.score = score::scoreRun(setup.rubric, setup.scene, {setup.scenarios, worker.outputs, comparisons});
   result.diagnosis = diagnose::matchFaults(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances);
   for (const diagnose::OutputDiagnosis* output : {&result.diagnosis->colour, &result.diagnosis->position})
     for (const diagnose::FaultMatch& match : output->matches)
@@ -87,6 +86,11 @@ void judgeOutputs(const GradingSetup& setup, const batch::WorkerResult& worker, 
   result.checks =
       diagnose::metamorphicChecks(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances);
   result.terms = diagnose::splitTerms(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances);
+  const bool lightFromUniforms = worker.binding->of(rubric::Role::LightPosition).kind == bind::BindingKind::Uniform &&
+                                 worker.binding->of(rubric::Role::LightColour).kind == bind::BindingKind::Uniform;
+  result.score = score::scoreRun(setup.rubric, setup.scene,
+                                 {setup.scenarios, worker.outputs, comparisons, &*result.diagnosis, &result.terms,
+                                  lightFromUniforms});
   const bool passed = result.score.passedAll();
   result.verdict = passed ? Verdict::Passed : Verdict::Failed;
   std::size_t failedCriteria = 0;

@@ -256,7 +256,8 @@ void readCriteria(Reader& r, const toml::table& root, Rubric& rubric) {
   double sum = 0.0;
   for (const toml::node& item : *node->as_array()) {
     const toml::table& t = *item.as_table();
-    r.onlyKeys(t, "criteria", {"id", "title", "check", "points", "credit", "scenarios", "exclude"});
+    r.onlyKeys(t, "criteria",
+               {"id", "title", "check", "points", "credit", "scenarios", "exclude", "term", "fault", "deductions"});
     Criterion c;
     c.id = r.string(t, "criteria", "id", true).value_or("");
     if (!c.id.empty() && !ids.insert(c.id).second) r.error(t.get("id"), "criterion id '" + c.id + "' is used twice");
@@ -266,7 +267,8 @@ void readCriteria(Reader& r, const toml::table& root, Rubric& rubric) {
     if (std::optional<std::string> check = r.string(t, "criteria", "check", true)) {
       bool known = false;
       for (CriterionCheck k : {CriterionCheck::Compiles, CriterionCheck::Position, CriterionCheck::Colour,
-                               CriterionCheck::CameraInvariance}) {
+                               CriterionCheck::CameraInvariance, CriterionCheck::Term, CriterionCheck::FaultAbsent,
+                               CriterionCheck::LightUniforms}) {
         if (*check == criterionCheckName(k)) {
           c.check = k;
           known = true;
@@ -274,7 +276,7 @@ void readCriteria(Reader& r, const toml::table& root, Rubric& rubric) {
       }
       if (!known)
         r.error(t.get("check"), "criterion '" + c.id + "' has check \"" + *check + "\"",
-                "use one of: compiles, position, colour, camera-invariance");
+                "use one of: compiles, position, colour, camera-invariance, term, fault-absent, light-uniforms");
     }
     if (std::optional<std::string> credit = r.string(t, "criteria", "credit", false)) {
       if (*credit == "all-or-nothing") {
@@ -288,6 +290,40 @@ void readCriteria(Reader& r, const toml::table& root, Rubric& rubric) {
     }
     if (auto tags = r.strings(t, "criteria", "scenarios", false)) c.scenarioTags = *tags;
     if (auto tags = r.strings(t, "criteria", "exclude", false)) c.excludeTags = *tags;
+    if (std::optional<std::string> term = r.string(t, "criteria", "term", c.check == CriterionCheck::Term)) {
+      if (*term != "ambient" && *term != "diffuse" && *term != "specular") {
+        r.error(t.get("term"), "criterion '" + c.id + "' has term \"" + *term + "\"",
+                "use \"ambient\", \"diffuse\" or \"specular\"");
+      }
+      c.term = *term;
+    }
+    if (std::optional<std::string> fault = r.string(t, "criteria", "fault", c.check == CriterionCheck::FaultAbsent)) {
+      c.fault = model::parseFaultKey(*fault);
+      if (!c.fault)
+        r.error(t.get("fault"), "criterion '" + c.id + "' names the fault \"" + *fault + "\", which is not in the catalogue",
+                "`grader explain` lists the fault ids");
+    }
+    if (const toml::node* deductions = t.get("deductions")) {
+      if (const toml::table* table = deductions->as_table()) {
+        for (const auto& [key, value] : *table) {
+          const std::optional<model::FaultId> fault = model::parseFaultKey(key.str());
+          const std::optional<double> points = value.value<double>();
+          if (!fault) {
+            r.error(key.source(), "criterion '" + c.id + "' deducts for \"" + std::string(key.str()) +
+                                      "\", which is not a fault of the catalogue",
+                    "`grader explain` lists the fault ids");
+          } else if (!value.is_number() || !points || *points < 0.0 || *points > c.points) {
+            r.error(&value, "criterion '" + c.id + "': the deduction for " + std::string(key.str()) +
+                                " must be a number from 0 to the criterion's points (" + Reader::format(c.points) + ")");
+          } else {
+            c.deductions.emplace_back(*fault, *points);
+          }
+        }
+      } else {
+        r.error(deductions, "'criteria.deductions' must be a table of fault = points",
+                "e.g. deductions = { l-not-normalised = 1, normal-not-normalised = 1 }");
+      }
+    }
     rubric.criteria.push_back(std::move(c));
   }
   if (!r.failed() && std::abs(sum - rubric.totalPoints) > 1e-9) {

@@ -48,6 +48,9 @@ const char* criterionCheckName(CriterionCheck check) {
     case CriterionCheck::Position: return "position";
     case CriterionCheck::Colour: return "colour";
     case CriterionCheck::CameraInvariance: return "camera-invariance";
+    case CriterionCheck::Term: return "term";
+    case CriterionCheck::FaultAbsent: return "fault-absent";
+    case CriterionCheck::LightUniforms: return "light-uniforms";
   }
   return "compiles";
 }

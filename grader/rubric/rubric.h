@@ -48,6 +48,9 @@ enum class CriterionCheck {
   Position,          ///< gl_Position = proj*view*TG*vertex in the selected scenarios
   Colour,            ///< the output colour matches the reference in the selected scenarios
   CameraInvariance,  ///< ambient+diffuse unchanged when only the camera moves (a scene light)
+  Term,              ///< one lighting term (ambient, diffuse or specular) is right, on its own
+  FaultAbsent,       ///< a named catalogue fault is not diagnosed
+  LightUniforms,     ///< the light position and colour are uniforms the program sets, not constants
 };
 const char* criterionCheckName(CriterionCheck check);
 
@@ -67,6 +70,11 @@ struct Criterion {
   /// in excludeTags. Ignored by Compiles; CameraInvariance uses the scenarios with cameraInvariantTo.
   std::vector<std::string> scenarioTags{"*"};
   std::vector<std::string> excludeTags;
+  std::string term;                          ///< Term: "ambient", "diffuse" or "specular"
+  std::optional<model::FaultId> fault;       ///< FaultAbsent: the fault
+  /// Explicit partial credit: when the criterion fails and the diagnosis names only faults listed here,
+  /// the criterion earns its points less these deductions (never below 0) instead of its scenario share.
+  std::vector<std::pair<model::FaultId, double>> deductions;
 };
 
 struct Limits {

@@ -44,7 +44,9 @@ FaultPower analyse(const model::FaultSet& truth, const rubric::Rubric& rubric, c
   power.recognised = explained && unique && found == truth;
   power.explainedBySmaller = explained && found.size() < truth.size();
 
-  const Score score = scoreRun(rubric, scene, {scenarios, student, comparisons});
+  const std::vector<diagnose::TermCheck> terms =
+      diagnose::splitTerms(scene, scenarios, student, correct, rubric.tolerances);
+  const Score score = scoreRun(rubric, scene, {scenarios, student, comparisons, &d, &terms, true});
   for (const CriterionResult& c : score.criteria)
     if (!c.passed) power.failedCriteria.push_back(c.id);
   power.pointsLost = score.maxPoints - score.points;

@@ -1,5 +1,7 @@
 #include "grader/score/score.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -45,14 +47,82 @@ struct ScenarioCheck {
   std::size_t worstVertex = 0;
 };
 
+/// The faults of the diagnosis' best explanation (colour and position), or nullopt when something is unexplained.
+std::optional<model::FaultSet> diagnosedFaults(const diagnose::Diagnosis* diagnosis) {
+  if (diagnosis == nullptr || !diagnosis->colour.explained() || !diagnosis->position.explained()) return std::nullopt;
+  model::FaultSet faults;
+  for (const diagnose::OutputDiagnosis* o : {&diagnosis->colour, &diagnosis->position})
+    for (model::FaultId f : o->matches.front().faults.list()) faults.add(f);
+  return faults;
+}
+
+CriterionResult passOrFail(const rubric::Criterion& c, bool passed, std::string explanation) {
+  CriterionResult r{c.id, c.title, c.check, passed ? c.points : 0.0, c.points, passed, 0, 0, std::nullopt,
+                    std::move(explanation), {}};
+  return r;
+}
+
+/// Replaces the scenario share by the rubric's deductions when every diagnosed fault has one here.
+void applyDeductions(const rubric::Criterion& c, const Evidence& evidence, CriterionResult& r) {
+  if (r.passed || c.deductions.empty()) return;
+  const std::optional<model::FaultSet> faults = diagnosedFaults(evidence.diagnosis);
+  if (!faults || faults->empty()) return;
+  double total = 0.0;
+  std::vector<std::pair<model::FaultId, double>> applied;
+  for (model::FaultId f : faults->list()) {
+    const auto d = std::find_if(c.deductions.begin(), c.deductions.end(), [&](const auto& e) { return e.first == f; });
+    if (d == c.deductions.end()) {
+      if (affectsPositionOnly(f) != (c.check == CriterionCheck::Position)) continue;  // a fault of other outputs
+      return;  // a diagnosed fault the rubric has no deduction for: the scenario share stands
+    }
+    applied.push_back(*d);
+    total += d->second;
+  }
+  if (applied.empty()) return;
+  r.points = std::max(0.0, c.points - total);
+  r.deductions = std::move(applied);
+  std::string list;
+  for (const auto& [fault, points] : r.deductions)
+    list += (list.empty() ? "" : ", ") + fmt::format("-{:g} {}", points, model::faultKey(fault));
+  r.explanation += "; graded by the rubric's deductions: " + list;
+}
+
 CriterionResult evaluate(const rubric::Criterion& c, const Tolerances& tolerances, const scene::HarnessScene& scene,
                          const Evidence& evidence) {
-  CriterionResult r{c.id, c.title, c.check, 0.0, c.points, false, 0, 0, std::nullopt, ""};
-  if (c.check == CriterionCheck::Compiles) {
-    r.points = c.points;
-    r.passed = true;
-    r.explanation = "the shader compiles, links and has every input, uniform and output the harness needs";
-    return r;
+  CriterionResult r{c.id, c.title, c.check, 0.0, c.points, false, 0, 0, std::nullopt, "", {}};
+  switch (c.check) {
+    case CriterionCheck::Compiles:
+      return passOrFail(c, true, "the shader compiles, links and has every input, uniform and output the harness needs");
+    case CriterionCheck::LightUniforms:
+      return passOrFail(c, evidence.lightFromUniforms,
+                        evidence.lightFromUniforms
+                            ? "the light position and colour are uniforms the program sets"
+                            : "the light position or colour is a constant in the shader: make them uniforms the "
+                              "program sets (uniform vec3 posFocus, colFocus)");
+    case CriterionCheck::FaultAbsent: {
+      const std::optional<model::FaultSet> faults = diagnosedFaults(evidence.diagnosis);
+      const bool present = faults && c.fault && faults->has(*c.fault);
+      return passOrFail(c, !present,
+                        std::string(present ? "diagnosed: " : "not diagnosed: ") +
+                            std::string(c.fault ? model::faultKey(*c.fault) : ""));
+    }
+    case CriterionCheck::Term: {
+      const diagnose::TermCheck* term = nullptr;
+      if (evidence.terms != nullptr)
+        for (const diagnose::TermCheck& t : *evidence.terms)
+          if (t.term == c.term) term = &t;
+      if (term == nullptr || term->verdict == diagnose::TermVerdict::NotChecked) {
+        r.explanation = "the " + c.term + " term could not be isolated (its scenarios are missing, or the light "
+                        "colour is a constant in the shader): judged with the whole colour";
+        break;  // falls back to the colour comparison below
+      }
+      CriterionResult t = passOrFail(c, term->verdict == diagnose::TermVerdict::Right,
+                                     "the " + c.term + " term is " + diagnose::termVerdictName(term->verdict) + " (" +
+                                         percent(term->shareWithin) + " of vertices)");
+      applyDeductions(c, evidence, t);
+      return t;
+    }
+    default: break;
   }
 
   std::optional<std::size_t> worstScenario;
@@ -83,6 +153,7 @@ CriterionResult evaluate(const rubric::Criterion& c, const Tolerances& tolerance
     }
   }
 
+  const std::string fallback = r.explanation;
   r.points = earned(c, r.scenariosMatched, r.scenariosChecked);
   r.passed = r.scenariosChecked > 0 && r.scenariosMatched == r.scenariosChecked;
   if (worstScenario) {
@@ -102,7 +173,7 @@ CriterionResult evaluate(const rubric::Criterion& c, const Tolerances& tolerance
     r.explanation = r.passed ? "gl_Position matches in " + counted
                              : "gl_Position differs from proj * view * TG * vertex (" + counted + " match)";
   } else {
-    r.explanation = "the colour matches the reference in " + counted;
+    r.explanation = (fallback.empty() ? "" : fallback + "; ") + "the colour matches the reference in " + counted;
   }
   if (r.worst) {
     r.explanation += "; worst: " + r.worst->scenarioId + " (" + r.worst->scenarioDescription + "), " +
@@ -110,6 +181,7 @@ CriterionResult evaluate(const rubric::Criterion& c, const Tolerances& tolerance
                      number(r.worst->error) + " on the " + r.worst->object + ", " + percent(r.worst->shareWithin) +
                      " of vertices within tolerance";
   }
+  applyDeductions(c, evidence, r);
   return r;
 }
 
@@ -140,7 +212,7 @@ Score scoreRun(const rubric::Rubric& rubric, const scene::HarnessScene& scene, c
 Score scoreNotRun(const rubric::Rubric& rubric, const std::string& reason) {
   Score score;
   for (const rubric::Criterion& c : rubric.criteria) {
-    score.criteria.push_back({c.id, c.title, c.check, 0.0, c.points, false, 0, 0, std::nullopt, reason});
+    score.criteria.push_back({c.id, c.title, c.check, 0.0, c.points, false, 0, 0, std::nullopt, reason, {}});
     score.maxPoints += c.points;
   }
   return score;

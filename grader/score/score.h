@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "grader/compare/compare.h"
+#include "grader/diagnose/fault_matching.h"
+#include "grader/diagnose/terms.h"
 #include "grader/core/scenario.h"
 #include "grader/core/vertex_outputs.h"
 #include "grader/rubric/rubric.h"
@@ -33,6 +35,8 @@ struct CriterionResult {
   std::size_t scenariosChecked = 0;
   std::optional<WorstCase> worst;  ///< set when a scenario failed
   std::string explanation;         ///< one sentence for the student
+  /// The rubric's deductions that gave this criterion its points ("-1: l-not-normalised"), when they did.
+  std::vector<std::pair<model::FaultId, double>> deductions;
 };
 
 struct Score {
@@ -42,11 +46,15 @@ struct Score {
   bool passedAll() const;
 };
 
-/// What the student's shader produced, beside the reference, for every scenario.
+/// What the student's shader produced, beside the reference, for every scenario, and what the diagnose
+/// stage made of it.
 struct Evidence {
   const std::vector<Scenario>& scenarios;
   const std::vector<VertexOutputs>& student;
   const std::vector<compare::ScenarioComparison>& comparisons;  ///< student vs reference, per scenario
+  const diagnose::Diagnosis* diagnosis = nullptr;               ///< for fault-absent criteria and deductions
+  const std::vector<diagnose::TermCheck>* terms = nullptr;      ///< for term criteria
+  bool lightFromUniforms = true;  ///< the light position and colour are uniforms (not constants in the shader)
 };
 
 /// True when `scenario` is selected by `criterion`'s tags.

@@ -149,6 +149,30 @@ TEST(Rubric, OptionalRolesAreNotRequired) {
   EXPECT_TRUE(r->spec(Role::MaterialShininess).required);
 }
 
+TEST(Rubric, ReadsTermFaultAndDeductionCriteria) {
+  const std::string text = replaced(validRubric(), "check = \"colour\"\npoints = 2",
+                                    "check = \"colour\"\npoints = 2\ndeductions = { l-not-normalised = 1, no-ambient = 0.5 }");
+  Result<Rubric> r = parseRubric(text, "exam.toml");
+  ASSERT_TRUE(r.ok()) << formatDiagnostic(r.diagnostics().front());
+  ASSERT_EQ(r->criteria[1].deductions.size(), 2u);
+  EXPECT_EQ(r->criteria[1].deductions[1].first, model::FaultId::NoAmbient);
+  EXPECT_EQ(r->criteria[1].deductions[1].second, 0.5);
+}
+
+TEST(Rubric, DeductionsNameRealFaultsAndStayWithinThePoints) {
+  EXPECT_EQ(onlyError(replaced(validRubric(), "check = \"colour\"\npoints = 2",
+                               "check = \"colour\"\npoints = 2\ndeductions = { l-not-normalized = 1 }")),
+            "43: criterion 'colour' deducts for \"l-not-normalized\", which is not a fault of the catalogue");
+  EXPECT_EQ(onlyError(replaced(validRubric(), "check = \"colour\"\npoints = 2",
+                               "check = \"colour\"\npoints = 2\ndeductions = { l-not-normalised = 5 }")),
+            "43: criterion 'colour': the deduction for l-not-normalised must be a number from 0 to the criterion's "
+            "points (2)");
+  EXPECT_EQ(onlyError(replaced(validRubric(), "check = \"colour\"", "check = \"term\"\nterm = \"glossy\"")),
+            "42: criterion 'colour' has term \"glossy\"");
+  EXPECT_EQ(onlyError(replaced(validRubric(), "check = \"colour\"", "check = \"fault-absent\"")),
+            "38: missing key 'criteria.fault' (a string)");
+}
+
 TEST(Rubric, MissingFileSaysSo) {
   Result<Rubric> r = loadRubricFile("/nonexistent/rubric.toml");
   ASSERT_FALSE(r.ok());

@@ -122,6 +122,60 @@ TEST_F(ScoreTest, PositionCriterionLooksAtGlPositionOnly) {
   EXPECT_EQ(scoreAgainst(reference_, {position}).points, 0.0);
 }
 
+TEST_F(ScoreTest, DeductionsGiveExplicitPartialCreditForADiagnosedFault) {
+  student[1].colour[1] = glm::dvec3(0.9);  // fails a scenario...
+  diagnose::Diagnosis diagnosis;           // ...and the diagnosis says why
+  diagnosis.colour.matches = {{model::FaultSet{model::FaultId::LNotNormalised}, 0.0}};
+  diagnosis.position.matches = {{model::FaultSet{}, 0.0}};
+  Criterion c = colour(3, rubric::Credit::AllOrNothing);
+  c.deductions = {{model::FaultId::LNotNormalised, 1.0}, {model::FaultId::NoAmbient, 2.0}};
+  comparisons.clear();
+  for (const VertexOutputs& o : student) comparisons.push_back(compare::compareOutputs(o, reference_, {}));
+  rubric::Rubric r;
+  r.criteria = {c};
+  const Score s = scoreRun(r, scene, {scenarios, student, comparisons, &diagnosis, nullptr, true});
+  EXPECT_EQ(s.points, 2.0);
+  ASSERT_EQ(s.criteria[0].deductions.size(), 1u);
+  EXPECT_THAT(s.criteria[0].explanation, HasSubstr("graded by the rubric's deductions: -1 l-not-normalised"));
+
+  // A diagnosed fault the criterion has no deduction for: the scenario share stands (all-or-nothing: 0).
+  diagnosis.colour.matches = {{model::FaultSet{model::FaultId::LReversed}, 0.0}};
+  EXPECT_EQ(scoreRun(r, scene, {scenarios, student, comparisons, &diagnosis, nullptr, true}).points, 0.0);
+}
+
+TEST_F(ScoreTest, FaultAbsentTermAndLightUniformCriteria) {
+  diagnose::Diagnosis diagnosis;
+  diagnosis.colour.matches = {{model::FaultSet{model::FaultId::NoAmbient}, 0.0}};
+  diagnosis.position.matches = {{model::FaultSet{}, 0.0}};
+  const std::vector<diagnose::TermCheck> terms{{"ambient", diagnose::TermVerdict::Wrong, 0.0},
+                                               {"diffuse", diagnose::TermVerdict::Right, 1.0}};
+  Criterion noAmbient;
+  noAmbient.id = "has-ambient";
+  noAmbient.check = CriterionCheck::FaultAbsent;
+  noAmbient.fault = model::FaultId::NoAmbient;
+  noAmbient.points = 1;
+  Criterion diffuse;
+  diffuse.id = "diffuse";
+  diffuse.check = CriterionCheck::Term;
+  diffuse.term = "diffuse";
+  diffuse.points = 2;
+  Criterion uniforms;
+  uniforms.id = "uniforms";
+  uniforms.check = CriterionCheck::LightUniforms;
+  uniforms.points = 1;
+  rubric::Rubric r;
+  r.criteria = {noAmbient, diffuse, uniforms};
+  comparisons.clear();
+  for (const VertexOutputs& o : student) comparisons.push_back(compare::compareOutputs(o, reference_, {}));
+  const Score s = scoreRun(r, scene, {scenarios, student, comparisons, &diagnosis, &terms, false});
+  EXPECT_FALSE(s.criteria[0].passed);
+  EXPECT_EQ(s.criteria[0].explanation, "diagnosed: no-ambient");
+  EXPECT_TRUE(s.criteria[1].passed);
+  EXPECT_EQ(s.criteria[1].explanation, "the diffuse term is right (100.0% of vertices)");
+  EXPECT_FALSE(s.criteria[2].passed);
+  EXPECT_EQ(s.points, 2.0);
+}
+
 TEST(ScoreNotRun, EveryCriterionGetsZeroWithTheReason) {
   rubric::Rubric r;
   r.criteria.resize(2);
