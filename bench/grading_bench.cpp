@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
   const pipeline::GradingSetup setup = pipeline::makeGradingSetup(rubric, GRADER_WORKER_EXE);
   const glsl::GlslangProcess glslang;
   batch::WorkerContext context{glslang, scene, nullptr};
-  const batch::WorkerRequest request{sample, "basicLlumShader.vert", rubric.roles, scenarios};
+  const batch::WorkerRequest request{sample, "basicLlumShader.vert", rubric.roles, rubric.uniforms, scenarios};
 
   // Warm the worker as a batch would be: glslang's tables and the GL context exist before the first job.
   batch::WorkerResult warm = batch::performJob(context, request, [](const std::string&) {});

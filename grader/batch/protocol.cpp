@@ -121,7 +121,7 @@ json bindingJson(const bind::Binding& b) {
                      {"type", glslTypeName(r.type)}, {"live", r.live}, {"constant", r.constant}, {"line", r.line}});
   json extras = json::array();
   for (const bind::ExtraUniform& e : b.extraUniforms)
-    extras.push_back({{"name", e.name}, {"type", glslTypeName(e.type)}, {"line", e.line}});
+    extras.push_back({{"name", e.name}, {"type", glslTypeName(e.type)}, {"line", e.line}, {"value", e.value}});
   return {{"roles", roles}, {"extraUniforms", extras}, {"notes", diagnosticsJson(b.notes)}};
 }
 
@@ -143,7 +143,8 @@ bind::Binding bindingFrom(const json& j) {
   }
   if (b.roles.size() != rubric::kRoleCount) throw std::runtime_error("binding does not list every role");
   for (const json& e : j.at("extraUniforms"))
-    b.extraUniforms.push_back({e.at("name").get<std::string>(), typeFrom(e.at("type")), e.at("line").get<int>()});
+    b.extraUniforms.push_back({e.at("name").get<std::string>(), typeFrom(e.at("type")), e.at("line").get<int>(),
+                               e.at("value").get<std::vector<double>>()});
   b.notes = diagnosticsFrom(j.at("notes"));
   return b;
 }
@@ -190,9 +191,12 @@ std::string encodeRequest(const WorkerRequest& request) {
                                     {"ambient", vec3Json(s.light.ambient)}}},
                          {"objects", objects}});
   }
+  json uniforms = json::array();
+  for (const rubric::UniformSetting& u : request.uniforms) uniforms.push_back({{"name", u.name}, {"value", u.value}});
   return json{{"shaderFile", request.shaderFile},
               {"displayPath", request.displayPath},
               {"roles", roles},
+              {"uniforms", uniforms},
               {"scenarios", scenarios}}
       .dump(-1, ' ', false, json::error_handler_t::replace);
 }
@@ -208,6 +212,8 @@ Result<WorkerRequest> decodeRequest(std::string_view text) {
       if (!role) return fail("worker request names an unknown role");
       request.roles.push_back({*role, r.at("names").get<std::vector<std::string>>(), r.at("required").get<bool>()});
     }
+    for (const json& u : j.at("uniforms"))
+      request.uniforms.push_back({u.at("name").get<std::string>(), u.at("value").get<std::vector<double>>()});
     for (const json& js : j.at("scenarios")) {
       Scenario s;
       s.id = js.at("id").get<std::string>();

@@ -29,6 +29,7 @@ struct WorkerRequest {
   std::string shaderFile;   ///< path the worker reads
   std::string displayPath;  ///< path as the student knows it, for diagnostics
   std::vector<rubric::RoleSpec> roles;
+  std::vector<rubric::UniformSetting> uniforms;  ///< the rubric's values for extra uniforms
   std::vector<Scenario> scenarios;
 };
 

@@ -55,7 +55,8 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
   }
 
   onStage("bind");
-  Result<bind::Binding> binding = bind::bindInterface(validation.interface, request.roles, request.displayPath);
+  Result<bind::Binding> binding =
+      bind::bindInterface(validation.interface, request.roles, request.displayPath, request.uniforms);
   if (!binding) {
     result.status = WorkerStatus::InterfaceError;
     result.diagnostics.insert(result.diagnostics.end(), binding.diagnostics().begin(), binding.diagnostics().end());

@@ -108,7 +108,7 @@ model::LightConstants Binding::lightConstants() const {
 }
 
 Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<rubric::RoleSpec>& roles,
-                              const std::string& file) {
+                              const std::string& file, const std::vector<rubric::UniformSetting>& uniforms) {
   Binding binding;
   Diagnostics errors;
   std::set<std::string> boundUniforms;
@@ -174,10 +174,24 @@ Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<r
 
   for (const InterfaceVariable& u : shader.uniforms) {
     if (boundUniforms.count(u.name) > 0) continue;
-    binding.extraUniforms.push_back({u.name, u.type, u.line});
-    binding.notes.push_back({Severity::Note, {file, u.line, 0},
-                             "uniform '" + u.name + "' is not part of the lab's interface: the harness sets it to 0",
-                             ""});
+    const auto setting = std::find_if(uniforms.begin(), uniforms.end(),
+                                      [&](const rubric::UniformSetting& s) { return s.name == u.name; });
+    if (setting == uniforms.end()) {
+      binding.extraUniforms.push_back({u.name, u.type, u.line, {}});
+      binding.notes.push_back({Severity::Note, {file, u.line, 0},
+                               "uniform '" + u.name + "' is not part of the lab's interface: the harness sets it to 0",
+                               ""});
+      continue;
+    }
+    const int needed = u.type == GlslType::Bool || u.type == GlslType::Int ? 1 : componentCount(u.type);
+    if (needed != static_cast<int>(setting->value.size())) {
+      errors.push_back({Severity::Error, {file, u.line, 0},
+                        "uniform '" + u.name + "' is a " + glslTypeName(u.type) + ", but the rubric gives it " +
+                            std::to_string(setting->value.size()) + " number(s)",
+                        "the rubric's [interface.uniforms] must match the shader's declaration"});
+      continue;
+    }
+    binding.extraUniforms.push_back({u.name, u.type, u.line, setting->value});
   }
   for (const InterfaceVariable& in : shader.inputs) {
     if (boundInputs.count(in.name) > 0) continue;

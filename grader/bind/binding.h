@@ -30,11 +30,12 @@ struct RoleBinding {
   int line = 0;                   ///< declaration line
 };
 
-/// A uniform the shader declares that is no role: the harness sets it to zero.
+/// A uniform the shader declares that is no role: the harness sets it to the rubric's value, or to zero.
 struct ExtraUniform {
   std::string name;
   GlslType type = GlslType::Other;
   int line = 0;
+  std::vector<double> value;  ///< the rubric's value; empty: zero
 };
 
 struct Binding {
@@ -49,7 +50,9 @@ struct Binding {
 
 /// Binds `shader` (declared in `file`) to the rubric's roles. Fails with one error per required role that
 /// is missing or has a type the harness cannot drive, each naming the role and the accepted names.
+/// `uniforms` gives extra uniforms their values; a value whose size does not fit the declared type is an
+/// error naming the uniform.
 Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<rubric::RoleSpec>& roles,
-                              const std::string& file);
+                              const std::string& file, const std::vector<rubric::UniformSetting>& uniforms = {});
 
 }  // namespace grader::bind

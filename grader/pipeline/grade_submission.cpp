@@ -148,7 +148,8 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
   result.shaderPath = located->displayPath;
   result.diagnostics = located->notes;
 
-  const batch::WorkerRequest request{located->file.string(), located->displayPath, rubric.roles, setup.scenarios};
+  const batch::WorkerRequest request{located->file.string(), located->displayPath, rubric.roles, rubric.uniforms,
+                                     setup.scenarios};
   const batch::WorkerRun run = batch::runWorker(
       setup.workerExecutable, request, {rubric.limits.timeoutSeconds, rubric.limits.memoryMiB},
       setup.scene.vertexCount());

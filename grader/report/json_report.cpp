@@ -47,6 +47,12 @@ json resultJson(const pipeline::SubmissionResult& r, const ReportContext& contex
               {"scenariosMatched", c.scenariosMatched},
               {"scenariosChecked", c.scenariosChecked},
               {"explanation", c.explanation}};
+    json deductions = json::array();
+    for (const auto& [fault, points] : c.deductions)
+      deductions.push_back({{"fault", model::faultKey(fault)},
+                            {"title", context.catalogue.entry(fault).text(context.language).title},
+                            {"points", points}});
+    item["deductions"] = deductions;
     if (c.worst) {
       item["worst"] = {{"scenario", c.worst->scenarioId},
                        {"description", c.worst->scenarioDescription},

@@ -94,6 +94,8 @@ std::string textReport(const pipeline::SubmissionResult& result, const ReportCon
     // A shader that did not run fails every criterion for the one reason the verdict line gives.
     const bool sameAsVerdict = c.explanation == result.summary;
     if ((!c.passed || options.verbose) && !sameAsVerdict) out += "       " + style.dim(c.explanation) + "\n";
+    for (const auto& [fault, deducted] : c.deductions)
+      out += fmt::format("       -{}: {}\n", points(deducted), context.catalogue.entry(fault).text(context.language).title);
   }
 
   if (!result.terms.empty()) {

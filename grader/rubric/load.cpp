@@ -200,10 +200,33 @@ void readInterface(Reader& r, const toml::table& root, Rubric& rubric) {
   r.onlyKeys(*t, "interface",
              {"position", "normal", "material_ambient", "material_diffuse", "material_specular",
               "material_shininess", "projection", "view", "model", "light_position", "light_colour",
-              "ambient_light", "output_colour", "optional"});
+              "ambient_light", "output_colour", "optional", "uniforms"});
   for (Role role : allRoles()) {
     RoleSpec& spec = rubric.roles[static_cast<std::size_t>(role)];
     spec.names = r.strings(*t, "interface", roleKey(role), true).value_or(std::vector<std::string>{});
+  }
+  if (const toml::node* uniforms = t->get("uniforms")) {
+    const toml::table* table = uniforms->as_table();
+    if (table == nullptr) {
+      r.error(uniforms, "'interface.uniforms' must be a table of name = value", "e.g. uniforms = { stripes = 4 }");
+    } else {
+      for (const auto& [key, value] : *table) {
+        UniformSetting setting{std::string(key.str()), {}};
+        if (const std::optional<bool> flag = value.value_exact<bool>()) {
+          setting.value = {*flag ? 1.0 : 0.0};
+        } else if (value.is_number()) {
+          setting.value = {value.value<double>().value_or(0.0)};
+        } else if (const toml::array* array = value.as_array(); array != nullptr && (array->size() == 3 || array->size() == 4)) {
+          for (const toml::node& item : *array) setting.value.push_back(item.value<double>().value_or(std::nan("")));
+        }
+        if (setting.value.empty() || std::any_of(setting.value.begin(), setting.value.end(),
+                                                 [](double v) { return !std::isfinite(v); })) {
+          r.error(&value, "'interface.uniforms." + setting.name + "' must be a number, true/false, or 3 or 4 numbers");
+          continue;
+        }
+        rubric.uniforms.push_back(std::move(setting));
+      }
+    }
   }
   if (std::optional<std::vector<std::string>> optional = r.strings(*t, "interface", "optional", false)) {
     for (const std::string& key : *optional) {

@@ -43,6 +43,13 @@ struct RoleSpec {
   bool required = true;            ///< a required role the shader lacks is an interface error
 };
 
+/// The value the harness gives a uniform that is no role (exam variants add a toggle, a stripe count...).
+/// Numbers as written: one for float/int/bool (true = 1), three or four for vec3/vec4.
+struct UniformSetting {
+  std::string name;
+  std::vector<double> value;
+};
+
 enum class CriterionCheck {
   Compiles,          ///< the shader compiles, links and binds to the harness
   Position,          ///< gl_Position = proj*view*TG*vertex in the selected scenarios
@@ -91,6 +98,7 @@ struct Rubric {
   double totalPoints = 0.0;
   std::vector<std::string> vertexShaderGlobs;  ///< in order of preference, relative to the submission
   std::vector<RoleSpec> roles;                 ///< one per Role, in Role order
+  std::vector<UniformSetting> uniforms;        ///< values for extra uniforms; others are set to 0
   LightSpace lightSpace = LightSpace::World;
   Light light;                                 ///< the base scenario's light
   std::string scenarioSet = "default";

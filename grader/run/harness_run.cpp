@@ -24,13 +24,15 @@ gl::UniformValue pointValue(const glm::dvec3& v, GlslType type) {
   return glm::vec3(v);
 }
 
-std::optional<gl::UniformValue> zeroOf(GlslType type) {
+/// The value the harness gives an extra uniform: the rubric's (`value`, sized for `type`), else zero.
+std::optional<gl::UniformValue> extraValue(GlslType type, const std::vector<double>& value) {
+  const auto at = [&](std::size_t i) { return i < value.size() ? static_cast<float>(value[i]) : 0.0f; };
   switch (type) {
-    case GlslType::Float: return 0.0f;
+    case GlslType::Float: return at(0);
     case GlslType::Int:
-    case GlslType::Bool: return 0;
-    case GlslType::Vec3: return glm::vec3(0.0f);
-    case GlslType::Vec4: return glm::vec4(0.0f);
+    case GlslType::Bool: return static_cast<int>(at(0));
+    case GlslType::Vec3: return glm::vec3(at(0), at(1), at(2));
+    case GlslType::Vec4: return glm::vec4(at(0), at(1), at(2), at(3));
     case GlslType::Mat3: return glm::mat3(0.0f);
     case GlslType::Mat4: return glm::mat4(0.0f);
     default: return std::nullopt;  // samplers, arrays, vec2: left at GL's default (0)
@@ -70,7 +72,7 @@ class BatchBuilder {
     addUniform(batch, Role::LightColour, glm::vec3(scenario.light.colour));
     addUniform(batch, Role::AmbientLight, glm::vec3(scenario.light.ambient));
     for (const bind::ExtraUniform& extra : binding_.extraUniforms) {
-      if (std::optional<gl::UniformValue> zero = zeroOf(extra.type)) batch.uniforms.push_back({extra.name, *zero});
+      if (std::optional<gl::UniformValue> v = extraValue(extra.type, extra.value)) batch.uniforms.push_back({extra.name, *v});
     }
     return batch;
   }

@@ -17,6 +17,7 @@ TEST(Protocol, RequestsRoundTrip) {
   request.shaderFile = "/tmp/x/shaders/a.vert";
   request.displayPath = "shaders/a.vert";
   request.roles = rubric::builtInRubric("lab-3.1-phong")->roles;
+  request.uniforms = {{"stripes", {4.0}}, {"tint", {1.0, 0.5, 0.0}}};
   request.scenarios = scene::defaultScenarios(scene, {{1, 2, 3}, {0.8, 0.7, 0.6}, {0.1, 0.2, 0.3}}, LightSpace::World);
 
   Result<WorkerRequest> back = decodeRequest(encodeRequest(request));
@@ -25,6 +26,8 @@ TEST(Protocol, RequestsRoundTrip) {
   ASSERT_EQ(back->roles.size(), request.roles.size());
   EXPECT_EQ(back->roles[1].names, request.roles[1].names);
   EXPECT_EQ(back->roles[4].required, request.roles[4].required);
+  ASSERT_EQ(back->uniforms.size(), 2u);
+  EXPECT_EQ(back->uniforms[1].value, (std::vector<double>{1.0, 0.5, 0.0}));
   ASSERT_EQ(back->scenarios.size(), request.scenarios.size());
   for (std::size_t s = 0; s < request.scenarios.size(); ++s) {
     EXPECT_EQ(back->scenarios[s].view, request.scenarios[s].view);  // exactly: doubles survive JSON
@@ -49,7 +52,7 @@ WorkerResult sampleResult() {
   for (rubric::Role role : rubric::allRoles()) b.roles.push_back({role, bind::BindingKind::Absent, "", GlslType::Other, true, {}, 0});
   b.roles[static_cast<std::size_t>(rubric::Role::AmbientLight)] = {rubric::Role::AmbientLight, bind::BindingKind::Constant,
                                                                    "llumAmbient", GlslType::Vec3, true, {0.2, 0.2, 0.2}, 9};
-  b.extraUniforms = {{"stripes", GlslType::Int, 14}};
+  b.extraUniforms = {{"stripes", GlslType::Int, 14, {4.0}}};
   r.binding = b;
   r.glDescription = "4.5 (Core Profile) Mesa";
   r.outputs = {VertexOutputs{{{0.1, 0.2, 0.3}, {1.5, -0.5, 0.0}}, {{1, 2, 3, 4}, {5, 6, 7, 8}}}};
@@ -73,6 +76,7 @@ TEST(Protocol, ResponsesRoundTrip) {
   ASSERT_TRUE(back->binding);
   EXPECT_EQ(*back->binding->lightConstants().ambient, glm::dvec3(0.2));  // constants travel as doubles
   EXPECT_EQ(back->binding->extraUniforms[0].name, "stripes");
+  EXPECT_EQ(back->binding->extraUniforms[0].value, std::vector<double>{4.0});
   ASSERT_EQ(back->outputs.size(), 1u);
   EXPECT_EQ(back->outputs[0].colour[1], glm::dvec3(1.5, -0.5, 0.0));
   EXPECT_EQ(back->outputs[0].clipPosition[1], glm::dvec4(5, 6, 7, 8));

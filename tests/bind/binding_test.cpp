@@ -128,5 +128,19 @@ TEST(Binding, ExtraUniformsAndUnusedRolesAreReported) {
   EXPECT_THAT(messages, testing::Contains(HasSubstr("uniform 'stripes' is not part of the lab's interface")));
 }
 
+TEST(Binding, ExtraUniformsTakeTheRubricsValues) {
+  ShaderInterface s = labInterface();
+  s.uniforms.push_back(var("stripes", GlslType::Int, 20));
+  s.uniforms.push_back(var("tint", GlslType::Vec3, 21));
+  Result<Binding> b = bindInterface(s, labRoles(), "a.vert", {{"stripes", {4}}, {"tint", {1, 0, 0}}});
+  ASSERT_TRUE(b.ok());
+  ASSERT_EQ(b->extraUniforms.size(), 2u);
+  EXPECT_EQ(b->extraUniforms[0].value, std::vector<double>{4});
+  EXPECT_TRUE(b->notes.empty());  // no "set to 0" note: the rubric says what they are
+  Result<Binding> wrong = bindInterface(s, labRoles(), "a.vert", {{"tint", {1, 0}}});
+  ASSERT_FALSE(wrong.ok());
+  EXPECT_EQ(wrong.diagnostics()[0].message, "uniform 'tint' is a vec3, but the rubric gives it 2 number(s)");
+}
+
 }  // namespace
 }  // namespace grader::bind
