@@ -50,7 +50,12 @@ std::variant<Grading, ExitCode> prepareGrading(const RubricOptions& options) {
     printDiagnostics(std::cerr, catalogue.diagnostics());
     return ExitCode::CouldNotGrade;
   }
-  return Grading{pipeline::makeGradingSetup(std::move(rubric).value(), workerExecutable()), std::move(catalogue).value()};
+  Grading grading{pipeline::makeGradingSetup(std::move(rubric).value(), workerExecutable()), std::move(catalogue).value()};
+  if (grading.setup.scenarios.empty()) {
+    std::cerr << grading.setup.rubric.origin << ": error: the rubric's [scenarios] leave no scenario to grade with\n";
+    return ExitCode::UsageError;
+  }
+  return grading;
 }
 
 std::string workerExecutable() {

@@ -117,7 +117,11 @@ int runRubricCheck(const RubricCheckOptions& options) {
     return toInt(ExitCode::UsageError);
   }
   const scene::HarnessScene scene = scene::makeHarnessScene();
-  const std::vector<Scenario> scenarios = scene::defaultScenarios(scene, rubric->light, rubric->lightSpace);
+  const std::vector<Scenario> scenarios = rubric::rubricScenarios(*rubric, scene);
+  if (scenarios.empty()) {
+    std::cerr << rubric->origin << ": error: the rubric's [scenarios] leave no scenario to grade with\n";
+    return toInt(ExitCode::UsageError);
+  }
   std::cout << describe(*rubric, scenarios);
   std::cout << powerTable(score::analysePower(*rubric, scene, scenarios, options.pairs));
   return toInt(ExitCode::Passed);

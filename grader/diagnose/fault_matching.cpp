@@ -136,6 +136,10 @@ std::vector<FaultId> applicableFaults(const model::ReferenceSettings& settings) 
   std::vector<FaultId> faults;
   for (FaultId f : model::allFaults()) {
     if (settings.model == model::LightingModel::Lambert && specularOnly(f)) continue;
+    // With the half vector there is no reflect(); the "blinn-phong" fault would name the reference itself.
+    if (settings.model == model::LightingModel::BlinnPhong &&
+        (f == FaultId::ReflectWrongSign || f == FaultId::BlinnPhong))
+      continue;
     if (settings.lightSpace == LightSpace::Eye && f == FaultId::LightNotInEyeSpace) continue;
     if (settings.constants.colour && f == FaultId::LightColourIgnored) continue;
     if (settings.constants.ambient && f == FaultId::AmbientLightIgnored) continue;

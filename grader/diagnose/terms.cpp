@@ -63,7 +63,7 @@ std::vector<TermCheck> splitTerms(const scene::HarnessScene& scene, const std::v
   judge(terms[0], student[*black].colour, ambient);
   judge(terms[1], difference(student[*lambert].colour, student[*black].colour),
         difference(referenceLambert.colour, ambient));
-  if (correct.model == model::LightingModel::Phong) {
+  if (correct.model != model::LightingModel::Lambert) {
     judge(terms[2], difference(student[*base].colour, student[*lambert].colour),
           difference(referenceBase.colour, referenceLambert.colour));
   }

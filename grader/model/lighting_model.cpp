@@ -20,7 +20,14 @@ glm::dvec3 asFloatRange(const glm::dvec3& v) { return {asFloatRange(v.x), asFloa
 
 }  // namespace
 
-const char* lightingModelName(LightingModel model) { return model == LightingModel::Lambert ? "lambert" : "phong"; }
+const char* lightingModelName(LightingModel model) {
+  switch (model) {
+    case LightingModel::Lambert: return "lambert";
+    case LightingModel::Phong: return "phong";
+    case LightingModel::BlinnPhong: return "blinn-phong";
+  }
+  return "phong";
+}
 
 Light effectiveLight(const Scenario& scenario, const LightConstants& constants) {
   Light light = scenario.light;
@@ -87,13 +94,15 @@ ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
   const double nDotL = asFloatRange(glm::dot(l, n));
   if (nDotL > 0.0 || f.has(FaultId::NegativeDiffuse)) out.diffuse = asFloatRange(lightColour_ * m.diffuse * nDotL);
 
-  const bool specular = settings_.model == LightingModel::Phong && !f.has(FaultId::NoSpecular);
+  const bool specular = settings_.model != LightingModel::Lambert && !f.has(FaultId::NoSpecular);
+  // The fault "blinn-phong" is the half vector where Phong is asked; a Blinn-Phong reference has it already.
+  const bool halfVector = (settings_.model == LightingModel::BlinnPhong) != f.has(FaultId::BlinnPhong);
   if (specular && nDotL >= 0.0) {
     const glm::dvec3 v = f.has(FaultId::VConstant)         ? glm::dvec3(0.0, 0.0, 1.0)
                          : f.has(FaultId::VNotNormalised) ? -vertex
                                                           : glm::normalize(-vertex);
     double s = 0.0;
-    if (f.has(FaultId::BlinnPhong)) {
+    if (halfVector) {
       s = glm::dot(n, glm::normalize(l + v));
     } else {
       s = glm::dot(glm::reflect(f.has(FaultId::ReflectWrongSign) ? l : -l, n), v);

@@ -21,7 +21,9 @@
 
 namespace grader::model {
 
-enum class LightingModel { Lambert, Phong };
+/// Lambert: ambient + diffuse. Phong: + specular with R = reflect(-L, N) and dot(R, V). Blinn-Phong: + specular
+/// with the half vector, dot(N, normalize(L + V)).
+enum class LightingModel { Lambert, Phong, BlinnPhong };
 
 const char* lightingModelName(LightingModel model);
 

@@ -66,9 +66,13 @@ void finishNotRun(SubmissionResult& result, const rubric::Rubric& rubric, Verdic
 
 }  // namespace
 
-void judgeOutputs(const GradingSetup& setup, const batch::WorkerResult& worker, SubmissionResult& result) {
-  const model::ReferenceSettings reference =
-      rubric::referenceSettings(setup.rubric, worker.binding->lightConstants());
+namespace {
+
+/// Judges the worker's outputs against `reference`, filling the judgement's fields of `result`.
+void judgeWith(const GradingSetup& setup, const batch::WorkerResult& worker, const model::ReferenceSettings& reference,
+               SubmissionResult& result) {
+  result.scenarios.clear();
+  result.faultLines.clear();
   std::vector<compare::ScenarioComparison> comparisons;
   for (std::size_t s = 0; s < setup.scenarios.size(); ++s) {
     const VertexOutputs expected = model::evaluateScenario(setup.scene, setup.scenarios[s], reference);
@@ -91,6 +95,27 @@ void judgeOutputs(const GradingSetup& setup, const batch::WorkerResult& worker, 
   result.score = score::scoreRun(setup.rubric, setup.scene,
                                  {setup.scenarios, worker.outputs, comparisons, &*result.diagnosis, &result.terms,
                                   lightFromUniforms});
+}
+
+}  // namespace
+
+void judgeOutputs(const GradingSetup& setup, const batch::WorkerResult& worker, SubmissionResult& result) {
+  model::ReferenceSettings reference = rubric::referenceSettings(setup.rubric, worker.binding->lightConstants());
+  judgeWith(setup, worker, reference, result);
+  // A model the rubric accepts besides its own: a shader that fares better against it is graded with it.
+  for (const model::LightingModel accepted : setup.rubric.acceptedModels) {
+    if (result.score.passedAll()) break;
+    SubmissionResult alternative = result;
+    reference.model = accepted;
+    judgeWith(setup, worker, reference, alternative);
+    if (alternative.score.points > result.score.points) {
+      result = std::move(alternative);
+      result.diagnostics.push_back({Severity::Note, {result.shaderPath, 0, 0},
+                                    std::string("your shader uses the ") + model::lightingModelName(accepted) +
+                                        " model, which this rubric accepts: it was graded against it",
+                                    ""});
+    }
+  }
   const bool passed = result.score.passedAll();
   result.verdict = passed ? Verdict::Passed : Verdict::Failed;
   std::size_t failedCriteria = 0;
@@ -128,7 +153,7 @@ bool isGraded(Verdict verdict) {
 
 GradingSetup makeGradingSetup(rubric::Rubric rubric, std::string workerExecutable) {
   GradingSetup setup{std::move(rubric), scene::makeHarnessScene(), {}, std::move(workerExecutable)};
-  setup.scenarios = scene::defaultScenarios(setup.scene, setup.rubric.light, setup.rubric.lightSpace);
+  setup.scenarios = rubric::rubricScenarios(setup.rubric, setup.scene);
   return setup;
 }
 

@@ -8,4 +8,4 @@ grader_embed_files(
 
 grader_stage(rubric
   SOURCES rubric.cpp load.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_rubrics.cpp
-  DEPS grader_core grader_model tomlplusplus::tomlplusplus)
+  DEPS grader_core grader_model grader_scene tomlplusplus::tomlplusplus)

@@ -162,17 +162,42 @@ class Reader {
 void readAssignment(Reader& r, const toml::table& root, Rubric& rubric) {
   const toml::table* t = r.table(root, "", "assignment", true);
   if (t == nullptr) return;
-  r.onlyKeys(*t, "assignment", {"id", "title", "model", "total", "language"});
+  r.onlyKeys(*t, "assignment", {"id", "title", "model", "total", "language", "accept", "lighting"});
   rubric.id = r.string(*t, "assignment", "id", true).value_or("");
   rubric.title = r.string(*t, "assignment", "title", true).value_or("");
+  const auto parseModel = [](const std::string& name) -> std::optional<model::LightingModel> {
+    for (model::LightingModel m :
+         {model::LightingModel::Lambert, model::LightingModel::Phong, model::LightingModel::BlinnPhong})
+      if (name == model::lightingModelName(m)) return m;
+    return std::nullopt;
+  };
   if (std::optional<std::string> m = r.string(*t, "assignment", "model", true)) {
-    if (*m == "phong") {
-      rubric.lightingModel = model::LightingModel::Phong;
-    } else if (*m == "lambert") {
-      rubric.lightingModel = model::LightingModel::Lambert;
+    if (std::optional<model::LightingModel> parsed = parseModel(*m)) {
+      rubric.lightingModel = *parsed;
     } else {
-      r.error(t->get("model"), "'assignment.model' is \"" + *m + "\"", "use \"lambert\" or \"phong\"");
+      r.error(t->get("model"), "'assignment.model' is \"" + *m + "\"", "use \"lambert\", \"phong\" or \"blinn-phong\"");
     }
+  }
+  if (std::optional<std::vector<std::string>> accepted = r.strings(*t, "assignment", "accept", false)) {
+    for (const std::string& name : *accepted) {
+      const std::optional<model::LightingModel> parsed = parseModel(name);
+      if (!parsed || *parsed == model::LightingModel::Lambert) {
+        r.error(t->get("accept"), "'assignment.accept' names \"" + name + "\"",
+                "the models a rubric can accept besides its own: \"phong\", \"blinn-phong\"");
+      } else if (*parsed != rubric.lightingModel) {
+        rubric.acceptedModels.push_back(*parsed);
+      }
+    }
+  }
+  if (std::optional<std::string> lighting = r.string(*t, "assignment", "lighting", false)) {
+    if (*lighting == "fragment") {
+      r.error(t->get("lighting"), "'assignment.lighting' is \"fragment\": the grader grades lighting computed in the "
+                                  "vertex shader only, for now",
+              "use \"vertex\"");
+    } else if (*lighting != "vertex") {
+      r.error(t->get("lighting"), "'assignment.lighting' is \"" + *lighting + "\"", "use \"vertex\"");
+    }
+    rubric.lighting = *lighting;
   }
   rubric.totalPoints = r.number(*t, "assignment", "total", true, 0.0, 1000.0).value_or(0.0);
   if (std::optional<std::string> language = r.string(*t, "assignment", "language", false)) {
@@ -243,7 +268,18 @@ void readInterface(Reader& r, const toml::table& root, Rubric& rubric) {
 void readLight(Reader& r, const toml::table& root, Rubric& rubric) {
   const toml::table* t = r.table(root, "", "light", true);
   if (t == nullptr) return;
-  r.onlyKeys(*t, "light", {"space", "position", "colour", "ambient"});
+  r.onlyKeys(*t, "light", {"space", "position", "colour", "ambient", "from"});
+  if (std::optional<std::string> from = r.string(*t, "light", "from", false)) {
+    if (*from == "harness") {
+      rubric.lightFrom = Rubric::LightFrom::Harness;
+    } else if (*from == "rubric") {
+      rubric.lightFrom = Rubric::LightFrom::Rubric;
+    } else {
+      r.error(t->get("from"), "'light.from' is \"" + *from + "\"",
+              "use \"harness\" (the harness moves and colours the light) or \"rubric\" (the light is fixed at the "
+              "rubric's values, which the shader must hold)");
+    }
+  }
   if (std::optional<std::string> space = r.string(*t, "light", "space", true)) {
     if (*space == "world") {
       rubric.lightSpace = LightSpace::World;
@@ -262,7 +298,9 @@ void readLight(Reader& r, const toml::table& root, Rubric& rubric) {
 void readScenarios(Reader& r, const toml::table& root, Rubric& rubric) {
   const toml::table* t = r.table(root, "", "scenarios", false);
   if (t == nullptr) return;
-  r.onlyKeys(*t, "scenarios", {"set"});
+  r.onlyKeys(*t, "scenarios", {"set", "only", "exclude"});
+  rubric.scenariosOnly = r.strings(*t, "scenarios", "only", false).value_or(std::vector<std::string>{});
+  rubric.scenariosExclude = r.strings(*t, "scenarios", "exclude", false).value_or(std::vector<std::string>{});
   if (std::optional<std::string> set = r.string(*t, "scenarios", "set", false)) {
     if (*set != "default") r.error(t->get("set"), "'scenarios.set' is \"" + *set + "\"", "use \"default\"");
     rubric.scenarioSet = *set;

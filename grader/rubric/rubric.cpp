@@ -1,5 +1,9 @@
 #include "grader/rubric/rubric.h"
 
+#include <algorithm>
+
+#include "grader/scene/scenarios.h"
+
 namespace grader::rubric {
 namespace {
 
@@ -55,11 +59,23 @@ const char* criterionCheckName(CriterionCheck check) {
   return "compiles";
 }
 
+std::vector<Scenario> rubricScenarios(const Rubric& rubric, const scene::HarnessScene& scene) {
+  const auto named = [](const Scenario& s, const std::vector<std::string>& names) {
+    return std::any_of(names.begin(), names.end(), [&](const std::string& n) { return n == s.id || s.hasTag(n); });
+  };
+  const bool fixedLight = rubric.lightFrom == Rubric::LightFrom::Rubric;
+  return scene::selectScenarios(scene::defaultScenarios(scene, rubric.light, rubric.lightSpace), [&](const Scenario& s) {
+    if (fixedLight && (s.hasTag("light-position") || s.hasTag("light-colour") || s.hasTag("ambient"))) return false;
+    if (!rubric.scenariosOnly.empty() && !named(s, rubric.scenariosOnly)) return false;
+    return !named(s, rubric.scenariosExclude);
+  });
+}
+
 model::ReferenceSettings referenceSettings(const Rubric& rubric, const model::LightConstants& constants) {
   model::ReferenceSettings settings;
   settings.model = rubric.lightingModel;
   settings.lightSpace = rubric.lightSpace;
-  settings.constants = constants;
+  if (rubric.lightFrom == Rubric::LightFrom::Harness) settings.constants = constants;
   settings.rubricLight = rubric.light;
   return settings;
 }

@@ -10,6 +10,7 @@
 #include "grader/core/scenario.h"
 #include "grader/core/tolerances.h"
 #include "grader/model/lighting_model.h"
+#include "grader/scene/harness_scene.h"
 
 namespace grader::rubric {
 
@@ -95,19 +96,33 @@ struct Rubric {
   std::string title;
   std::string language = "en";  ///< default feedback language: "en", "ca" or "es"
   model::LightingModel lightingModel = model::LightingModel::Phong;
+  /// Other models graded as correct too (a Phong lab that accepts Blinn-Phong): a shader that the
+  /// diagnosis finds to use one of them is graded against it, with a note.
+  std::vector<model::LightingModel> acceptedModels;
+  std::string lighting = "vertex";  ///< where the lighting is computed: "vertex" (per fragment: not yet)
   double totalPoints = 0.0;
   std::vector<std::string> vertexShaderGlobs;  ///< in order of preference, relative to the submission
   std::vector<RoleSpec> roles;                 ///< one per Role, in Role order
   std::vector<UniformSetting> uniforms;        ///< values for extra uniforms; others are set to 0
   LightSpace lightSpace = LightSpace::World;
   Light light;                                 ///< the base scenario's light
+  /// Where the light values come from. Harness: the harness drives the shader's light uniforms through the
+  /// scenarios (light values the shader holds as constants are graded with the shader's own values).
+  /// Rubric: the light is fixed at `light` for every scenario and the reference uses it whatever the shader
+  /// holds (an exercise that asks for a given light, e.g. at (1, 0, 1) in world space, as constants).
+  enum class LightFrom { Harness, Rubric } lightFrom = LightFrom::Harness;
   std::string scenarioSet = "default";
+  std::vector<std::string> scenariosOnly;     ///< keep only scenarios with one of these ids or tags (empty: all)
+  std::vector<std::string> scenariosExclude;  ///< drop scenarios with one of these ids or tags
   std::vector<Criterion> criteria;
   Tolerances tolerances;
   Limits limits;
 
   const RoleSpec& spec(Role role) const { return roles[static_cast<std::size_t>(role)]; }
 };
+
+/// The rubric's scenarios: the named set, less what [scenarios] and [light] leave out.
+std::vector<Scenario> rubricScenarios(const Rubric& rubric, const scene::HarnessScene& scene);
 
 /// The correct reference for this rubric, for a shader holding `constants` (no fault switched on).
 model::ReferenceSettings referenceSettings(const Rubric& rubric, const model::LightConstants& constants);

@@ -160,4 +160,18 @@ std::vector<Scenario> defaultScenarios(const HarnessScene& scene, const Light& b
   return set.take();
 }
 
+std::vector<Scenario> selectScenarios(const std::vector<Scenario>& scenarios,
+                                      const std::function<bool(const Scenario&)>& keep) {
+  std::vector<std::optional<std::size_t>> newIndex(scenarios.size());
+  std::vector<Scenario> kept;
+  for (std::size_t s = 0; s < scenarios.size(); ++s) {
+    if (!keep(scenarios[s])) continue;
+    newIndex[s] = kept.size();
+    kept.push_back(scenarios[s]);
+  }
+  for (Scenario& s : kept)
+    if (s.cameraInvariantTo) s.cameraInvariantTo = newIndex[*s.cameraInvariantTo];
+  return kept;
+}
+
 }  // namespace grader::scene

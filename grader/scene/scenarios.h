@@ -13,6 +13,7 @@
 ///   projection      another projection (narrow perspective, orthographic)
 ///   lambert         every material has matspec = 0: the output is ambient + diffuse only
 
+#include <functional>
 #include <vector>
 
 #include "grader/core/scenario.h"
@@ -30,5 +31,10 @@ glm::dmat4 orbitCamera(glm::dvec3 target, double distance, double azimuthDegrees
 /// `lightSpace`). Scenario ids are unique; scenario 0 is "base". Camera-only scenarios get
 /// cameraInvariantTo only for a world-space (scene) light: a camera light moves with the camera.
 std::vector<Scenario> defaultScenarios(const HarnessScene& scene, const Light& baseLight, LightSpace lightSpace);
+
+/// The scenarios `keep` accepts, in order, with cameraInvariantTo re-pointed at the kept base (and dropped
+/// when its base is not kept).
+std::vector<Scenario> selectScenarios(const std::vector<Scenario>& scenarios,
+                                      const std::function<bool(const Scenario&)>& keep);
 
 }  // namespace grader::scene

@@ -80,7 +80,11 @@ TEST_P(Golden, MatchesTheExpectedOutcome) {
     expected = json::parse(in);
     rubric = expected.at("rubric").get<std::string>();
   }
-  const CliRun run = runGrader("check --format json --rubric " + shellQuote(rubric) + " " + shellQuote(student.string()));
+  // A rubric is built in ("builtin:ID") or a file of the source tree ("rubrics/x.toml").
+  const std::string rubricArgument =
+      rubric.rfind("builtin:", 0) == 0 ? rubric : (fs::path(GRADER_SOURCE_DIR) / rubric).string();
+  const CliRun run =
+      runGrader("check --format json --rubric " + shellQuote(rubricArgument) + " " + shellQuote(student.string()));
   ASSERT_TRUE(run.err.empty()) << run.err;
   const json actual = outcomeOf(json::parse(run.out), run.exitCode, rubric);
 
@@ -137,14 +141,23 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
            std::tuple{"fault-reflect-wrong-sign", "colour", "reflect-wrong-sign:46"},
            std::tuple{"fault-vertex-in-object-space", "colour", "vertex-in-object-space:61"},
            std::tuple{"dani-lambert", "colour", ""},
+           std::tuple{"camera-light-view-again", "colour", "light-transformed-twice:62"},
+           std::tuple{"newer-skeleton-l-not-normalised", "colour", "l-not-normalised:61"},
        }) {
     const json expectedSets = std::string(fault).empty() ? json::array({json::array()})
                                                          : json::array({json::array({fault})});
     EXPECT_EQ(outcome(sample).at("diagnosis").at(output), expectedSets) << sample;
   }
-  // Correct shaders in every style: full marks and no fault.
+  // Each rubric variant grades what it asks for.
+  EXPECT_EQ(outcome("uniforms-still-constants").at("criteria").at("light-uniforms").at("passed"), false);
+  EXPECT_EQ(outcome("uniforms-still-constants").at("points"), 10.0);
+  EXPECT_EQ(outcome("light101-wrong-position").at("verdict"), "failed");
+  EXPECT_EQ(outcome("newer-skeleton-l-not-normalised").at("criteria").at("diffuse").at("points"), 2.0);  // 3 - 1
+
+  // Correct shaders in every style, under their rubrics: full marks and no fault.
   for (const char* correct : {"alba-phong-skeleton", "bernat-phong-compact", "carla-phong-constants",
-                              "style-mat4-normal-matrix", "style-newer-skeleton", "style-transpose-inverse"}) {
+                              "style-mat4-normal-matrix", "style-newer-skeleton", "style-transpose-inverse",
+                              "light101-constants", "uniforms-correct", "camera-light-correct", "exam-yellow-light"}) {
     const json o = outcome(correct);
     EXPECT_EQ(o.at("verdict"), "passed") << correct;
     EXPECT_EQ(o.at("diagnosis"), json({{"colour", json::array({json::array()})}, {"position", json::array({json::array()})}}))

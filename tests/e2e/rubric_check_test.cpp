@@ -31,7 +31,7 @@ TEST(RubricCheck, ARubricFileWithAnErrorIsAUsageError) {
   const CliRun run = runGrader("rubric check " + shellQuote(file.string()));
   std::filesystem::remove(file);
   EXPECT_EQ(run.exitCode, 3);
-  EXPECT_THAT(run.err, HasSubstr(":4:9: error: 'assignment.model' is \"gouraud\"\n  hint: use \"lambert\" or \"phong\""));
+  EXPECT_THAT(run.err, HasSubstr(":4:9: error: 'assignment.model' is \"gouraud\"\n  hint: use \"lambert\", \"phong\" or \"blinn-phong\""));
 }
 
 }  // namespace
