@@ -46,13 +46,16 @@ glm::dvec3 clampColour(const glm::dvec3& c) {
 }
 
 ColourComparison compareColours(const std::vector<glm::dvec3>& actual, const std::vector<glm::dvec3>& expected,
-                                const Tolerances& tolerances) {
+                                const Tolerances& tolerances, NonFinite nonFinite) {
   assert(actual.size() == expected.size());
   ColourComparison out;
   if (expected.empty()) return out;
+  const auto finite = [](const glm::dvec3& c) { return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z); };
   double sumSquares = 0.0;
-  std::size_t within = 0;
+  std::size_t within = 0, judged = 0;
   for (std::size_t v = 0; v < expected.size(); ++v) {
+    if (nonFinite == NonFinite::Skip && (!finite(actual[v]) || !finite(expected[v]))) continue;
+    ++judged;
     const glm::dvec3 a = clampColour(actual[v]);
     const glm::dvec3 e = clampColour(expected[v]);
     for (int c = 0; c < 3; ++c) {
@@ -66,8 +69,13 @@ ColourComparison compareColours(const std::vector<glm::dvec3>& actual, const std
       out.worstVertex = v;
     }
   }
-  out.rmsError = std::sqrt(sumSquares / (3.0 * static_cast<double>(expected.size())));
-  out.shareWithin = static_cast<double>(within) / static_cast<double>(expected.size());
+  if (2 * judged < expected.size()) {  // only reachable with NonFinite::Skip
+    out.shareWithin = 0.0;
+    out.matches = false;
+    return out;
+  }
+  out.rmsError = std::sqrt(sumSquares / (3.0 * static_cast<double>(judged)));
+  out.shareWithin = static_cast<double>(within) / static_cast<double>(judged);
   out.matches = out.shareWithin >= tolerances.vertexShare;
   return out;
 }

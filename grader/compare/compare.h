@@ -45,8 +45,15 @@ double vertexColourError(const glm::dvec3& actual, const glm::dvec3& expected, N
 /// non-finite position (unless both are the same non-finite value and nan is EqualToNan).
 double vertexPositionError(const glm::dvec4& actual, const glm::dvec4& expected, NanPolicy nan);
 
+/// How compareColours treats vertices whose raw colour is NaN or infinite on either side.
+enum class NonFinite {
+  Compare,  ///< compared as they are: a NaN is the largest error (grading against the reference)
+  Skip,     ///< left out (relations between a student's own outputs, where a NaN another term made says
+            ///< nothing about the relation); with fewer than half the vertices left, nothing matches
+};
+
 ColourComparison compareColours(const std::vector<glm::dvec3>& actual, const std::vector<glm::dvec3>& expected,
-                                const Tolerances& tolerances);
+                                const Tolerances& tolerances, NonFinite nonFinite = NonFinite::Compare);
 PositionComparison comparePositions(const std::vector<glm::dvec4>& actual,
                                     const std::vector<glm::dvec4>& expected, const Tolerances& tolerances);
 ScenarioComparison compareOutputs(const VertexOutputs& actual, const VertexOutputs& expected,

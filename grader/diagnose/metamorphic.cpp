@@ -23,7 +23,8 @@ MetamorphicCheck cameraInvariance(const std::vector<Scenario>& scenarios, const 
     if (!scenarios[s].cameraInvariantTo) continue;
     any = true;
     const compare::ColourComparison same =
-        compare::compareColours(student[s].colour, student[*scenarios[s].cameraInvariantTo].colour, tolerances);
+        compare::compareColours(student[s].colour, student[*scenarios[s].cameraInvariantTo].colour, tolerances,
+                                compare::NonFinite::Skip);
     if (!same.matches && check.holds) {
       check.holds = false;
       check.scenario = scenarios[s].id;
@@ -47,7 +48,8 @@ MetamorphicCheck blackLight(const scene::HarnessScene& scene, const std::vector<
   std::vector<glm::dvec3> ambient;
   for (const model::ShadedVertex& v : model::shadeScenario(scene, scenarios[*black], correct)) ambient.push_back(v.ambient);
   MetamorphicCheck check{id, relation, true, true, "", ""};
-  if (compare::compareColours(student[*black].colour, ambient, tolerances).matches) return check;
+  // NaNs here come from the specular term (pow overflowing, times the black colour): the diagnosis names them.
+  if (compare::compareColours(student[*black].colour, ambient, tolerances, compare::NonFinite::Skip).matches) return check;
   check.holds = false;
   check.scenario = scenarios[*black].id;
   const bool allBlack = std::all_of(student[*black].colour.begin(), student[*black].colour.end(),

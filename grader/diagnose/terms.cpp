@@ -15,19 +15,27 @@ std::vector<glm::dvec3> difference(const std::vector<glm::dvec3>& a, const std::
   return out;
 }
 
-/// Share of vertices where the two raw colours agree within the tolerance (NaN only matches NaN).
-double shareAgreeing(const std::vector<glm::dvec3>& actual, const std::vector<glm::dvec3>& expected, double tolerance) {
+/// Share of vertices where the two raw colours agree within the tolerance. With skipNonFinite, a vertex
+/// where the student's value is not finite is left out: for the ambient and diffuse terms such a NaN comes
+/// from the specular term (pow overflowing, times a zero colour), says nothing about them, and the diagnosis
+/// names its cause; the specular term owns its NaNs. With fewer than half the vertices left, the share is 0.
+double shareAgreeing(const std::vector<glm::dvec3>& actual, const std::vector<glm::dvec3>& expected, double tolerance,
+                     bool skipNonFinite) {
   if (expected.empty()) return 1.0;
-  std::size_t within = 0;
+  std::size_t within = 0, judged = 0;
   for (std::size_t v = 0; v < expected.size(); ++v) {
+    const bool finite = std::isfinite(actual[v].x) && std::isfinite(actual[v].y) && std::isfinite(actual[v].z);
+    if (skipNonFinite && !finite) continue;
+    ++judged;
     bool agrees = true;
     for (int c = 0; c < 3; ++c) {
       const double a = actual[v][c], e = expected[v][c];
-      agrees = agrees && ((std::isnan(a) && std::isnan(e)) || std::abs(a - e) <= tolerance * std::max(1.0, std::abs(e)));
+      agrees = agrees && std::abs(a - e) <= tolerance * std::max(1.0, std::abs(e));
     }
     within += agrees ? 1 : 0;
   }
-  return static_cast<double>(within) / static_cast<double>(expected.size());
+  if (2 * judged < expected.size()) return 0.0;
+  return static_cast<double>(within) / static_cast<double>(judged);
 }
 
 }  // namespace
@@ -57,7 +65,7 @@ std::vector<TermCheck> splitTerms(const scene::HarnessScene& scene, const std::v
   const VertexOutputs referenceBase = model::evaluateScenario(scene, scenarios[*base], correct);
 
   const auto judge = [&](TermCheck& term, const std::vector<glm::dvec3>& actual, const std::vector<glm::dvec3>& expected) {
-    term.shareWithin = shareAgreeing(actual, expected, tolerances.colour);
+    term.shareWithin = shareAgreeing(actual, expected, tolerances.colour, term.term != "specular");
     term.verdict = term.shareWithin >= tolerances.vertexShare ? TermVerdict::Right : TermVerdict::Wrong;
   };
   judge(terms[0], student[*black].colour, ambient);

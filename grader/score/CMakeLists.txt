@@ -1,3 +1,3 @@
 grader_stage(score
   SOURCES score.cpp power.cpp
-  DEPS grader_core grader_compare grader_diagnose grader_rubric grader_scene fmt::fmt)
+  DEPS grader_core grader_compare grader_diagnose grader_rubric grader_scene)

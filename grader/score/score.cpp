@@ -1,7 +1,5 @@
 #include "grader/score/score.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -81,10 +79,7 @@ void applyDeductions(const rubric::Criterion& c, const Evidence& evidence, Crite
   if (applied.empty()) return;
   r.points = std::max(0.0, c.points - total);
   r.deductions = std::move(applied);
-  std::string list;
-  for (const auto& [fault, points] : r.deductions)
-    list += (list.empty() ? "" : ", ") + fmt::format("-{:g} {}", points, model::faultKey(fault));
-  r.explanation += "; graded by the rubric's deductions: " + list;
+  r.explanation += "; graded by the rubric's deductions for the diagnosed faults";
 }
 
 CriterionResult evaluate(const rubric::Criterion& c, const Tolerances& tolerances, const scene::HarnessScene& scene,
@@ -133,7 +128,8 @@ CriterionResult evaluate(const rubric::Criterion& c, const Tolerances& tolerance
     if (c.check == CriterionCheck::CameraInvariance) {
       if (!scenario.cameraInvariantTo) continue;
       const compare::ColourComparison same = compare::compareColours(
-          evidence.student[s].colour, evidence.student[*scenario.cameraInvariantTo].colour, tolerances);
+          evidence.student[s].colour, evidence.student[*scenario.cameraInvariantTo].colour, tolerances,
+          compare::NonFinite::Skip);
       check = {same.matches, same.maxError, same.shareWithin, same.worstVertex};
     } else {
       if (!selects(c, scenario)) continue;

@@ -40,6 +40,15 @@ TEST(Compare, NaNCountsAsTheLargestError) {
   EXPECT_EQ(r.shareWithin, 0.5);
 }
 
+TEST(Compare, NonFiniteVerticesCanBeLeftOut) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<glm::dvec3> a{{nan, 0, 0}, {0.2, 0.2, 0.2}, {0.3, 0.3, 0.3}}, b{{0.1, 0.1, 0.1}, {0.2, 0.2, 0.2}, {0.3, 0.3, 0.3}};
+  EXPECT_FALSE(compareColours(a, b, {}).matches);
+  EXPECT_TRUE(compareColours(a, b, {}, NonFinite::Skip).matches);
+  const std::vector<glm::dvec3> mostlyNan{{nan, 0, 0}, {nan, 0, 0}, {0.3, 0.3, 0.3}};
+  EXPECT_FALSE(compareColours(mostlyNan, b, {}, NonFinite::Skip).matches);  // too few vertices left to judge
+}
+
 TEST(Compare, AFewVerticesOffTheTerminatorDoNotFailAScenario) {
   std::vector<glm::dvec3> expected(1000, glm::dvec3(0.5)), actual = expected;
   actual[10] = glm::dvec3(0.9);  // one vertex of 1000: 99.9% within

@@ -136,7 +136,8 @@ TEST_F(ScoreTest, DeductionsGiveExplicitPartialCreditForADiagnosedFault) {
   const Score s = scoreRun(r, scene, {scenarios, student, comparisons, &diagnosis, nullptr, true});
   EXPECT_EQ(s.points, 2.0);
   ASSERT_EQ(s.criteria[0].deductions.size(), 1u);
-  EXPECT_THAT(s.criteria[0].explanation, HasSubstr("graded by the rubric's deductions: -1 l-not-normalised"));
+  EXPECT_THAT(s.criteria[0].explanation, HasSubstr("graded by the rubric's deductions for the diagnosed faults"));
+  EXPECT_EQ(s.criteria[0].deductions[0].first, model::FaultId::LNotNormalised);
 
   // A diagnosed fault the criterion has no deduction for: the scenario share stands (all-or-nothing: 0).
   diagnosis.colour.matches = {{model::FaultSet{model::FaultId::LReversed}, 0.0}};
