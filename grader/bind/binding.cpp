@@ -9,7 +9,7 @@ namespace {
 
 using rubric::Role;
 
-enum class Place { Input, Uniform, UniformOrConstant, Output };
+enum class Place { Input, InputOrUniform, Uniform, UniformOrConstant, Output };
 
 struct RoleRule {
   Place place;
@@ -22,8 +22,9 @@ RoleRule ruleFor(Role role) {
     case Role::Normal: return {Place::Input, {GlslType::Vec3, GlslType::Vec4}};
     case Role::MaterialAmbient:
     case Role::MaterialDiffuse:
-    case Role::MaterialSpecular: return {Place::Input, {GlslType::Vec3, GlslType::Vec4}};
-    case Role::MaterialShininess: return {Place::Input, {GlslType::Float}};
+    case Role::MaterialSpecular: return {Place::InputOrUniform, {GlslType::Vec3, GlslType::Vec4}};
+    case Role::MaterialShininess: return {Place::InputOrUniform, {GlslType::Float}};
+    case Role::CameraPosition: return {Place::Uniform, {GlslType::Vec3, GlslType::Vec4}};
     case Role::Projection:
     case Role::View:
     case Role::Model: return {Place::Uniform, {GlslType::Mat4}};
@@ -62,6 +63,7 @@ std::string namesText(const std::vector<std::string>& names) {
 const char* placeText(Place place) {
   switch (place) {
     case Place::Input: return "an input (in)";
+    case Place::InputOrUniform: return "an input (in) or a uniform";
     case Place::Uniform: return "a uniform";
     case Place::UniformOrConstant: return "a uniform or a global constant";
     case Place::Output: return "an output (out)";
@@ -120,8 +122,16 @@ Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<r
     b.role = spec.role;
     const InterfaceVariable* variable = nullptr;
     const ConstantGlobal* constant = nullptr;
+    bool isUniform = rule.place == Place::Uniform || rule.place == Place::UniformOrConstant;
     switch (rule.place) {
       case Place::Input: variable = findByNames(shader.inputs, spec.names); break;
+      case Place::InputOrUniform:
+        variable = findByNames(shader.inputs, spec.names);
+        if (variable == nullptr) {
+          variable = findByNames(shader.uniforms, spec.names);
+          if (variable != nullptr) isUniform = true;
+        }
+        break;
       case Place::Output: variable = findByNames(shader.outputs, spec.names); break;
       case Place::Uniform: variable = findByNames(shader.uniforms, spec.names); break;
       case Place::UniformOrConstant:
@@ -131,14 +141,14 @@ Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<r
     }
     const std::string what = std::string("the ") + rubric::roleDescription(spec.role);
     if (variable != nullptr) {
-      b.kind = rule.place == Place::Input    ? BindingKind::Attribute
-               : rule.place == Place::Output ? BindingKind::Output
-                                             : BindingKind::Uniform;
+      b.kind = rule.place == Place::Output ? BindingKind::Output
+               : isUniform                 ? BindingKind::Uniform
+                                           : BindingKind::Attribute;
       b.name = variable->name;
       b.type = variable->type;
       b.live = variable->live;
       b.line = variable->line;
-      (rule.place == Place::Input ? boundInputs : boundUniforms).insert(variable->name);
+      (b.kind == BindingKind::Uniform ? boundUniforms : boundInputs).insert(variable->name);
     } else if (constant != nullptr) {
       b.kind = BindingKind::Constant;
       b.name = constant->name;
@@ -157,7 +167,10 @@ Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<r
                           "your shader has no " + std::string(rubric::roleDescription(spec.role)) +
                               ": the harness looks for " + placeText(rule.place) + " named " +
                               namesText(spec.names),
-                          "declare it with the lab's name, e.g. " + std::string(rule.place == Place::Input ? "in " : rule.place == Place::Output ? "out " : "uniform ") +
+                          "declare it with the lab's name, e.g. " +
+                              std::string(rule.place == Place::Input || rule.place == Place::InputOrUniform ? "in "
+                                          : rule.place == Place::Output                                   ? "out "
+                                                                                                          : "uniform ") +
                               glslTypeName(rule.types.front()) + " " + spec.names.front() + ";"});
       }
     } else if (std::find(rule.types.begin(), rule.types.end(), b.type) == rule.types.end()) {

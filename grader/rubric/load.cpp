@@ -225,10 +225,13 @@ void readInterface(Reader& r, const toml::table& root, Rubric& rubric) {
   r.onlyKeys(*t, "interface",
              {"position", "normal", "material_ambient", "material_diffuse", "material_specular",
               "material_shininess", "projection", "view", "model", "light_position", "light_colour",
-              "ambient_light", "output_colour", "optional", "uniforms"});
+              "ambient_light", "output_colour", "camera_position", "optional", "uniforms"});
   for (Role role : allRoles()) {
     RoleSpec& spec = rubric.roles[static_cast<std::size_t>(role)];
-    spec.names = r.strings(*t, "interface", roleKey(role), true).value_or(std::vector<std::string>{});
+    // The camera position is for shaders that light in world space: a rubric names it only then.
+    const bool needed = role != Role::CameraPosition;
+    spec.names = r.strings(*t, "interface", roleKey(role), needed).value_or(std::vector<std::string>{});
+    if (spec.names.empty()) spec.required = false;
   }
   if (const toml::node* uniforms = t->get("uniforms")) {
     const toml::table* table = uniforms->as_table();

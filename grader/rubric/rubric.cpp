@@ -27,6 +27,7 @@ constexpr std::array<RoleInfo, kRoleCount> kRoles{{
     {Role::LightColour, "light_colour", "light colour"},
     {Role::AmbientLight, "ambient_light", "ambient light colour"},
     {Role::OutputColour, "output_colour", "output colour"},
+    {Role::CameraPosition, "camera_position", "camera position uniform"},
 }};
 
 }  // namespace

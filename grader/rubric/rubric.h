@@ -18,7 +18,7 @@ namespace grader::rubric {
 enum class Role {
   Position,           ///< in: object-space vertex position (the lab's `vertex`)
   Normal,             ///< in: object-space normal
-  MaterialAmbient,    ///< in: matamb
+  MaterialAmbient,    ///< in: matamb (or a uniform: one material per object, as courses in the LearnOpenGL way)
   MaterialDiffuse,    ///< in: matdiff
   MaterialSpecular,   ///< in: matspec
   MaterialShininess,  ///< in: matshin
@@ -29,8 +29,9 @@ enum class Role {
   LightColour,        ///< uniform vec3, or a constant: colFocus
   AmbientLight,       ///< uniform vec3, or a constant: llumAmbient
   OutputColour,       ///< out vec3/vec4: fcolor
+  CameraPosition,     ///< uniform vec3: the camera in world space, for shaders that light in world space
 };
-inline constexpr std::size_t kRoleCount = 13;
+inline constexpr std::size_t kRoleCount = 14;
 
 /// The rubric key of a role ("light_position") and a phrase for students ("the light position").
 const char* roleKey(Role role);

@@ -18,8 +18,8 @@ std::vector<float> flatten(const std::vector<glm::dvec3>& values) {
   return out;
 }
 
-/// The value for a vec3-or-vec4 uniform: a vec4 light position is a point (w = 1).
-gl::UniformValue pointValue(const glm::dvec3& v, GlslType type) {
+/// The value for a vec3-or-vec4 uniform: a vec4 position is a point (w = 1); a vec4 colour is opaque (a = 1).
+gl::UniformValue vectorValue(const glm::dvec3& v, GlslType type) {
   if (type == GlslType::Vec4) return glm::vec4(glm::vec3(v), 1.0f);
   return glm::vec3(v);
 }
@@ -64,11 +64,18 @@ class BatchBuilder {
                  repeat({m.specular.x, m.specular.y, m.specular.z}, vertexCount));
     addAttribute(batch, Role::MaterialShininess, 1, repeat({m.shininess}, vertexCount));
 
+    // Materials as uniforms (one per object) when the shader declares them so.
+    addUniform(batch, Role::MaterialAmbient, vectorValue(m.ambient, binding_.of(Role::MaterialAmbient).type));
+    addUniform(batch, Role::MaterialDiffuse, vectorValue(m.diffuse, binding_.of(Role::MaterialDiffuse).type));
+    addUniform(batch, Role::MaterialSpecular, vectorValue(m.specular, binding_.of(Role::MaterialSpecular).type));
+    addUniform(batch, Role::MaterialShininess, static_cast<float>(m.shininess));
+    addUniform(batch, Role::CameraPosition,
+               vectorValue(glm::dvec3(glm::inverse(scenario.view)[3]), binding_.of(Role::CameraPosition).type));
     addUniform(batch, Role::Projection, glm::mat4(scenario.projection));
     addUniform(batch, Role::View, glm::mat4(scenario.view));
     addUniform(batch, Role::Model, glm::mat4(pose.model));
     addUniform(batch, Role::LightPosition,
-               pointValue(scenario.light.position, binding_.of(Role::LightPosition).type));
+               vectorValue(scenario.light.position, binding_.of(Role::LightPosition).type));
     addUniform(batch, Role::LightColour, glm::vec3(scenario.light.colour));
     addUniform(batch, Role::AmbientLight, glm::vec3(scenario.light.ambient));
     for (const bind::ExtraUniform& extra : binding_.extraUniforms) {

@@ -128,6 +128,32 @@ TEST(Binding, ExtraUniformsAndUnusedRolesAreReported) {
   EXPECT_THAT(messages, testing::Contains(HasSubstr("uniform 'stripes' is not part of the lab's interface")));
 }
 
+TEST(Binding, BindsAnotherCoursesNamesWithMaterialsAsUniformsAndTheCamera) {
+  ShaderInterface s;
+  s.inputs = {var("aPos", GlslType::Vec3, 2), var("aNormal", GlslType::Vec3, 3)};
+  s.uniforms = {var("model", GlslType::Mat4, 5),          var("view", GlslType::Mat4, 6),
+                var("projection", GlslType::Mat4, 7),     var("lightPos", GlslType::Vec3, 8),
+                var("lightColor", GlslType::Vec3, 9),     var("ambientLight", GlslType::Vec3, 10),
+                var("viewPos", GlslType::Vec3, 11),       var("materialAmbient", GlslType::Vec3, 12),
+                var("materialDiffuse", GlslType::Vec3, 13)};
+  s.outputs = {var("LightingColor", GlslType::Vec3, 4)};
+  Result<rubric::Rubric> generic =
+      rubric::loadRubricFile(std::string(GRADER_SOURCE_DIR) + "/rubrics/generic-world-space.toml");
+  ASSERT_TRUE(generic.ok()) << formatDiagnostic(generic.diagnostics().front());
+  Result<Binding> b = bindInterface(s, generic->roles, "gouraud.vs");
+  ASSERT_TRUE(b.ok()) << formatDiagnostic(b.diagnostics().front());
+  EXPECT_EQ(b->of(Role::MaterialDiffuse).kind, BindingKind::Uniform);
+  EXPECT_EQ(b->of(Role::CameraPosition).name, "viewPos");
+  EXPECT_EQ(b->of(Role::MaterialSpecular).kind, BindingKind::Absent);  // optional there
+  EXPECT_TRUE(b->extraUniforms.empty());
+}
+
+TEST(Binding, ALabRubricNeedsNoCameraPosition) {
+  Result<Binding> b = bindInterface(labInterface(), labRoles(), "a.vert");
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(b->of(Role::CameraPosition).kind, BindingKind::Absent);
+}
+
 TEST(Binding, ExtraUniformsTakeTheRubricsValues) {
   ShaderInterface s = labInterface();
   s.uniforms.push_back(var("stripes", GlslType::Int, 20));

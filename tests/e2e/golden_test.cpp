@@ -143,6 +143,7 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
            std::tuple{"dani-lambert", "colour", ""},
            std::tuple{"camera-light-view-again", "colour", "light-transformed-twice:62"},
            std::tuple{"newer-skeleton-l-not-normalised", "colour", "l-not-normalised:61"},
+           std::tuple{"generic-world-space-normal-matrix", "colour", "normal-matrix-no-inverse-transpose:27"},
        }) {
     const json expectedSets = std::string(fault).empty() ? json::array({json::array()})
                                                          : json::array({json::array({fault})});
@@ -157,7 +158,8 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
   // Correct shaders in every style, under their rubrics: full marks and no fault.
   for (const char* correct : {"alba-phong-skeleton", "bernat-phong-compact", "carla-phong-constants",
                               "style-mat4-normal-matrix", "style-newer-skeleton", "style-transpose-inverse",
-                              "light101-constants", "uniforms-correct", "camera-light-correct", "exam-yellow-light"}) {
+                              "light101-constants", "uniforms-correct", "camera-light-correct", "exam-yellow-light",
+                              "generic-world-space"}) {
     const json o = outcome(correct);
     EXPECT_EQ(o.at("verdict"), "passed") << correct;
     EXPECT_EQ(o.at("diagnosis"), json({{"colour", json::array({json::array()})}, {"position", json::array({json::array()})}}))
