@@ -1,6 +1,7 @@
 #include "grader/rubric/load.h"
 
 #include "grader/rubric/builtin.h"
+#include "grader/scene/scenarios.h"
 
 #include <algorithm>
 #include <cmath>
@@ -301,7 +302,55 @@ void readLight(Reader& r, const toml::table& root, Rubric& rubric) {
 void readScenarios(Reader& r, const toml::table& root, Rubric& rubric) {
   const toml::table* t = r.table(root, "", "scenarios", false);
   if (t == nullptr) return;
-  r.onlyKeys(*t, "scenarios", {"set", "only", "exclude"});
+  r.onlyKeys(*t, "scenarios", {"set", "only", "exclude", "extra"});
+  if (const toml::node* extra = t->get("extra")) {
+    if (!extra->is_array_of_tables()) {
+      r.error(extra, "'scenarios.extra' must be [[scenarios.extra]] tables");
+    } else {
+      // Scenario ids of the default set, to check `from` and clashes (the set does not depend on the light).
+      const std::vector<Scenario> defaults = scene::defaultScenarios(scene::makeHarnessScene(), {}, LightSpace::World);
+      std::vector<std::string> ids;
+      for (const Scenario& s : defaults) ids.push_back(s.id);
+      for (const toml::node& item : *extra->as_array()) {
+        const toml::table& e = *item.as_table();
+        const std::string path = "scenarios.extra";
+        r.onlyKeys(e, path, {"id", "description", "from", "tags", "camera", "light_position", "light_colour", "ambient",
+                             "scale", "shininess", "no_specular"});
+        scene::ScenarioChange change;
+        change.id = r.string(e, path, "id", true).value_or("");
+        if (std::find(ids.begin(), ids.end(), change.id) != ids.end()) {
+          r.error(e.get("id"), "scenario id '" + change.id + "' is taken", "give the extra scenario its own id");
+        }
+        ids.push_back(change.id);
+        change.description = r.string(e, path, "description", false).value_or("added by the rubric");
+        change.from = r.string(e, path, "from", false).value_or("base");
+        if (std::find(ids.begin(), ids.end(), change.from) == ids.end()) {
+          r.error(e.get("from"), "'scenarios.extra.from' names '" + change.from + "', which is no scenario",
+                  "start from a scenario of the set, e.g. \"base\"");
+        }
+        change.tags = r.strings(e, path, "tags", false).value_or(std::vector<std::string>{"extra"});
+        if (const toml::table* camera = r.table(e, path, "camera", false)) {
+          r.onlyKeys(*camera, path + ".camera", {"azimuth", "elevation", "roll", "distance"});
+          scene::ScenarioChange::Camera c;
+          c.azimuthDegrees = r.number(*camera, path + ".camera", "azimuth", false, -360, 360).value_or(c.azimuthDegrees);
+          c.elevationDegrees = r.number(*camera, path + ".camera", "elevation", false, -89, 89).value_or(c.elevationDegrees);
+          c.rollDegrees = r.number(*camera, path + ".camera", "roll", false, -180, 180).value_or(c.rollDegrees);
+          c.distance = r.number(*camera, path + ".camera", "distance", false, 2, 30).value_or(c.distance);
+          change.camera = c;
+        }
+        change.lightPosition = r.vec3(e, path, "light_position", false, -1e4, 1e4);
+        change.lightColour = r.vec3(e, path, "light_colour", false, 0.0, 1.0);
+        change.ambient = r.vec3(e, path, "ambient", false, 0.0, 1.0);
+        change.scale = r.vec3(e, path, "scale", false, 0.05, 20.0);
+        change.shininess = r.number(e, path, "shininess", false, 0.0, 1000.0);
+        if (const toml::node* flag = e.get("no_specular")) {
+          if (!flag->is_boolean()) r.error(flag, "'scenarios.extra.no_specular' must be true or false");
+          change.noSpecular = flag->value_or(false);
+        }
+        rubric.extraScenarios.push_back(std::move(change));
+      }
+    }
+  }
   rubric.scenariosOnly = r.strings(*t, "scenarios", "only", false).value_or(std::vector<std::string>{});
   rubric.scenariosExclude = r.strings(*t, "scenarios", "exclude", false).value_or(std::vector<std::string>{});
   if (std::optional<std::string> set = r.string(*t, "scenarios", "set", false)) {

@@ -65,7 +65,13 @@ std::vector<Scenario> rubricScenarios(const Rubric& rubric, const scene::Harness
     return std::any_of(names.begin(), names.end(), [&](const std::string& n) { return n == s.id || s.hasTag(n); });
   };
   const bool fixedLight = rubric.lightFrom == Rubric::LightFrom::Rubric;
-  return scene::selectScenarios(scene::defaultScenarios(scene, rubric.light, rubric.lightSpace), [&](const Scenario& s) {
+  std::vector<Scenario> all = scene::defaultScenarios(scene, rubric.light, rubric.lightSpace);
+  for (const scene::ScenarioChange& change : rubric.extraScenarios) {
+    // The loader checked that `from` names a scenario of the set.
+    const std::optional<std::size_t> from = findScenario(all, change.from);
+    all.push_back(scene::changedScenario(all[from.value_or(0)], change));
+  }
+  return scene::selectScenarios(all, [&](const Scenario& s) {
     if (fixedLight && (s.hasTag("light-position") || s.hasTag("light-colour") || s.hasTag("ambient"))) return false;
     if (!rubric.scenariosOnly.empty() && !named(s, rubric.scenariosOnly)) return false;
     return !named(s, rubric.scenariosExclude);

@@ -11,6 +11,7 @@
 #include "grader/core/tolerances.h"
 #include "grader/model/lighting_model.h"
 #include "grader/scene/harness_scene.h"
+#include "grader/scene/scenarios.h"
 
 namespace grader::rubric {
 
@@ -115,6 +116,7 @@ struct Rubric {
   std::string scenarioSet = "default";
   std::vector<std::string> scenariosOnly;     ///< keep only scenarios with one of these ids or tags (empty: all)
   std::vector<std::string> scenariosExclude;  ///< drop scenarios with one of these ids or tags
+  std::vector<scene::ScenarioChange> extraScenarios;  ///< [[scenarios.extra]]: appended after the set
   std::vector<Criterion> criteria;
   Tolerances tolerances;
   Limits limits;

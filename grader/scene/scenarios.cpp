@@ -160,6 +160,27 @@ std::vector<Scenario> defaultScenarios(const HarnessScene& scene, const Light& b
   return set.take();
 }
 
+Scenario changedScenario(const Scenario& from, const ScenarioChange& change) {
+  Scenario s = from;
+  s.id = change.id;
+  s.description = change.description;
+  s.tags = change.tags;
+  s.cameraInvariantTo.reset();
+  if (change.camera) {
+    setCamera(s, change.camera->azimuthDegrees, change.camera->elevationDegrees, change.camera->rollDegrees,
+              change.camera->distance);
+  }
+  if (change.lightPosition) s.light.position = *change.lightPosition;
+  if (change.lightColour) s.light.colour = *change.lightColour;
+  if (change.ambient) s.light.ambient = *change.ambient;
+  if (change.scale) transformObjects(s, glm::scale(glm::dmat4(1.0), *change.scale));
+  for (ObjectPose& object : s.objects) {
+    if (change.shininess) object.material.shininess = *change.shininess;
+    if (change.noSpecular) object.material.specular = glm::dvec3(0.0);
+  }
+  return s;
+}
+
 std::vector<Scenario> selectScenarios(const std::vector<Scenario>& scenarios,
                                       const std::function<bool(const Scenario&)>& keep) {
   std::vector<std::optional<std::size_t>> newIndex(scenarios.size());

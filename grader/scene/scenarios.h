@@ -14,6 +14,8 @@
 ///   lambert         every material has matspec = 0: the output is ambient + diffuse only
 
 #include <functional>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "grader/core/scenario.h"
@@ -31,6 +33,26 @@ glm::dmat4 orbitCamera(glm::dvec3 target, double distance, double azimuthDegrees
 /// `lightSpace`). Scenario ids are unique; scenario 0 is "base". Camera-only scenarios get
 /// cameraInvariantTo only for a world-space (scene) light: a camera light moves with the camera.
 std::vector<Scenario> defaultScenarios(const HarnessScene& scene, const Light& baseLight, LightSpace lightSpace);
+
+/// A scenario a rubric adds: a copy of an existing scenario with some things changed. Unset fields keep
+/// the copied scenario's values.
+struct ScenarioChange {
+  std::string id;
+  std::string description;
+  std::string from = "base";  ///< the id of the scenario to start from
+  std::vector<std::string> tags;
+  struct Camera {
+    double azimuthDegrees = 30.0, elevationDegrees = 25.0, rollDegrees = 0.0, distance = 11.0;
+  };
+  std::optional<Camera> camera;
+  std::optional<glm::dvec3> lightPosition, lightColour, ambient;
+  std::optional<glm::dvec3> scale;  ///< every object scaled about its own centre
+  std::optional<double> shininess;  ///< every material's shininess
+  bool noSpecular = false;          ///< every material's matspec = 0
+};
+
+/// The scenario `change` describes, from `from`. The camera orbits the harness scene's target.
+Scenario changedScenario(const Scenario& from, const ScenarioChange& change);
 
 /// The scenarios `keep` accepts, in order, with cameraInvariantTo re-pointed at the kept base (and dropped
 /// when its base is not kept).

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "grader/rubric/load.h"
+#include "grader/scene/scenarios.h"
 
 namespace grader::rubric {
 namespace {
@@ -171,6 +172,46 @@ TEST(Rubric, DeductionsNameRealFaultsAndStayWithinThePoints) {
             "42: criterion 'colour' has term \"glossy\"");
   EXPECT_EQ(onlyError(replaced(validRubric(), "check = \"colour\"", "check = \"fault-absent\"")),
             "38: missing key 'criteria.fault' (a string)");
+}
+
+TEST(Rubric, AddsAndSelectsScenarios) {
+  const std::string text = validRubric() + R"(
+[scenarios]
+exclude = ["projection"]
+
+[[scenarios.extra]]
+id = "low-sun"
+description = "a light low over the floor"
+light_position = [10.0, 0.5, 0.0]
+camera = { azimuth = 200.0, elevation = 10.0 }
+scale = [1.0, 2.0, 1.0]
+tags = ["light-position", "model"]
+)";
+  Result<Rubric> r = parseRubric(text, "exam.toml");
+  ASSERT_TRUE(r.ok()) << formatDiagnostic(r.diagnostics().front());
+  const std::vector<Scenario> scenarios = rubricScenarios(*r, scene::makeHarnessScene());
+  EXPECT_EQ(findScenario(scenarios, "projection-ortho"), std::nullopt);
+  const std::optional<std::size_t> sun = findScenario(scenarios, "low-sun");
+  ASSERT_TRUE(sun);
+  EXPECT_EQ(scenarios[*sun].light.position, glm::dvec3(10.0, 0.5, 0.0));
+  EXPECT_EQ(scenarios[*sun].light.colour, glm::dvec3(0.8));  // from base, as the rubric's light
+  EXPECT_NE(scenarios[*sun].view, scenarios[0].view);
+  EXPECT_TRUE(scenarios[*sun].hasTag("model"));
+  for (const Scenario& s : scenarios) {
+    if (s.cameraInvariantTo) {
+      EXPECT_EQ(scenarios[*s.cameraInvariantTo].id, "lambert-base") << s.id;
+    }
+  }
+}
+
+TEST(Rubric, AnExtraScenarioStartsFromAScenarioThatExists) {
+  EXPECT_THAT(parseRubric(validRubric() + "\n[[scenarios.extra]]\nid = \"x\"\nfrom = \"nowhere\"\n", "exam.toml")
+                  .diagnostics()
+                  .front()
+                  .message,
+              HasSubstr("'scenarios.extra.from' names 'nowhere', which is no scenario"));
+  EXPECT_THAT(parseRubric(validRubric() + "\n[[scenarios.extra]]\nid = \"base\"\n", "exam.toml").diagnostics().front().message,
+              HasSubstr("scenario id 'base' is taken"));
 }
 
 TEST(Rubric, MissingFileSaysSo) {
