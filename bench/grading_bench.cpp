@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
   {
     model::ReferenceSettings faulty = correct;
     faulty.faults = model::FaultSet{model::FaultId::LNotNormalised};
-    for (const Scenario& s : scenarios) oneFault.push_back(model::evaluateScenario(scene, s, faulty));
+    oneFault = model::simulateShader(scene, scenarios, faulty);
     for (VertexOutputs& o : unexplained)
       for (std::size_t v = 0; v < o.size(); v += 3) o.colour[v] = glm::dvec3(0.5, 0.1, 0.9);
   }

@@ -152,4 +152,16 @@ VertexOutputs evaluateScenario(const scene::HarnessScene& scene, const Scenario&
   return out;
 }
 
+std::vector<VertexOutputs> simulateShader(const scene::HarnessScene& scene, const std::vector<Scenario>& scenarios,
+                                          const ReferenceSettings& settings) {
+  std::vector<VertexOutputs> outputs;
+  for (const Scenario& s : scenarios) {
+    VertexOutputs o = evaluateScenario(scene, s, settings);
+    for (glm::dvec3& c : o.colour) c = glm::dvec3(glm::vec3(c));
+    for (glm::dvec4& p : o.clipPosition) p = glm::dvec4(glm::vec4(p));
+    outputs.push_back(std::move(o));
+  }
+  return outputs;
+}
+
 }  // namespace grader::model

@@ -89,4 +89,10 @@ std::vector<ShadedVertex> shadeScenario(const scene::HarnessScene& scene, const 
 VertexOutputs evaluateScenario(const scene::HarnessScene& scene, const Scenario& scenario,
                                const ReferenceSettings& settings);
 
+/// The outputs a GL would capture from a shader that is this model (faults included): every scenario, each
+/// value rounded to float as a shader computes it. What fault matching and power analysis hand over as a
+/// simulated student.
+std::vector<VertexOutputs> simulateShader(const scene::HarnessScene& scene, const std::vector<Scenario>& scenarios,
+                                          const ReferenceSettings& settings);
+
 }  // namespace grader::model

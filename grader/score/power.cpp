@@ -13,15 +13,10 @@ FaultPower analyse(const model::FaultSet& truth, const rubric::Rubric& rubric, c
                    const std::vector<VertexOutputs>& reference) {
   model::ReferenceSettings settings = correct;
   settings.faults = truth;
-  std::vector<VertexOutputs> student;
+  const std::vector<VertexOutputs> student = model::simulateShader(scene, scenarios, settings);
   std::vector<compare::ScenarioComparison> comparisons;
-  for (std::size_t s = 0; s < scenarios.size(); ++s) {
-    VertexOutputs o = model::evaluateScenario(scene, scenarios[s], settings);
-    for (glm::dvec3& c : o.colour) c = glm::dvec3(glm::vec3(c));  // as a GL gives them: floats
-    for (glm::dvec4& p : o.clipPosition) p = glm::dvec4(glm::vec4(p));
-    comparisons.push_back(compare::compareOutputs(o, reference[s], rubric.tolerances));
-    student.push_back(std::move(o));
-  }
+  for (std::size_t s = 0; s < scenarios.size(); ++s)
+    comparisons.push_back(compare::compareOutputs(student[s], reference[s], rubric.tolerances));
 
   FaultPower power;
   power.faults = truth;

@@ -18,14 +18,7 @@ class FaultMatchingTest : public testing::Test {
   std::vector<VertexOutputs> studentWith(const FaultSet& faults) const {
     model::ReferenceSettings settings = correct;
     settings.faults = faults;
-    std::vector<VertexOutputs> outputs;
-    for (const Scenario& s : scenarios) {
-      VertexOutputs o = model::evaluateScenario(scene, s, settings);
-      for (glm::dvec3& c : o.colour) c = glm::dvec3(glm::vec3(c));
-      for (glm::dvec4& p : o.clipPosition) p = glm::dvec4(glm::vec4(p));
-      outputs.push_back(std::move(o));
-    }
-    return outputs;
+    return model::simulateShader(scene, scenarios, settings);
   }
 
   Diagnosis diagnose(const FaultSet& faults) const {

@@ -17,9 +17,7 @@ class Metamorphic : public testing::Test {
   std::vector<VertexOutputs> studentWith(const model::FaultSet& faults) const {
     model::ReferenceSettings settings = correct;
     settings.faults = faults;
-    std::vector<VertexOutputs> outputs;
-    for (const Scenario& s : scenarios) outputs.push_back(model::evaluateScenario(scene, s, settings));
-    return outputs;
+    return model::simulateShader(scene, scenarios, settings);
   }
 
   /// "id: explanation" of every check that does not hold.
