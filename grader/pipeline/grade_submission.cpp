@@ -58,10 +58,11 @@ std::string compileErrorSummary(const Diagnostics& diagnostics) {
   return summary;
 }
 
-void finishNotRun(SubmissionResult& result, const rubric::Rubric& rubric, Verdict verdict, std::string summary) {
+void finishNotRun(SubmissionResult& result, const rubric::Rubric& rubric, Verdict verdict, std::string summary,
+                  score::Reached reached = score::Reached::Nothing) {
   result.verdict = verdict;
   result.summary = std::move(summary);
-  result.score = score::scoreNotRun(rubric, result.summary);
+  result.score = score::scoreNotRun(rubric, result.summary, reached);
 }
 
 }  // namespace
@@ -221,7 +222,8 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
       break;
     case batch::WorkerStatus::InterfaceError:
       finishNotRun(result, rubric, Verdict::InterfaceError,
-                   "the shader compiles, but the harness cannot run it: " + firstError(worker.diagnostics));
+                   "the shader compiles, but the harness cannot run it: " + firstError(worker.diagnostics),
+                   score::Reached::Compiled);
       break;
     case batch::WorkerStatus::DrawFailed:
     case batch::WorkerStatus::InternalError:

@@ -379,7 +379,8 @@ void readCriteria(Reader& r, const toml::table& root, Rubric& rubric) {
     sum += c.points;
     if (std::optional<std::string> check = r.string(t, "criteria", "check", true)) {
       bool known = false;
-      for (CriterionCheck k : {CriterionCheck::Compiles, CriterionCheck::Position, CriterionCheck::Colour,
+      for (CriterionCheck k : {CriterionCheck::Compiles, CriterionCheck::Interface, CriterionCheck::Position,
+                               CriterionCheck::Colour,
                                CriterionCheck::CameraInvariance, CriterionCheck::Term, CriterionCheck::FaultAbsent,
                                CriterionCheck::LightUniforms}) {
         if (*check == criterionCheckName(k)) {
@@ -389,7 +390,8 @@ void readCriteria(Reader& r, const toml::table& root, Rubric& rubric) {
       }
       if (!known)
         r.error(t.get("check"), "criterion '" + c.id + "' has check \"" + *check + "\"",
-                "use one of: compiles, position, colour, camera-invariance, term, fault-absent, light-uniforms");
+                "use one of: compiles, interface, position, colour, camera-invariance, term, fault-absent, "
+                "light-uniforms");
     }
     if (std::optional<std::string> credit = r.string(t, "criteria", "credit", false)) {
       if (*credit == "all-or-nothing") {

@@ -50,6 +50,7 @@ std::array<Role, kRoleCount> allRoles() {
 const char* criterionCheckName(CriterionCheck check) {
   switch (check) {
     case CriterionCheck::Compiles: return "compiles";
+    case CriterionCheck::Interface: return "interface";
     case CriterionCheck::Position: return "position";
     case CriterionCheck::Colour: return "colour";
     case CriterionCheck::CameraInvariance: return "camera-invariance";

@@ -54,7 +54,8 @@ struct UniformSetting {
 };
 
 enum class CriterionCheck {
-  Compiles,          ///< the shader compiles, links and binds to the harness
+  Compiles,          ///< the shader compiles and links (glslang and the GL)
+  Interface,         ///< it has every input, uniform and output the harness needs (it binds)
   Position,          ///< gl_Position = proj*view*TG*vertex in the selected scenarios
   Colour,            ///< the output colour matches the reference in the selected scenarios
   CameraInvariance,  ///< ambient+diffuse unchanged when only the camera moves (a scene light)

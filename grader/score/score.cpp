@@ -86,8 +86,9 @@ CriterionResult evaluate(const rubric::Criterion& c, const Tolerances& tolerance
                          const Evidence& evidence) {
   CriterionResult r{c.id, c.title, c.check, 0.0, c.points, false, 0, 0, std::nullopt, "", {}};
   switch (c.check) {
-    case CriterionCheck::Compiles:
-      return passOrFail(c, true, "the shader compiles, links and has every input, uniform and output the harness needs");
+    case CriterionCheck::Compiles: return passOrFail(c, true, "the shader compiles and links");
+    case CriterionCheck::Interface:
+      return passOrFail(c, true, "the shader has every input, uniform and output the harness needs");
     case CriterionCheck::LightUniforms:
       return passOrFail(c, evidence.lightFromUniforms,
                         evidence.lightFromUniforms
@@ -205,10 +206,15 @@ Score scoreRun(const rubric::Rubric& rubric, const scene::HarnessScene& scene, c
   return score;
 }
 
-Score scoreNotRun(const rubric::Rubric& rubric, const std::string& reason) {
+Score scoreNotRun(const rubric::Rubric& rubric, const std::string& reason, Reached reached) {
   Score score;
   for (const rubric::Criterion& c : rubric.criteria) {
-    score.criteria.push_back({c.id, c.title, c.check, 0.0, c.points, false, 0, 0, std::nullopt, reason, {}});
+    if (c.check == CriterionCheck::Compiles && reached == Reached::Compiled) {
+      score.criteria.push_back(passOrFail(c, true, "the shader compiles and links"));
+      score.points += c.points;
+    } else {
+      score.criteria.push_back({c.id, c.title, c.check, 0.0, c.points, false, 0, 0, std::nullopt, reason, {}});
+    }
     score.maxPoints += c.points;
   }
   return score;

@@ -63,8 +63,11 @@ bool selects(const rubric::Criterion& criterion, const Scenario& scenario);
 /// Scores a shader that compiled, bound and ran in every scenario.
 Score scoreRun(const rubric::Rubric& rubric, const scene::HarnessScene& scene, const Evidence& evidence);
 
-/// Scores a shader that could not be run (it did not compile, bind, or finish): every criterion gets 0,
-/// with `reason` as its explanation.
-Score scoreNotRun(const rubric::Rubric& rubric, const std::string& reason);
+/// How far a shader that could not be run got.
+enum class Reached { Nothing, Compiled };
+
+/// Scores a shader that could not be run (it did not compile, bind, or finish): every criterion gets 0
+/// with `reason` as its explanation, except `compiles` when the shader compiled (it lacked an interface).
+Score scoreNotRun(const rubric::Rubric& rubric, const std::string& reason, Reached reached = Reached::Nothing);
 
 }  // namespace grader::score

@@ -102,6 +102,8 @@ TEST_F(BadInput, MissingRequiredInput) {
   EXPECT_EQ(r["verdict"], "interface-error");
   EXPECT_THAT(r.dump(), HasSubstr("your shader has no vertex normal input: the harness looks for an input (in) "
                                   "named 'normal' or 'N'"));
+  EXPECT_EQ(r["points"], 1);  // it compiles: the compiles criterion is earned, nothing else can be checked
+  EXPECT_EQ(r["criteria"][0]["passed"], true);
 }
 
 TEST_F(BadInput, NaNOutputsAreGradedNotFatal) {

@@ -177,6 +177,22 @@ TEST_F(ScoreTest, FaultAbsentTermAndLightUniformCriteria) {
   EXPECT_EQ(s.points, 2.0);
 }
 
+TEST(ScoreNotRun, AShaderThatCompiledButLacksItsInterfaceKeepsTheCompilesPoints) {
+  rubric::Rubric r;
+  r.criteria.resize(3);
+  r.criteria[0].check = CriterionCheck::Compiles;
+  r.criteria[0].points = 1;
+  r.criteria[1].check = CriterionCheck::Interface;
+  r.criteria[1].points = 1;
+  r.criteria[2].check = CriterionCheck::Colour;
+  r.criteria[2].points = 4;
+  const Score s = scoreNotRun(r, "no normal", Reached::Compiled);
+  EXPECT_EQ(s.points, 1.0);
+  EXPECT_TRUE(s.criteria[0].passed);
+  EXPECT_FALSE(s.criteria[1].passed);
+  EXPECT_EQ(s.criteria[1].explanation, "no normal");
+}
+
 TEST(ScoreNotRun, EveryCriterionGetsZeroWithTheReason) {
   rubric::Rubric r;
   r.criteria.resize(2);
