@@ -43,11 +43,11 @@ int main(int argc, char** argv) {
                 name, cases->size(), exact, ambiguous, smaller, undetected, other);
   }
   for (const score::FaultPower& p : analysis.pairs) {
-    if (p.detected && !p.recognised && !p.explainedBySmaller && !p.alternatives.empty()) {
-      std::string faults;
-      for (model::FaultId f : p.faults.list()) faults += (faults.empty() ? "" : " + ") + std::string(model::faultKey(f));
-      std::printf("    indistinguishable: %s\n", faults.c_str());
-    }
+    const bool ambiguous = p.detected && !p.recognised && !p.explainedBySmaller && !p.alternatives.empty();
+    if (!ambiguous && p.detected) continue;
+    std::string faults;
+    for (model::FaultId f : p.faults.list()) faults += (faults.empty() ? "" : " + ") + std::string(model::faultKey(f));
+    std::printf("    %s: %s\n", ambiguous ? "indistinguishable" : "cancel out", faults.c_str());
   }
   std::sort(seconds.begin(), seconds.end());
   std::printf("  search: median %.2f ms, max %.2f ms per diagnosis\n", seconds[seconds.size() / 2] * 1e3,
