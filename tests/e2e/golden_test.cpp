@@ -159,7 +159,7 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
   for (const char* correct : {"alba-phong-skeleton", "bernat-phong-compact", "carla-phong-constants",
                               "style-mat4-normal-matrix", "style-newer-skeleton", "style-transpose-inverse",
                               "light101-constants", "uniforms-correct", "camera-light-correct", "exam-yellow-light",
-                              "generic-world-space"}) {
+                              "generic-world-space", "generic-world-space-blinn"}) {
     const json o = outcome(correct);
     EXPECT_EQ(o.at("verdict"), "passed") << correct;
     EXPECT_EQ(o.at("diagnosis"), json({{"colour", json::array({json::array()})}, {"position", json::array({json::array()})}}))
