@@ -186,6 +186,17 @@ TEST(Explain, ListsTheCatalogueAndExplainsOneFaultInTheCoursesLanguages) {
   EXPECT_THAT(unknown.err, HasSubstr("did you mean one of: light-not-in-eye-space, light-transformed-twice"));
 }
 
+TEST(Grade, TheReadmesMainJobGradesEverySampleAndExitsZero) {
+  // README command 1: `grader grade submissions-sample` with the default rubric.
+  const CliRun run = runGrader("grade " + shellQuote(std::string(GRADER_SOURCE_DIR) + "/submissions-sample"));
+  EXPECT_EQ(run.exitCode, 0) << run.out;
+  EXPECT_THAT(run.out, HasSubstr("ferran-normal-matrix-no-inverse          failed              4/10"));
+  EXPECT_THAT(run.out, HasSubstr("NormalMatrix without the inverse transpose"));
+  const std::size_t count = static_cast<std::size_t>(std::distance(
+      fs::directory_iterator(std::string(GRADER_SOURCE_DIR) + "/submissions-sample"), fs::directory_iterator{}));
+  EXPECT_THAT(run.out, HasSubstr(std::to_string(count) + " submissions, "));
+}
+
 TEST_F(BadInput, GradeOfAFolderWithoutSubmissionsIsAUsageError) {
   const CliRun run = runGrader("grade " + shellQuote(dir.string()));
   EXPECT_EQ(run.exitCode, 3);
