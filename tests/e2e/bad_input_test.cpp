@@ -88,10 +88,12 @@ TEST_F(BadInput, FragmentShaderGivenAsVertexShader) {
 TEST_F(BadInput, NoMain) {
   std::string source = phong();
   source.replace(source.find("void main()"), 11, "void mian()");
-  const json r = check(write("nomain.vert", source));
+  const json r = check(write("entry.vert", source));
   EXPECT_EQ(r["exitCode"], 1);
   EXPECT_EQ(r["verdict"], "compile-error");
-  EXPECT_THAT(r.dump(), HasSubstr("main"));
+  ASSERT_EQ(r["diagnostics"].size(), 1u);
+  EXPECT_THAT(r["diagnostics"][0]["message"].get<std::string>(), HasSubstr("Missing entry point"));
+  EXPECT_EQ(r["diagnostics"][0]["hint"], "the shader has no void main(): every shader needs one (check its spelling)");
 }
 
 TEST_F(BadInput, MissingRequiredInput) {
