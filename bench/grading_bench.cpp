@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "grader/batch/worker_job.h"
+#include "grader/sandbox/worker_job.h"
 #include "grader/diagnose/fault_matching.h"
 #include "grader/pipeline/grade_submission.h"
 #include "grader/model/lighting_model.h"
@@ -83,13 +83,13 @@ int main(int argc, char** argv) {
   const std::vector<Scenario> scenarios = scene::defaultScenarios(scene, rubric.light, rubric.lightSpace);
   const pipeline::GradingSetup setup = pipeline::makeGradingSetup(rubric, GRADER_WORKER_EXE);
   const glsl::GlslangProcess glslang;
-  batch::WorkerContext context{glslang, scene, nullptr};
-  const batch::WorkerRequest request{sample, "basicLlumShader.vert", rubric.roles, rubric.uniforms, scenarios};
+  sandbox::WorkerContext context{glslang, scene, nullptr};
+  const sandbox::WorkerRequest request{sample, "basicLlumShader.vert", rubric.roles, rubric.uniforms, scenarios};
 
   // Warm the worker as a batch would be: glslang's tables and the GL context exist before the first job.
-  batch::WorkerResult warm = batch::performJob(context, request, [](const std::string&) {});
-  if (warm.status != batch::WorkerStatus::Ok) {
-    std::fprintf(stderr, "the sample did not run: %s\n", batch::workerStatusName(warm.status));
+  sandbox::WorkerResult warm = sandbox::performJob(context, request, [](const std::string&) {});
+  if (warm.status != sandbox::WorkerStatus::Ok) {
+    std::fprintf(stderr, "the sample did not run: %s\n", sandbox::workerStatusName(warm.status));
     return 1;
   }
   gl::GlBackend& backend = *context.backend;
@@ -119,9 +119,9 @@ int main(int argc, char** argv) {
         backend.releaseProgram(*build.program);
       }));
     };
-    batch::WorkerResult result;
+    sandbox::WorkerResult result;
     const auto measureJob = [&] {
-      job.push_back(seconds([&] { result = batch::performJob(context, request, [](const std::string&) {}); }));
+      job.push_back(seconds([&] { result = sandbox::performJob(context, request, [](const std::string&) {}); }));
     };
     if (i % 2 == 0) {
       measureFloor();

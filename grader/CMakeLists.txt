@@ -1,6 +1,6 @@
 # One library per pipeline stage (DESIGN.md). Each depends only on core and on stages before it:
 # core -> scene -> model -> rubric -> locate -> glsl -> bind -> gl -> run -> compare -> diagnose -> score
-#      -> batch (protocol, worker processes) -> pipeline (one submission) -> report -> app
+#      -> sandbox (worker protocol, worker processes) -> pipeline (one submission) -> report -> app
 add_subdirectory(core)
 add_subdirectory(scene)
 add_subdirectory(model)
@@ -13,7 +13,7 @@ add_subdirectory(run)
 add_subdirectory(compare)
 add_subdirectory(diagnose)
 add_subdirectory(score)
-add_subdirectory(batch)
+add_subdirectory(sandbox)
 add_subdirectory(pipeline)
 add_subdirectory(report)
 add_subdirectory(app)

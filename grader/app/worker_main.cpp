@@ -1,14 +1,15 @@
-// grader-worker: validates, binds and runs one submission's shader, as the grader asks on stdin, and
-// answers on stdout (grader/batch/protocol.h). Student code runs here, never in the grader.
+// grader-worker: validates, binds and runs submissions' shaders, one job after another as the grader asks on
+// stdin, and answers on stdout (grader/sandbox/protocol.h). Student code runs here, never in the grader.
+// glslang's tables, the GL context and the harness scene are made once and serve every job.
 
 #include <unistd.h>
 
-#include <iostream>
-#include <iterator>
+#include <cstdint>
+#include <fstream>
 #include <string>
 
-#include "grader/batch/protocol.h"
-#include "grader/batch/worker_job.h"
+#include "grader/sandbox/protocol.h"
+#include "grader/sandbox/worker_job.h"
 
 namespace {
 
@@ -22,26 +23,65 @@ bool writeAll(const std::string& bytes) {
   return true;
 }
 
+enum class ReadStatus { Complete, EndOfInput, Broken };
+
+ReadStatus readExactly(std::string& into, std::size_t size) {
+  into.resize(size);
+  std::size_t got = 0;
+  while (got < size) {
+    const ssize_t n = ::read(STDIN_FILENO, into.data() + got, size - got);
+    if (n == 0) return got == 0 ? ReadStatus::EndOfInput : ReadStatus::Broken;
+    if (n < 0) return ReadStatus::Broken;
+    got += static_cast<std::size_t>(n);
+  }
+  return ReadStatus::Complete;
+}
+
+/// This process's peak resident memory (VmHWM), in KiB.
+std::uint64_t peakResidentKiB() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      std::uint64_t kib = 0;
+      status >> kib;
+      return kib;
+    }
+    status.ignore(4096, '\n');
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main() {
-  using namespace grader::batch;
-  const std::string requestText{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
-  grader::Result<WorkerRequest> request = decodeRequest(requestText);
-  if (!request) {
-    WorkerResult bad;
-    bad.status = WorkerStatus::InternalError;
-    bad.diagnostics = request.diagnostics();
-    return writeAll(encodeFrame(FrameKind::Result, encodeResult(bad))) ? 0 : 1;
-  }
-
+  using namespace grader::sandbox;
   const grader::glsl::GlslangProcess glslang;
   const grader::scene::HarnessScene scene = grader::scene::makeHarnessScene();
   WorkerContext context{glslang, scene, nullptr};
-  const WorkerResult result = performJob(context, *request, [](const std::string& stage) {
-    writeAll(encodeFrame(FrameKind::Stage, stage));
-  });
-  if (result.status == WorkerStatus::Ok && !writeAll(encodeFrame(FrameKind::Outputs, encodeOutputs(result.outputs))))
-    return 1;
-  return writeAll(encodeFrame(FrameKind::Result, encodeResult(result))) ? 0 : 1;
+  const std::string glslangVersion = grader::glsl::glslangVersion();
+  for (;;) {
+    std::string header, body;
+    const ReadStatus headerStatus = readExactly(header, 4);
+    if (headerStatus == ReadStatus::EndOfInput) return 0;
+    if (headerStatus == ReadStatus::Broken) return 1;
+    std::uint32_t length = 0;
+    for (std::size_t i = 0; i < 4; ++i) length |= static_cast<std::uint32_t>(static_cast<unsigned char>(header[i])) << (8 * i);
+    if (length > kMaxRequestBytes || readExactly(body, length) != ReadStatus::Complete) return 1;
+
+    grader::Result<WorkerRequest> request = decodeRequest(body);
+    WorkerResult result;
+    if (!request) {
+      result.status = WorkerStatus::InternalError;
+      result.diagnostics = request.diagnostics();
+    } else {
+      result = performJob(context, *request, [](const std::string& stage) {
+        writeAll(encodeFrame(FrameKind::Stage, stage));
+      });
+    }
+    result.environment = {glslangVersion, peakResidentKiB()};
+    if (result.status == WorkerStatus::Ok && !writeAll(encodeFrame(FrameKind::Outputs, encodeOutputs(result.outputs))))
+      return 1;
+    if (!writeAll(encodeFrame(FrameKind::Result, encodeResult(result)))) return 1;
+  }
 }

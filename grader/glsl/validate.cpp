@@ -1,6 +1,7 @@
 #include "grader/glsl/validate.h"
 
 #include <glslang/MachineIndependent/localintermediate.h>
+#include <glslang/build_info.h>
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 
@@ -108,6 +109,11 @@ Validation validateShader(const GlslangProcess& /*glslang: proof of initialisati
   }
   validation.compiled = parsed && linked && !hasErrors(validation.diagnostics);
   return validation;
+}
+
+std::string glslangVersion() {
+  return std::to_string(GLSLANG_VERSION_MAJOR) + "." + std::to_string(GLSLANG_VERSION_MINOR) + "." +
+         std::to_string(GLSLANG_VERSION_PATCH);
 }
 
 }  // namespace grader::glsl

@@ -45,4 +45,7 @@ struct Validation {
 /// calls do not make a variable live (as with the GL linker); errors inside them are still reported.
 Validation validateShader(const GlslangProcess& glslang, const ShaderSource& source, ShaderStage stage);
 
+/// The glslang release this was built with: "12.0.0".
+std::string glslangVersion();
+
 }  // namespace grader::glsl

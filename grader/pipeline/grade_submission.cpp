@@ -3,6 +3,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstring>
+#include <fstream>
 
 #include "grader/compare/compare.h"
 #include "grader/diagnose/source_pointers.h"
@@ -70,7 +71,7 @@ void finishNotRun(SubmissionResult& result, const rubric::Rubric& rubric, Verdic
 namespace {
 
 /// Judges the worker's outputs against `reference`, filling the judgement's fields of `result`.
-void judgeWith(const GradingSetup& setup, const batch::WorkerResult& worker, const model::ReferenceSettings& reference,
+void judgeWith(const GradingSetup& setup, const sandbox::WorkerResult& worker, const model::ReferenceSettings& reference,
                SubmissionResult& result) {
   result.scenarios.clear();
   result.faultLines.clear();
@@ -100,7 +101,7 @@ void judgeWith(const GradingSetup& setup, const batch::WorkerResult& worker, con
 
 }  // namespace
 
-void judgeOutputs(const GradingSetup& setup, const batch::WorkerResult& worker, SubmissionResult& result) {
+void judgeOutputs(const GradingSetup& setup, const sandbox::WorkerResult& worker, SubmissionResult& result) {
   model::ReferenceSettings reference = rubric::referenceSettings(setup.rubric, worker.binding->lightConstants());
   judgeWith(setup, worker, reference, result);
   // A model the rubric accepts besides its own: a shader that fares better against it is graded with it.
@@ -158,7 +159,30 @@ GradingSetup makeGradingSetup(rubric::Rubric rubric, std::string workerExecutabl
   return setup;
 }
 
+std::string shaderTextForQuoting(const SubmissionResult& result) {
+  if (result.shaderFile.empty()) return "";
+  std::ifstream in(result.shaderFile, std::ios::binary);
+  std::string text(1024 * 1024, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.find('\0') != std::string::npos) return "";
+  std::erase(text, '\r');
+  return text;
+}
+
+sandbox::WorkerLimits workerLimits(const GradingSetup& setup) {
+  return {setup.rubric.limits.timeoutSeconds, setup.rubric.limits.memoryMiB};
+}
+
 SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesystem::path& submission) {
+  sandbox::WorkerProcess worker(setup.workerExecutable, workerLimits(setup), setup.scene.vertexCount());
+  SubmissionResult result = gradeSubmission(setup, submission, worker);
+  worker.stop();
+  return result;
+}
+
+SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesystem::path& submission,
+                                 sandbox::WorkerProcess& worker) {
   const Clock::time_point start = Clock::now();
   const rubric::Rubric& rubric = setup.rubric;
   SubmissionResult result;
@@ -172,63 +196,63 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
     return result;
   }
   result.shaderPath = located->displayPath;
+  result.shaderFile = located->file;
   result.diagnostics = located->notes;
 
-  const batch::WorkerRequest request{located->file.string(), located->displayPath, rubric.roles, rubric.uniforms,
+  const sandbox::WorkerRequest request{located->file.string(), located->displayPath, rubric.roles, rubric.uniforms,
                                      setup.scenarios};
-  const batch::WorkerRun run = batch::runWorker(
-      setup.workerExecutable, request, {rubric.limits.timeoutSeconds, rubric.limits.memoryMiB},
-      setup.scene.vertexCount());
+  const sandbox::WorkerRun run = worker.run(request);
   result.seconds = run.seconds;
 
   switch (run.exit) {
-    case batch::WorkerExit::TimedOut:
+    case sandbox::WorkerExit::TimedOut:
       finishNotRun(result, rubric, Verdict::TimedOut,
                    "your shader took longer than " + secondsText(rubric.limits.timeoutSeconds) + " s " +
                        stageText(run.lastStage) + ": look for loops that run very long, huge local arrays or macros "
                        "that expand without end");
       break;
-    case batch::WorkerExit::Crashed:
+    case sandbox::WorkerExit::Crashed:
       finishNotRun(result, rubric, Verdict::Crashed,
                    crasherText(run.lastStage) + " crashed on your shader " + stageText(run.lastStage) +
                        (run.signal != 0 ? std::string(" (") + strsignal(run.signal) + ")" : std::string()) +
                        ": very long expressions or deep nesting can do this; simplify the shader");
       break;
-    case batch::WorkerExit::FailedToStart:
-    case batch::WorkerExit::BadResponse:
+    case sandbox::WorkerExit::FailedToStart:
+    case sandbox::WorkerExit::BadResponse:
       finishNotRun(result, rubric, Verdict::InternalError,
                    "the grader could not run its worker (" + run.detail + "): this is a problem of the grader, "
                    "not of your shader");
       break;
-    case batch::WorkerExit::Finished: break;
+    case sandbox::WorkerExit::Finished: break;
   }
-  if (run.exit != batch::WorkerExit::Finished) return result;
+  if (run.exit != sandbox::WorkerExit::Finished) return result;
 
-  const batch::WorkerResult& worker = *run.result;
-  result.glDescription = worker.glDescription;
-  result.workerTimings = worker.timings;
-  result.diagnostics.insert(result.diagnostics.end(), worker.diagnostics.begin(), worker.diagnostics.end());
-  if (worker.binding) {
-    result.diagnostics.insert(result.diagnostics.end(), worker.binding->notes.begin(), worker.binding->notes.end());
+  const sandbox::WorkerResult& job = *run.result;
+  result.glDescription = job.glDescription;
+  result.workerTimings = job.timings;
+  result.workerEnvironment = job.environment;
+  result.diagnostics.insert(result.diagnostics.end(), job.diagnostics.begin(), job.diagnostics.end());
+  if (job.binding) {
+    result.diagnostics.insert(result.diagnostics.end(), job.binding->notes.begin(), job.binding->notes.end());
   }
-  switch (worker.status) {
-    case batch::WorkerStatus::Ok: judgeOutputs(setup, worker, result); break;
-    case batch::WorkerStatus::InvalidSource:
-      finishNotRun(result, rubric, Verdict::InvalidShader, firstError(worker.diagnostics));
+  switch (job.status) {
+    case sandbox::WorkerStatus::Ok: judgeOutputs(setup, job, result); break;
+    case sandbox::WorkerStatus::InvalidSource:
+      finishNotRun(result, rubric, Verdict::InvalidShader, firstError(job.diagnostics));
       break;
-    case batch::WorkerStatus::CompileError:
-    case batch::WorkerStatus::GlRejected:
-      finishNotRun(result, rubric, Verdict::CompileError, compileErrorSummary(worker.diagnostics));
+    case sandbox::WorkerStatus::CompileError:
+    case sandbox::WorkerStatus::GlRejected:
+      finishNotRun(result, rubric, Verdict::CompileError, compileErrorSummary(job.diagnostics));
       break;
-    case batch::WorkerStatus::InterfaceError:
+    case sandbox::WorkerStatus::InterfaceError:
       finishNotRun(result, rubric, Verdict::InterfaceError,
-                   "the shader compiles, but the harness cannot run it: " + firstError(worker.diagnostics),
+                   "the shader compiles, but the harness cannot run it: " + firstError(job.diagnostics),
                    score::Reached::Compiled);
       break;
-    case batch::WorkerStatus::DrawFailed:
-    case batch::WorkerStatus::InternalError:
+    case sandbox::WorkerStatus::DrawFailed:
+    case sandbox::WorkerStatus::InternalError:
       finishNotRun(result, rubric, Verdict::InternalError,
-                   firstError(worker.diagnostics));
+                   firstError(job.diagnostics));
       break;
   }
   return result;

@@ -1,13 +1,13 @@
 #pragma once
 /// Grading one submission, start to end: locate -> (worker: validate -> bind -> run) -> compare -> score.
-/// The one function the CLI's check and grade (and later the batch scheduler) call.
+/// The one function the CLI's check and the batch scheduler call.
 
 #include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
 
-#include "grader/batch/worker_process.h"
+#include "grader/sandbox/worker_process.h"
 #include "grader/core/diagnostic.h"
 #include "grader/core/scenario.h"
 #include "grader/diagnose/fault_matching.h"
@@ -59,6 +59,7 @@ struct ScenarioSummary {
 struct SubmissionResult {
   std::string submission;  ///< as given (folder or file)
   std::string shaderPath;  ///< the shader graded, relative to the submission; empty when none
+  std::filesystem::path shaderFile;  ///< where that shader is on disk (not reported)
   Verdict verdict = Verdict::InternalError;
   std::string summary;      ///< one sentence: what happened
   Diagnostics diagnostics;  ///< compile errors, interface problems, notes, in the student's terms
@@ -70,15 +71,28 @@ struct SubmissionResult {
   std::vector<diagnose::MetamorphicCheck> checks;  ///< when the shader ran
   std::vector<diagnose::TermCheck> terms;          ///< when the shader ran: ambient, diffuse, specular
   std::string glDescription;
+  // What varies from run to run: never part of a per-student result's content.
   double seconds = 0.0;           ///< wall clock for this submission
-  batch::WorkerTimings workerTimings;
+  sandbox::WorkerTimings workerTimings;
+  sandbox::WorkerEnvironment workerEnvironment;
 };
 
+/// The worker's limits under `setup`'s rubric.
+sandbox::WorkerLimits workerLimits(const GradingSetup& setup);
+
+/// Grades one submission (a folder, or a shader file) with `worker`, which serves many submissions in turn.
+SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesystem::path& submission,
+                                 sandbox::WorkerProcess& worker);
+/// The same with a worker started for this submission alone.
 SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesystem::path& submission);
+
+/// The graded shader's text without CRs, for quoting its lines in reports (at most the size glslang accepts);
+/// empty when none was graded or it is binary. The parent reads it; it never parses it.
+std::string shaderTextForQuoting(const SubmissionResult& result);
 
 /// The parent's work once a worker ran the shader in every scenario (worker.status Ok): reference,
 /// comparison, score, diagnosis, checks and terms, into `result`. Part of gradeSubmission; public for the
 /// benchmarks.
-void judgeOutputs(const GradingSetup& setup, const batch::WorkerResult& worker, SubmissionResult& result);
+void judgeOutputs(const GradingSetup& setup, const sandbox::WorkerResult& worker, SubmissionResult& result);
 
 }  // namespace grader::pipeline

@@ -112,9 +112,7 @@ json resultJson(const pipeline::SubmissionResult& r, const ReportContext& contex
           {"diagnosis", diagnosis},
           {"terms", terms},
           {"checks", checks},
-          {"scenarios", scenarios},
-          {"gl", r.glDescription},
-          {"seconds", r.seconds}};
+          {"scenarios", scenarios}};
 }
 
 json rubricJson(const rubric::Rubric& rubric) {

@@ -481,6 +481,7 @@ Result<Rubric> parseRubric(std::string_view text, const std::string& origin) {
   Reader r(origin);
   Rubric rubric;
   rubric.origin = origin;
+  rubric.text = std::string(text);
   r.onlyKeys(root, "", {"assignment", "files", "interface", "light", "scenarios", "criteria", "tolerances", "limits"});
   readAssignment(r, root, rubric);
   readFiles(r, root, rubric);

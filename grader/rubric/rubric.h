@@ -95,6 +95,7 @@ struct Limits {
 
 struct Rubric {
   std::string origin;  ///< file path, or "built-in:lab-3.1-phong"
+  std::string text;    ///< the TOML it was read from (hashed into batch journal keys)
   std::string id;
   std::string title;
   std::string language = "en";  ///< default feedback language: "en", "ca" or "es"

@@ -2,13 +2,15 @@
 /// The worker protocol: what the grader asks a worker process to do for one submission, and what the
 /// worker sends back over its stdout.
 ///
-/// Request: one JSON document on the worker's stdin (encodeRequest), then EOF.
-/// Response: a sequence of frames, each [kind: 1 byte]['length': 4 bytes, little endian][payload]:
+/// A worker serves jobs one after another until its stdin ends.
+/// Request: [length: 4 bytes, little endian][JSON document (encodeRequest)] on the worker's stdin.
+/// Response: a sequence of frames, each [kind: 1 byte][length: 4 bytes, little endian][payload]:
 ///   'S' stage    UTF-8 name of the step the worker starts next ("validate", "gl-compile", "run"): when
 ///                the worker dies, the last stage tells the student what crashed or hung.
 ///   'R' result   JSON of WorkerResult without outputs (encodeResult)
 ///   'O' outputs  per scenario, per vertex: 3 colour + 4 clip-position float32 values, native byte order
-/// A response is complete when it holds exactly one 'R' frame (and one 'O' frame when status is Ok).
+/// A response ends with its 'R' frame (an 'O' frame comes before it when status is Ok); the worker then waits
+/// for the next request.
 
 #include <cstdint>
 #include <string>
@@ -23,7 +25,7 @@
 #include "grader/core/vertex_outputs.h"
 #include "grader/rubric/rubric.h"
 
-namespace grader::batch {
+namespace grader::sandbox {
 
 struct WorkerRequest {
   std::string shaderFile;   ///< path the worker reads
@@ -49,6 +51,12 @@ struct WorkerTimings {
   double runSeconds = 0.0;       ///< GL compile + link + every scenario's captures
 };
 
+/// What the worker runs on, for the run manifest (never in per-student results).
+struct WorkerEnvironment {
+  std::string glslangVersion;  ///< "12.0.0"
+  std::uint64_t peakResidentKiB = 0;  ///< the worker process's peak resident memory so far (VmHWM)
+};
+
 struct WorkerResult {
   WorkerStatus status = WorkerStatus::InternalError;
   Diagnostics diagnostics;
@@ -57,6 +65,7 @@ struct WorkerResult {
   std::optional<bind::Binding> binding;
   std::string glDescription;
   WorkerTimings timings;
+  WorkerEnvironment environment;
   std::vector<VertexOutputs> outputs;  ///< per scenario when Ok (travels in the 'O' frame)
 };
 
@@ -64,14 +73,26 @@ enum class FrameKind : char { Stage = 'S', Result = 'R', Outputs = 'O' };
 
 std::string encodeRequest(const WorkerRequest& request);
 Result<WorkerRequest> decodeRequest(std::string_view json);
+/// The request as it travels: its length, then encodeRequest.
+std::string encodeRequestFrame(const WorkerRequest& request);
+/// Largest request a worker accepts.
+constexpr std::uint32_t kMaxRequestBytes = 64u << 20;
 
 std::string encodeResult(const WorkerResult& result);  ///< without outputs
 std::string encodeOutputs(const std::vector<VertexOutputs>& outputs);
 std::string encodeFrame(FrameKind kind, std::string_view payload);
 
-/// Decodes a whole response stream. `vertexCount` and `scenarioCount` check the 'O' frame's size.
+/// How far a worker's response has come in `stream` (the bytes read so far for one job).
+struct ResponseScan {
+  enum class State { Incomplete, Complete, Malformed } state = State::Incomplete;
+  std::size_t size = 0;  ///< Complete: the bytes up to and including the 'R' frame
+  std::string lastStage;  ///< the last complete 'S' frame so far
+};
+ResponseScan scanResponse(std::string_view stream);
+
+/// Decodes a whole response stream (ending with its 'R' frame). `vertexCount` and `scenarioCount` check the 'O' frame's size.
 /// `lastStage` receives the last 'S' frame even when decoding fails.
 Result<WorkerResult> decodeResponse(std::string_view stream, std::size_t scenarioCount, std::size_t vertexCount,
                                     std::string& lastStage);
 
-}  // namespace grader::batch
+}  // namespace grader::sandbox

@@ -1,4 +1,4 @@
-#include "grader/batch/worker_job.h"
+#include "grader/sandbox/worker_job.h"
 
 #include <chrono>
 #include <fstream>
@@ -8,7 +8,7 @@
 #include "grader/glsl/source.h"
 #include "grader/run/harness_run.h"
 
-namespace grader::batch {
+namespace grader::sandbox {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -92,4 +92,4 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
   return result;
 }
 
-}  // namespace grader::batch
+}  // namespace grader::sandbox

@@ -5,12 +5,12 @@
 #include <functional>
 #include <string>
 
-#include "grader/batch/protocol.h"
+#include "grader/sandbox/protocol.h"
 #include "grader/gl/backend.h"
 #include "grader/glsl/validate.h"
 #include "grader/scene/harness_scene.h"
 
-namespace grader::batch {
+namespace grader::sandbox {
 
 /// Called with the name of each step before it starts ("read", "validate", "bind", "gl-context",
 /// "gl-compile", "gl-draw"), so the parent knows where a worker that died was.
@@ -26,4 +26,4 @@ struct WorkerContext {
 
 WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, const StageListener& onStage);
 
-}  // namespace grader::batch
+}  // namespace grader::sandbox

@@ -1,4 +1,4 @@
-#include "grader/batch/worker_process.h"
+#include "grader/sandbox/worker_process.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
-namespace grader::batch {
+namespace grader::sandbox {
 namespace {
 
 namespace fs = std::filesystem;
@@ -94,4 +94,4 @@ TEST_F(WorkerProcessTest, TheMemoryLimitApplies) {
 }
 
 }  // namespace
-}  // namespace grader::batch
+}  // namespace grader::sandbox

@@ -1,4 +1,4 @@
-#include "grader/batch/protocol.h"
+#include "grader/sandbox/protocol.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include "grader/rubric/load.h"
 #include "grader/scene/scenarios.h"
 
-namespace grader::batch {
+namespace grader::sandbox {
 namespace {
 
 using testing::HasSubstr;
@@ -94,4 +94,4 @@ TEST(Protocol, TruncatedOrMissizedResponsesAreErrorsThatKeepTheLastStage) {
 }
 
 }  // namespace
-}  // namespace grader::batch
+}  // namespace grader::sandbox

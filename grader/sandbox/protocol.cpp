@@ -1,9 +1,9 @@
-#include "grader/batch/protocol.h"
+#include "grader/sandbox/protocol.h"
 
 #include <cstring>
 #include <nlohmann/json.hpp>
 
-namespace grader::batch {
+namespace grader::sandbox {
 namespace {
 
 using nlohmann::json;
@@ -239,7 +239,9 @@ std::string encodeResult(const WorkerResult& result) {
          {"interface", interfaceJson(result.interface)},
          {"facts", factsJson(result.facts)},
          {"gl", result.glDescription},
-         {"timings", {{"validate", result.timings.validateSeconds}, {"run", result.timings.runSeconds}}}};
+         {"timings", {{"validate", result.timings.validateSeconds}, {"run", result.timings.runSeconds}}},
+         {"environment",
+          {{"glslang", result.environment.glslangVersion}, {"peakResidentKiB", result.environment.peakResidentKiB}}}};
   if (result.binding) j["binding"] = bindingJson(*result.binding);
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
@@ -264,6 +266,51 @@ std::string encodeFrame(FrameKind kind, std::string_view payload) {
   return frame;
 }
 
+namespace {
+
+std::uint32_t littleEndian32(std::string_view bytes) {
+  std::uint32_t value = 0;
+  for (std::size_t i = 0; i < 4; ++i) value |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i])) << (8 * i);
+  return value;
+}
+
+bool knownFrameKind(char kind) {
+  return kind == static_cast<char>(FrameKind::Stage) || kind == static_cast<char>(FrameKind::Result) ||
+         kind == static_cast<char>(FrameKind::Outputs);
+}
+
+}  // namespace
+
+std::string encodeRequestFrame(const WorkerRequest& request) {
+  const std::string body = encodeRequest(request);
+  std::string frame(4, '\0');
+  const auto length = static_cast<std::uint32_t>(body.size());
+  for (std::size_t i = 0; i < 4; ++i) frame[i] = static_cast<char>((length >> (8 * i)) & 0xFF);
+  return frame + body;
+}
+
+ResponseScan scanResponse(std::string_view stream) {
+  ResponseScan scan;
+  std::size_t at = 0;
+  while (stream.size() - at >= 5) {
+    const char kind = stream[at];
+    if (!knownFrameKind(kind)) {
+      scan.state = ResponseScan::State::Malformed;
+      return scan;
+    }
+    const std::uint32_t length = littleEndian32(stream.substr(at + 1, 4));
+    if (stream.size() - at - 5 < length) break;
+    if (kind == static_cast<char>(FrameKind::Stage)) scan.lastStage = std::string(stream.substr(at + 5, length));
+    at += 5 + length;
+    if (kind == static_cast<char>(FrameKind::Result)) {
+      scan.state = ResponseScan::State::Complete;
+      scan.size = at;
+      return scan;
+    }
+  }
+  return scan;
+}
+
 Result<WorkerResult> decodeResponse(std::string_view stream, std::size_t scenarioCount, std::size_t vertexCount,
                                     std::string& lastStage) {
   std::optional<WorkerResult> result;
@@ -272,10 +319,7 @@ Result<WorkerResult> decodeResponse(std::string_view stream, std::size_t scenari
   while (at < stream.size()) {
     if (stream.size() - at < 5) return fail("worker response ends inside a frame header");
     const char kind = stream[at];
-    std::uint32_t length = 0;
-    for (int i = 0; i < 4; ++i)
-      length |= static_cast<std::uint32_t>(static_cast<unsigned char>(stream[at + 1 + static_cast<std::size_t>(i)]))
-                << (8 * i);
+    const std::uint32_t length = littleEndian32(stream.substr(at + 1, 4));
     at += 5;
     if (stream.size() - at < length) return fail("worker response ends inside a frame");
     const std::string_view payload = stream.substr(at, length);
@@ -296,6 +340,8 @@ Result<WorkerResult> decodeResponse(std::string_view stream, std::size_t scenari
         r.facts = factsFrom(j.at("facts"));
         r.glDescription = j.at("gl").get<std::string>();
         r.timings = {j.at("timings").at("validate").get<double>(), j.at("timings").at("run").get<double>()};
+        r.environment = {j.at("environment").at("glslang").get<std::string>(),
+                         j.at("environment").at("peakResidentKiB").get<std::uint64_t>()};
         if (j.contains("binding")) r.binding = bindingFrom(j.at("binding"));
         result = std::move(r);
       } catch (const std::exception& e) {
@@ -330,4 +376,4 @@ Result<WorkerResult> decodeResponse(std::string_view stream, std::size_t scenari
   return std::move(*result);
 }
 
-}  // namespace grader::batch
+}  // namespace grader::sandbox

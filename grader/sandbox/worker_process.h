@@ -1,0 +1,83 @@
+#pragma once
+/// Running jobs in a worker process under a wall-clock and a memory limit. The parent never makes a GL call
+/// and never parses GLSL: all of that happens in the worker executable (grader-worker), which serves one job
+/// after another so that its start-up (glslang's tables, the GL context, the scene) is paid once.
+
+#include <sys/types.h>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "grader/sandbox/protocol.h"
+
+namespace grader::sandbox {
+
+struct WorkerLimits {
+  double timeoutSeconds = 20.0;  ///< wall clock per job, from sending the request to its last frame
+  double memoryMiB = 2048.0;     ///< RLIMIT_AS of the worker (not applied in AddressSanitizer builds)
+};
+
+enum class WorkerExit {
+  Finished,       ///< answered with a complete response
+  TimedOut,       ///< killed after timeoutSeconds
+  Crashed,        ///< died by a signal or exited non-zero (e.g. a stack overflow in the GL compiler)
+  FailedToStart,  ///< the worker executable could not be started
+  BadResponse,    ///< its response was incomplete or malformed
+};
+const char* workerExitName(WorkerExit exit);
+
+struct WorkerRun {
+  WorkerExit exit = WorkerExit::FailedToStart;
+  std::optional<WorkerResult> result;  ///< when Finished
+  std::string lastStage;               ///< the step the worker was in when it stopped ("validate", "run", ...)
+  int signal = 0;                      ///< the signal that ended it, when Crashed by a signal
+  int exitCode = 0;
+  std::string detail;       ///< what went wrong, for FailedToStart / BadResponse / Crashed
+  double seconds = 0.0;     ///< wall clock of the job, including a worker start when one was needed
+};
+
+/// One worker process, started on the first job and replaced after one that timed out, crashed or answered
+/// badly. Not thread-safe: one thread drives one WorkerProcess. Never throws.
+class WorkerProcess {
+ public:
+  WorkerProcess(std::string executable, WorkerLimits limits, std::size_t vertexCount);
+  ~WorkerProcess();
+  WorkerProcess(const WorkerProcess&) = delete;
+  WorkerProcess& operator=(const WorkerProcess&) = delete;
+
+  /// Runs one job. Never hangs past the job's timeout (plus the time to kill). A worker that died before it
+  /// began the job (no stage frame: it was idle, e.g. killed from outside) is replaced and the job retried
+  /// once, so a student is never blamed for it. `lastJob`: the worker's stdin is closed once the request is
+  /// sent, and the worker is ended after it answers.
+  WorkerRun run(const WorkerRequest& request, bool lastJob = false);
+
+  /// Ends the worker: closes its stdin, waits a moment for it to exit, then kills it.
+  void stop();
+
+  /// The current worker's process id, or -1 when none runs.
+  pid_t pid() const { return pid_; }
+  /// Processes started so far (the first one and every replacement).
+  std::size_t starts() const { return starts_; }
+  /// Jobs the current process has served; it is replaced after `recycleAfterJobs` of them.
+  std::size_t recycleAfterJobs = 500;
+
+ private:
+  bool start(std::string& detail);
+  WorkerRun runOnce(const WorkerRequest& request, bool lastJob);
+  void killAndReap(int& status);
+
+  std::string executable_;
+  WorkerLimits limits_;
+  std::size_t vertexCount_;
+  pid_t pid_ = -1;
+  int stdin_ = -1, stdout_ = -1, stderr_ = -1;
+  std::size_t starts_ = 0;
+  std::size_t jobs_ = 0;  ///< served by the current process
+};
+
+/// Starts a worker for one job and ends it afterwards (`grader check`, tests).
+WorkerRun runWorker(const std::string& workerExecutable, const WorkerRequest& request, const WorkerLimits& limits,
+                    std::size_t vertexCount);
+
+}  // namespace grader::sandbox
