@@ -1,10 +1,11 @@
 # One library per pipeline stage (DESIGN.md). Each depends only on core and on stages before it:
-# core -> scene -> model -> rubric -> locate -> glsl -> bind -> gl -> run -> compare -> diagnose -> score
-#      -> sandbox (worker protocol, worker processes) -> pipeline (one submission) -> report -> app
+# core -> scene -> model -> rubric -> intake -> locate -> glsl -> bind -> gl -> run -> compare -> diagnose -> score
+#      -> sandbox (worker protocol, worker processes) -> pipeline (one submission) -> report -> batch (a class) -> app
 add_subdirectory(core)
 add_subdirectory(scene)
 add_subdirectory(model)
 add_subdirectory(rubric)
+add_subdirectory(intake)
 add_subdirectory(locate)
 add_subdirectory(glsl)
 add_subdirectory(bind)
@@ -16,4 +17,5 @@ add_subdirectory(score)
 add_subdirectory(sandbox)
 add_subdirectory(pipeline)
 add_subdirectory(report)
+add_subdirectory(batch)
 add_subdirectory(app)

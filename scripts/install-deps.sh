@@ -11,6 +11,7 @@ packages=(
   libopenimageio-dev openimageio-tools
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libfmt-dev
+  libarchive-dev libxxhash-dev
 )
 
 missing=()

@@ -1,6 +1,7 @@
 # grader: the CLI. No GL and no glslang: those live in grader-worker.
-add_executable(grader main.cpp common.cpp check_command.cpp grade_command.cpp explain_command.cpp rubric_command.cpp)
-target_link_libraries(grader PRIVATE grader_report grader_pipeline CLI11::CLI11)
+add_executable(grader main.cpp common.cpp progress.cpp check_command.cpp grade_command.cpp merge_command.cpp
+  explain_command.cpp rubric_command.cpp)
+target_link_libraries(grader PRIVATE grader_batch grader_report grader_pipeline CLI11::CLI11 fmt::fmt)
 grader_default_options(grader)
 
 # grader-worker: the lean worker (glslang + OSMesa, no OpenImageIO).

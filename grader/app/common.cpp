@@ -16,6 +16,8 @@ void addRubricOptions(CLI::App& command, RubricOptions& options) {
                      "rubric TOML file, or builtin:ID (default: builtin:" + std::string(rubric::kDefaultRubricId) + ")");
   command.add_option("--timeout", options.timeoutSeconds, "seconds before a shader counts as hanging")
       ->check(CLI::Range(0.5, 600.0));
+  command.add_option("--memory-mib", options.memoryMiB, "address-space limit of a worker process, MiB")
+      ->check(CLI::Range(256.0, 65536.0));
 }
 
 void addOutputOptions(CLI::App& command, OutputOptions& options) {
@@ -36,6 +38,7 @@ Result<rubric::Rubric> chooseRubric(const RubricOptions& options) {
     return rubric::loadRubricFile(options.rubricPath);
   }();
   if (chosen && options.timeoutSeconds) chosen->limits.timeoutSeconds = *options.timeoutSeconds;
+  if (chosen && options.memoryMiB) chosen->limits.memoryMiB = *options.memoryMiB;
   return chosen;
 }
 

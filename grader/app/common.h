@@ -19,9 +19,10 @@ namespace grader::app {
 struct RubricOptions {
   std::string rubricPath;  ///< empty: the built-in default; "builtin:ID" picks another built-in rubric
   std::optional<double> timeoutSeconds;  ///< overrides the rubric's limit
+  std::optional<double> memoryMiB;       ///< overrides the rubric's limit
 };
 
-/// Registers --rubric and --timeout on a grading subcommand.
+/// Registers --rubric, --timeout and --memory-mib on a grading subcommand.
 void addRubricOptions(CLI::App& command, RubricOptions& options);
 /// How results are shown.
 struct OutputOptions {

@@ -1,7 +1,10 @@
 #pragma once
-/// `grader grade DIR`: grade every submission folder in DIR, one after another, and print a table.
+/// `grader grade INPUT`: grade a whole class (a folder of student folders or archives, or Moodle's
+/// download-all archive) with N workers, journaled so that --resume finishes an interrupted run, and write
+/// the gradebook, results.json, a manifest and a report per student into --out.
 
 #include <CLI/CLI.hpp>
+#include <cstddef>
 #include <string>
 
 #include "grader/app/common.h"
@@ -9,7 +12,13 @@
 namespace grader::app {
 
 struct GradeOptions {
-  std::string directory;
+  std::string input;
+  std::string outFolder = "grader-results";
+  std::size_t workers = 0;  ///< 0: one per core
+  bool resume = false;
+  std::string shard;        ///< "K/N", or empty
+  double maxSubmissionMiB = 64.0;
+  bool quiet = false;       ///< no progress
   RubricOptions rubric;
   OutputOptions output;
 };

@@ -8,6 +8,7 @@
 #include "grader/app/exit_codes.h"
 #include "grader/app/explain_command.h"
 #include "grader/app/grade_command.h"
+#include "grader/app/merge_command.h"
 #include "grader/app/rubric_command.h"
 
 int main(int argc, char** argv) {
@@ -18,10 +19,12 @@ int main(int argc, char** argv) {
   GradeOptions grade;
   ExplainOptions explain;
   RubricCheckOptions rubricCheck;
+  MergeOptions merge;
   CLI::App* checkCommand = addCheckCommand(app, check);
   CLI::App* gradeCommand = addGradeCommand(app, grade);
   CLI::App* explainCommand = addExplainCommand(app, explain);
   CLI::App* rubricCheckCommand = addRubricCommand(app, rubricCheck);
+  CLI::App* mergeCommand = addMergeCommand(app, merge);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -35,6 +38,7 @@ int main(int argc, char** argv) {
     if (gradeCommand->parsed()) return runGrade(grade);
     if (explainCommand->parsed()) return runExplain(explain);
     if (rubricCheckCommand->parsed()) return runRubricCheck(rubricCheck);
+    if (mergeCommand->parsed()) return runMerge(merge);
   } catch (const std::exception& e) {
     std::cerr << "grader: internal error: " << e.what() << "\n";
     return toInt(ExitCode::CouldNotGrade);

@@ -111,7 +111,7 @@ CLI::App* addRubricCommand(CLI::App& app, RubricCheckOptions& options) {
 }
 
 int runRubricCheck(const RubricCheckOptions& options) {
-  Result<rubric::Rubric> rubric = chooseRubric({options.rubric, std::nullopt});
+  Result<rubric::Rubric> rubric = chooseRubric({options.rubric, std::nullopt, std::nullopt});
   if (!rubric) {
     printDiagnostics(std::cerr, rubric.diagnostics());
     return toInt(ExitCode::UsageError);

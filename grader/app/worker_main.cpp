@@ -5,9 +5,9 @@
 #include <unistd.h>
 
 #include <cstdint>
-#include <fstream>
 #include <string>
 
+#include "grader/core/process_memory.h"
 #include "grader/sandbox/protocol.h"
 #include "grader/sandbox/worker_job.h"
 
@@ -37,21 +37,6 @@ ReadStatus readExactly(std::string& into, std::size_t size) {
   return ReadStatus::Complete;
 }
 
-/// This process's peak resident memory (VmHWM), in KiB.
-std::uint64_t peakResidentKiB() {
-  std::ifstream status("/proc/self/status");
-  std::string key;
-  while (status >> key) {
-    if (key == "VmHWM:") {
-      std::uint64_t kib = 0;
-      status >> kib;
-      return kib;
-    }
-    status.ignore(4096, '\n');
-  }
-  return 0;
-}
-
 }  // namespace
 
 int main() {
@@ -79,7 +64,7 @@ int main() {
         writeAll(encodeFrame(FrameKind::Stage, stage));
       });
     }
-    result.environment = {glslangVersion, peakResidentKiB()};
+    result.environment = {glslangVersion, grader::peakResidentKiB()};
     if (result.status == WorkerStatus::Ok && !writeAll(encodeFrame(FrameKind::Outputs, encodeOutputs(result.outputs))))
       return 1;
     if (!writeAll(encodeFrame(FrameKind::Result, encodeResult(result)))) return 1;

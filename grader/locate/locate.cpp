@@ -1,6 +1,9 @@
 #include "grader/locate/locate.h"
 
 #include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <iterator>
 #include <system_error>
 
 namespace grader::locate {
@@ -53,7 +56,29 @@ bool matchParts(const std::vector<std::string_view>& pattern, std::size_t p, con
   return t < path.size() && segmentMatch(pattern[p], path[t]) && matchParts(pattern, p + 1, path, t + 1);
 }
 
-bool ignored(const fs::path& relative) {
+std::string lowercase(std::string_view text) {
+  std::string out(text);
+  for (char& c : out)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return out;
+}
+
+/// Path parts split on '/' and '\\', without empty and "." parts (".." kept).
+std::vector<std::string> components(std::string_view path) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    std::size_t end = path.find_first_of("/\\", start);
+    if (end == std::string_view::npos) end = path.size();
+    const std::string_view part = path.substr(start, end - start);
+    if (!part.empty() && part != ".") parts.emplace_back(part);
+    start = end + 1;
+  }
+  return parts;
+}
+
+/// macOS metadata: never a candidate (it copies a real file's name, not its shader).
+bool macMetadata(const fs::path& relative) {
   for (const fs::path& part : relative) {
     const std::string name = part.string();
     if (name == "__MACOSX" || name.rfind("._", 0) == 0) return true;
@@ -61,10 +86,278 @@ bool ignored(const fs::path& relative) {
   return false;
 }
 
+bool clutterFolder(std::string_view name) {
+  const std::string lower = lowercase(name);
+  return lower.starts_with("build") || lower == "debug" || lower == "release" || name == ".git" ||
+         name == "__MACOSX" || name == ".qtc_clangd" || name == "CMakeFiles";
+}
+
+bool clutterFile(std::string_view name) { return name.starts_with("moc_") || name.starts_with("._"); }
+
+/// A file a glob matched.
+struct Candidate {
+  std::string path;                ///< relative to the submission, generic
+  std::vector<std::string> parts;  ///< its components
+  bool clutter = false;            ///< inside build output or tool metadata
+};
+
+Candidate makeCandidate(const std::string& path) {
+  Candidate candidate{path, components(path), false};
+  for (std::size_t i = 0; i + 1 < candidate.parts.size(); ++i)
+    candidate.clutter = candidate.clutter || clutterFolder(candidate.parts[i]);
+  candidate.clutter = candidate.clutter || (!candidate.parts.empty() && clutterFile(candidate.parts.back()));
+  return candidate;
+}
+
+/// Rule 3: outside clutter first, then the shallowest, then alphabetical.
+bool likelier(const Candidate& a, const Candidate& b) {
+  if (a.clutter != b.clutter) return !a.clutter;
+  if (a.parts.size() != b.parts.size()) return a.parts.size() < b.parts.size();
+  return a.path < b.path;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// What the project's sources name.
+
+constexpr std::uintmax_t kMaxSourceBytes = 1 << 20;  ///< larger sources are not read
+constexpr std::size_t kMaxSourceFiles = 200;         ///< sources read per submission, shallowest first
+constexpr std::size_t kMaxListedOthers = 10;         ///< "not graded: ..." names at most this many
+
+bool isSourceFile(std::string_view path) {
+  const std::string lower = lowercase(path);
+  for (std::string_view extension : {".cpp", ".cc", ".cxx", ".h", ".hpp", ".qrc"})
+    if (lower.ends_with(extension)) return true;
+  return false;
+}
+
+struct ProjectReference {
+  ShaderReference reference;
+  std::string sourceFile;                 ///< relative to the submission, generic
+  std::vector<std::string> sourceFolder;  ///< its folder's components
+};
+
+std::vector<ProjectReference> projectReferences(const fs::path& submission, const std::vector<std::string>& files) {
+  std::vector<ProjectReference> references;
+  std::size_t read = 0;
+  for (const std::string& file : files) {
+    if (read == kMaxSourceFiles) break;
+    if (!isSourceFile(file) || makeCandidate(file).clutter) continue;
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(submission / file, ec);
+    if (ec || size > kMaxSourceBytes) continue;
+    ++read;
+    std::ifstream in(submission / file, std::ios::binary);
+    std::string text(static_cast<std::size_t>(size), '\0');
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    std::vector<std::string> folder = components(file);
+    folder.pop_back();
+    const std::vector<ShaderReference> found =
+        lowercase(file).ends_with(".qrc") ? shaderReferencesInQrc(text) : shaderReferencesInCpp(text);
+    for (const ShaderReference& reference : found) references.push_back({reference, file, folder});
+  }
+  return references;
+}
+
+/// Lexically resolves ".." parts; empty when the path leaves its root.
+std::vector<std::string> normalized(const std::vector<std::string>& parts) {
+  std::vector<std::string> out;
+  for (const std::string& part : parts) {
+    if (part != "..") {
+      out.push_back(part);
+    } else if (out.empty()) {
+      return {};
+    } else {
+      out.pop_back();
+    }
+  }
+  return out;
+}
+
+/// How well a reference names a candidate; compared as (kind, resolution, common), higher is better.
+struct ReferenceMatch {
+  int kind = -1;           ///< ShaderReference::Kind; -1: no match
+  int resolution = 0;      ///< 2: exact (from the referencing file's folder or the root); 1: trailing parts
+  std::size_t common = 0;  ///< trailing parts in common
+  const ProjectReference* by = nullptr;
+
+  bool operator>(const ReferenceMatch& other) const {
+    if (kind != other.kind) return kind > other.kind;
+    if (resolution != other.resolution) return resolution > other.resolution;
+    return common > other.common;
+  }
+};
+
+ReferenceMatch matchReference(const ProjectReference& reference, const Candidate& candidate) {
+  std::string_view name = reference.reference.name;
+  if (name.starts_with("qrc:")) name.remove_prefix(4);
+  if (name.starts_with(":")) name.remove_prefix(1);  // a Qt resource path: ":/shaders/x.vert"
+  const bool absolute = name.starts_with("/") || name.starts_with("\\") || (name.size() > 1 && name[1] == ':');
+  const std::vector<std::string> parts = components(name);
+  if (parts.empty()) return {};
+  ReferenceMatch match{static_cast<int>(reference.reference.kind), 0, 0, &reference};
+  if (!absolute) {
+    std::vector<std::string> fromSource = reference.sourceFolder;
+    fromSource.insert(fromSource.end(), parts.begin(), parts.end());
+    if (normalized(fromSource) == candidate.parts || normalized(parts) == candidate.parts) {
+      match.resolution = 2;
+      match.common = candidate.parts.size();
+      return match;
+    }
+  }
+  // Trailing parts, case-insensitively (students write on Windows and macOS): the name's parts end the
+  // candidate's path, or (an absolute path from the student's machine) the candidate's path ends the name.
+  std::vector<std::string> tail;
+  std::copy_if(parts.begin(), parts.end(), std::back_inserter(tail), [](const std::string& p) { return p != ".."; });
+  std::size_t common = 0;
+  while (common < tail.size() && common < candidate.parts.size() &&
+         lowercase(tail[tail.size() - 1 - common]) == lowercase(candidate.parts[candidate.parts.size() - 1 - common]))
+    ++common;
+  if (common == 0 || (common != tail.size() && common != candidate.parts.size())) return {};
+  match.resolution = 1;
+  match.common = common;
+  return match;
+}
+
+ReferenceMatch bestReference(const std::vector<ProjectReference>& references, const Candidate& candidate) {
+  ReferenceMatch best;
+  for (const ProjectReference& reference : references) {
+    const ReferenceMatch match = matchReference(reference, candidate);
+    if (match > best) best = match;
+  }
+  return best;
+}
+
+std::string why(const ReferenceMatch& match) {
+  const char* verb = match.by->reference.kind == ShaderReference::Kind::LoadCall  ? " loads it"
+                     : match.by->reference.kind == ShaderReference::Kind::Literal ? " names it"
+                                                                                  : " lists it";
+  return match.by->sourceFile + verb + " (line " + std::to_string(match.by->reference.line) + ")";
+}
+
+/// Rules 2 and 3 among several candidates; returns the note saying which was taken and why.
+Diagnostic chooseAmong(std::vector<Candidate>& candidates, const std::string& glob,
+                       const std::vector<ProjectReference>& references) {
+  std::sort(candidates.begin(), candidates.end(), likelier);
+  std::vector<ReferenceMatch> matches;
+  for (const Candidate& candidate : candidates) matches.push_back(bestReference(references, candidate));
+  std::size_t chosen = 0;
+  for (std::size_t i = 1; i < candidates.size(); ++i)
+    if (matches[i] > matches[chosen]) chosen = i;  // ties keep the likelier (earlier) one
+
+  std::string reason;
+  const std::size_t runnerUp = chosen == 0 ? 1 : 0;
+  if (matches[chosen].kind >= 0) {
+    reason = why(matches[chosen]);
+  } else if (!candidates[0].clutter && candidates[runnerUp].clutter) {
+    reason = "the others lie in build or tool folders";
+  } else if (candidates[0].parts.size() < candidates[runnerUp].parts.size()) {
+    reason = "the shallowest of the files matching '" + glob + "'";
+  } else {
+    reason = "the first alphabetically of the shallowest files matching '" + glob + "'";
+  }
+  std::string others;
+  std::size_t listed = 0;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (i == chosen) continue;
+    if (listed == kMaxListedOthers) {
+      others += " and " + std::to_string(candidates.size() - 1 - listed) + " more";
+      break;
+    }
+    others += (listed++ ? ", " : "") + candidates[i].path;
+  }
+  std::swap(candidates[0], candidates[chosen]);
+  return {Severity::Note, {candidates[0].path, 0, 0},
+          "graded " + candidates[0].path + ": " + reason + "; not graded: " + others, ""};
+}
+
 }  // namespace
 
 bool globMatch(std::string_view pattern, std::string_view path) {
   return matchParts(split(pattern), 0, split(path), 0);
+}
+
+std::vector<ShaderReference> shaderReferencesInCpp(std::string_view s) {
+  std::vector<ShaderReference> references;
+  const auto identifierChar = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+  };
+  int line = 1;
+  std::size_t statement = 0;  // where the current statement began: a load call's literals follow it there
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    const char next = i + 1 < s.size() ? s[i + 1] : '\0';
+    if (c == '\n') {
+      ++line;
+    } else if (c == '/' && next == '/') {
+      i = s.find('\n', i);
+      if (i == std::string_view::npos) break;
+      --i;  // the newline is counted on the next turn
+    } else if (c == '/' && next == '*') {
+      const std::size_t end = s.find("*/", i + 2);
+      const std::size_t stop = end == std::string_view::npos ? s.size() : end + 2;
+      line += static_cast<int>(std::count(s.begin() + static_cast<std::ptrdiff_t>(i),
+                                          s.begin() + static_cast<std::ptrdiff_t>(stop), '\n'));
+      i = stop - 1;
+    } else if (c == ';' || c == '{' || c == '}') {
+      statement = i + 1;
+    } else if (c == '\'') {
+      if (i > 0 && identifierChar(s[i - 1])) continue;  // a digit separator: 1'000
+      std::size_t j = i + 1;
+      while (j < s.size() && s[j] != '\'' && s[j] != '\n') j += s[j] == '\\' ? 2 : 1;
+      i = j < s.size() && s[j] == '\n' ? j - 1 : j;
+    } else if (c == '"') {
+      const std::size_t literalStart = i;
+      const int literalLine = line;
+      std::string text;
+      if (i > 0 && s[i - 1] == 'R') {  // a raw string: R"delimiter( ... )delimiter"
+        const std::size_t open = s.find('(', i + 1);
+        if (open == std::string_view::npos) break;
+        const std::string closing = ")" + std::string(s.substr(i + 1, open - i - 1)) + "\"";
+        const std::size_t end = s.find(closing, open + 1);
+        const std::size_t stop = end == std::string_view::npos ? s.size() : end;
+        text = std::string(s.substr(open + 1, stop - open - 1));
+        line += static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+        i = end == std::string_view::npos ? s.size() : end + closing.size() - 1;
+      } else {
+        std::size_t j = i + 1;
+        for (; j < s.size() && s[j] != '"' && s[j] != '\n'; ++j) {
+          if (s[j] == '\\' && j + 1 < s.size()) {
+            ++j;
+            text += s[j] == 'n' ? '\n' : s[j] == 't' ? '\t' : s[j];
+          } else {
+            text += s[j];
+          }
+        }
+        i = j < s.size() && s[j] == '\n' ? j - 1 : j;
+      }
+      const std::string_view before = s.substr(statement, literalStart - statement);
+      if (before.find("compileSourceFile") != std::string_view::npos ||
+          before.find("addShaderFromSourceFile") != std::string_view::npos) {
+        references.push_back({ShaderReference::Kind::LoadCall, text, literalLine});
+      } else if (lowercase(text).ends_with(".vert")) {
+        references.push_back({ShaderReference::Kind::Literal, text, literalLine});
+      }
+    }
+  }
+  return references;
+}
+
+std::vector<ShaderReference> shaderReferencesInQrc(std::string_view qrc) {
+  std::vector<ShaderReference> references;
+  for (std::size_t at = qrc.find("<file"); at != std::string_view::npos; at = qrc.find("<file", at + 1)) {
+    const char after = at + 5 < qrc.size() ? qrc[at + 5] : '\0';
+    if (after != '>' && after != ' ' && after != '\t' && after != '\n' && after != '\r') continue;  // <files>
+    const std::size_t open = qrc.find('>', at);
+    const std::size_t close = qrc.find("</file>", at);
+    if (open == std::string_view::npos || close == std::string_view::npos || close < open) continue;
+    std::string_view name = qrc.substr(open + 1, close - open - 1);
+    while (!name.empty() && std::isspace(static_cast<unsigned char>(name.front()))) name.remove_prefix(1);
+    while (!name.empty() && std::isspace(static_cast<unsigned char>(name.back()))) name.remove_suffix(1);
+    const int line = 1 + static_cast<int>(std::count(qrc.begin(), qrc.begin() + static_cast<std::ptrdiff_t>(open), '\n'));
+    if (!name.empty()) references.push_back({ShaderReference::Kind::QrcEntry, std::string(name), line});
+  }
+  return references;
 }
 
 Result<LocatedShader> locateVertexShader(const fs::path& submission, const std::vector<std::string>& globs) {
@@ -83,8 +376,8 @@ Result<LocatedShader> locateVertexShader(const fs::path& submission, const std::
   fs::recursive_directory_iterator it(submission, fs::directory_options::skip_permission_denied, ec);
   for (; !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
     if (it->is_symlink(ec) || !it->is_regular_file(ec)) continue;
-    const fs::path relative = fs::relative(it->path(), submission, ec);
-    if (ec || ignored(relative)) continue;
+    const fs::path relative = it->path().lexically_relative(submission);
+    if (relative.empty() || macMetadata(relative)) continue;
     files.push_back(relative.generic_string());
   }
   if (ec) {
@@ -96,20 +389,13 @@ Result<LocatedShader> locateVertexShader(const fs::path& submission, const std::
   });
 
   for (const std::string& glob : globs) {
-    std::vector<std::string> matches;
-    std::copy_if(files.begin(), files.end(), std::back_inserter(matches),
-                 [&](const std::string& f) { return globMatch(glob, f); });
-    if (matches.empty()) continue;
-    LocatedShader located{submission / matches.front(), matches.front(), {}};
-    if (matches.size() > 1) {
-      std::string others;
-      for (std::size_t i = 1; i < matches.size(); ++i) others += (i > 1 ? ", " : "") + matches[i];
-      located.notes.push_back({Severity::Note, {matches.front(), 0, 0},
-                               "several files match '" + glob + "': graded " + matches.front() +
-                                   " (the shallowest); not graded: " + others,
-                               ""});
-    }
-    return located;
+    std::vector<Candidate> candidates;
+    for (const std::string& file : files)
+      if (globMatch(glob, file)) candidates.push_back(makeCandidate(file));
+    if (candidates.empty()) continue;
+    if (candidates.size() == 1) return LocatedShader{submission / candidates[0].path, candidates[0].path, {}};
+    const Diagnostic note = chooseAmong(candidates, glob, projectReferences(submission, files));
+    return LocatedShader{submission / candidates[0].path, candidates[0].path, {note}};
   }
   std::string tried;
   for (const std::string& glob : globs) tried += (tried.empty() ? "" : ", ") + glob;

@@ -1,6 +1,7 @@
 #pragma once
 /// The locate stage: find the vertex shader to grade in a submission (a folder, or a shader file given
-/// directly), by the rubric's globs in order of preference. Reads no file contents.
+/// directly), by the rubric's globs in order of preference and, among several matches, by what the
+/// project's own sources load.
 
 #include <filesystem>
 #include <string>
@@ -21,11 +22,39 @@ struct LocatedShader {
   Diagnostics notes;           ///< e.g. which of several candidates was taken and why
 };
 
-/// Finds the vertex shader in `submission`. A regular file is taken as it is. In a folder, the first glob
-/// that matches any file wins; among several matches of one glob the shallowest path wins (then the
-/// alphabetically first), and a note names the others. Symbolic links, macOS "._*" files and __MACOSX
-/// folders are ignored. Fails with a message naming the folder and the globs tried.
+/// Finds the vertex shader in `submission`. A regular file is taken as it is. In a folder:
+/// 1. the first glob that matches any file decides the candidates;
+/// 2. among several, a candidate the project's sources name wins: string literals passed to
+///    compileSourceFile("...") or addShaderFromSourceFile(..., "..."), any other "...vert" literal, and
+///    <file> entries of .qrc files, in the submission's *.cpp, *.h and *.qrc files (outside build folders;
+///    files over 1 MiB skipped, at most 200 files read; comments ignored). A name is resolved against the
+///    referencing file's folder, the submission's root, and by trailing path components, so
+///    ":/shaders/x.vert" and "./shaders/x.vert" both name "Lab 3/shaders/x.vert". A loading call beats a
+///    mere literal, which beats a .qrc entry; an exact resolution beats a trailing match;
+/// 3. otherwise (and among equally named ones) a candidate outside build clutter (folders build*, debug,
+///    release, .git, .qtc_clangd, CMakeFiles; files moc_*), then the shallowest, then the alphabetically
+///    first.
+/// With several candidates a note names the one taken, why, and the others. Symbolic links, macOS "._*"
+/// files and __MACOSX folders are never candidates. Fails with a message naming the folder and the globs
+/// tried.
 Result<LocatedShader> locateVertexShader(const std::filesystem::path& submission,
                                          const std::vector<std::string>& globs);
+
+/// A shader file a project's source names.
+struct ShaderReference {
+  enum class Kind {
+    QrcEntry,  ///< a <file> entry of a Qt resource file
+    Literal,   ///< a string literal ending in ".vert"
+    LoadCall,  ///< a literal passed to compileSourceFile or addShaderFromSourceFile
+  };
+  Kind kind = Kind::Literal;
+  std::string name;  ///< as written (escapes resolved): ":/shaders/basicLlumShader.vert"
+  int line = 0;      ///< 1-based
+};
+
+/// The shader names in C++ source text (comments skipped), in order.
+std::vector<ShaderReference> shaderReferencesInCpp(std::string_view source);
+/// The <file> entries of a Qt resource file (.qrc), in order.
+std::vector<ShaderReference> shaderReferencesInQrc(std::string_view qrc);
 
 }  // namespace grader::locate

@@ -137,6 +137,7 @@ const char* verdictName(Verdict verdict) {
     case Verdict::TimedOut: return "timed-out";
     case Verdict::Crashed: return "crashed";
     case Verdict::NoShader: return "no-shader";
+    case Verdict::Refused: return "refused";
     case Verdict::InternalError: return "internal-error";
   }
   return "internal-error";
@@ -157,6 +158,16 @@ GradingSetup makeGradingSetup(rubric::Rubric rubric, std::string workerExecutabl
   GradingSetup setup{std::move(rubric), scene::makeHarnessScene(), {}, std::move(workerExecutable)};
   setup.scenarios = rubric::rubricScenarios(setup.rubric, setup.scene);
   return setup;
+}
+
+SubmissionResult submissionNotRun(const GradingSetup& setup, const std::string& submission, Verdict verdict,
+                                  const std::string& reason, const Diagnostics& notes) {
+  SubmissionResult result;
+  result.submission = submission;
+  result.diagnostics = notes;
+  result.diagnostics.push_back({Severity::Error, {submission, 0, 0}, reason, ""});
+  finishNotRun(result, setup.rubric, verdict, reason);
+  return result;
 }
 
 std::string shaderTextForQuoting(const SubmissionResult& result) {

@@ -29,6 +29,7 @@ enum class Verdict {
   TimedOut,        ///< the shader took longer than the rubric's limit (to compile or to run)
   Crashed,         ///< the shader crashed the compiler (glslang or the GL's)
   NoShader,        ///< no shader found at the given path
+  Refused,         ///< the submission could not be taken in: a damaged archive, over the size limit
   InternalError,   ///< the grader could not do its job (worker missing, GL context failed, ...)
 };
 const char* verdictName(Verdict verdict);
@@ -85,6 +86,11 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
                                  sandbox::WorkerProcess& worker);
 /// The same with a worker started for this submission alone.
 SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesystem::path& submission);
+
+/// The result of a submission that never reached a worker: `verdict` (Refused by intake, or InternalError),
+/// `reason` as its summary and error, after `notes`.
+SubmissionResult submissionNotRun(const GradingSetup& setup, const std::string& submission, Verdict verdict,
+                                  const std::string& reason, const Diagnostics& notes);
 
 /// The graded shader's text without CRs, for quoting its lines in reports (at most the size glslang accepts);
 /// empty when none was graded or it is binary. The parent reads it; it never parses it.

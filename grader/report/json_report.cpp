@@ -128,11 +128,4 @@ std::string jsonReport(const pipeline::SubmissionResult& result, const ReportCon
   return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
-std::string jsonBatchReport(const std::vector<pipeline::SubmissionResult>& results, const ReportContext& context) {
-  json submissions = json::array();
-  for (const pipeline::SubmissionResult& r : results) submissions.push_back(resultJson(r, context));
-  return json{{"schema", "grader-batch/1"}, {"rubric", rubricJson(context.rubric)}, {"submissions", submissions}}.dump(2, ' ', false, json::error_handler_t::replace) +
-         "\n";
-}
-
 }  // namespace grader::report

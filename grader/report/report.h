@@ -28,13 +28,9 @@ struct TextOptions {
 std::string textReport(const pipeline::SubmissionResult& result, const ReportContext& context,
                        const std::string& source, const TextOptions& options);
 
-/// A table of many submissions: one line each, then totals.
-std::string textTable(const std::vector<pipeline::SubmissionResult>& results, const ReportContext& context);
-
-/// The same as textReport as JSON (schema "grader-result/1"); `results` of a batch as a JSON array
-/// under "submissions" (schema "grader-batch/1").
+/// The same as textReport as JSON (schema "grader-result/1"). Holds nothing that varies from run to run
+/// (no timings, no host or GL version): the same submission and rubric give the same bytes.
 std::string jsonReport(const pipeline::SubmissionResult& result, const ReportContext& context);
-std::string jsonBatchReport(const std::vector<pipeline::SubmissionResult>& results, const ReportContext& context);
 
 /// "NormalMatrix without the inverse transpose + gl_Position without the projection", or "" for none.
 std::string faultTitles(const model::FaultSet& faults, const ReportContext& context);

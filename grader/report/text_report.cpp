@@ -149,35 +149,4 @@ std::string textReport(const pipeline::SubmissionResult& result, const ReportCon
   return out;
 }
 
-std::string textTable(const std::vector<pipeline::SubmissionResult>& results, const ReportContext& context) {
-  const rubric::Rubric& rubric = context.rubric;
-  std::string out = fmt::format("{:<40} {:<16} {:>7}  {:<40} {}\n", "submission", "verdict", "points",
-                                "failed criteria", "diagnosis");
-  double total = 0.0;
-  std::size_t passed = 0;
-  for (const pipeline::SubmissionResult& r : results) {
-    std::string failed;
-    for (const score::CriterionResult& c : r.score.criteria)
-      if (!c.passed) failed += (failed.empty() ? "" : ", ") + c.id;
-    std::string diagnosis;
-    if (r.diagnosis) {
-      for (const diagnose::OutputDiagnosis* o : {&r.diagnosis->colour, &r.diagnosis->position}) {
-        if (o->correct()) continue;
-        std::string named = o->explained() ? faultTitles(o->matches.front().faults, context) : "unexplained";
-        if (o->ambiguous()) named += " (or " + std::to_string(o->matches.size() - 1) + " other)";
-        diagnosis += (diagnosis.empty() ? "" : "; ") + named;
-      }
-    }
-    out += fmt::format("{:<40} {:<16} {:>7}  {:<40} {}\n", r.submission, pipeline::verdictName(r.verdict),
-                       points(r.score.points) + "/" + points(r.score.maxPoints), failed.empty() ? "-" : failed,
-                       diagnosis.empty() ? "-" : diagnosis);
-    total += r.score.points;
-    passed += r.verdict == pipeline::Verdict::Passed ? 1 : 0;
-  }
-  out += fmt::format("\n{} submissions, {} passed, mean {:.2f} / {} ({})\n", results.size(), passed,
-                     results.empty() ? 0.0 : total / static_cast<double>(results.size()), points(rubric.totalPoints),
-                     rubric.id);
-  return out;
-}
-
 }  // namespace grader::report

@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <pthread.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -134,6 +135,7 @@ bool WorkerProcess::start(std::string& detail) {
   char* argv[] = {program.data(), nullptr};
   const auto memoryBytes = static_cast<rlim_t>(limits_.memoryMiB * 1024.0 * 1024.0);
 
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     detail = std::string("cannot fork: ") + std::strerror(errno);
@@ -141,6 +143,9 @@ bool WorkerProcess::start(std::string& detail) {
   }
   if (pid == 0) {
     ::setpgid(0, 0);
+    // A grader that dies (even by SIGKILL) takes its workers with it: none is left running a student's shader.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(127);
     if (kCanLimitAddressSpace) {
       const rlimit memory{memoryBytes, memoryBytes};
       ::setrlimit(RLIMIT_AS, &memory);

@@ -196,13 +196,13 @@ TEST(Grade, TheReadmesMainJobGradesEverySampleAndExitsZero) {
   EXPECT_THAT(run.out, HasSubstr("NormalMatrix without the inverse transpose"));
   const std::size_t count = static_cast<std::size_t>(std::distance(
       fs::directory_iterator(std::string(GRADER_SOURCE_DIR) + "/submissions-sample"), fs::directory_iterator{}));
-  EXPECT_THAT(run.out, HasSubstr(std::to_string(count) + " submissions, "));
+  EXPECT_THAT(run.out, HasSubstr(std::to_string(count) + " submissions: "));
 }
 
 TEST_F(BadInput, GradeOfAFolderWithoutSubmissionsIsAUsageError) {
   const CliRun run = runGrader("grade " + shellQuote(dir.string()));
   EXPECT_EQ(run.exitCode, 3);
-  EXPECT_THAT(run.err, HasSubstr("holds no submission folders"));
+  EXPECT_THAT(run.err, HasSubstr("no submissions in " + dir.string()));
 }
 
 }  // namespace

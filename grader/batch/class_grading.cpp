@@ -1,0 +1,151 @@
+#include "grader/batch/class_grading.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "grader/batch/class_outputs.h"
+#include "grader/core/version.h"
+#include "grader/intake/submission_hash.h"
+
+namespace grader::batch {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// What the grading threads share; every member is guarded by `mutex`.
+struct SharedState {
+  std::mutex mutex;
+  ClassProgress progress;
+  std::vector<std::optional<report::StudentRecord>> records;
+  std::optional<Failure> failure;  ///< the first write that failed: the batch stops taking new jobs
+  std::size_t gradedNow = 0;
+  std::uint64_t peakWorkerKiB = 0;
+  std::string glDescription;
+  std::string glslangVersion;
+};
+
+pipeline::SubmissionResult gradeJob(const pipeline::GradingSetup& setup, const ClassJob& job,
+                                    sandbox::WorkerProcess& worker) {
+  if (job.refusal)
+    return pipeline::submissionNotRun(setup, job.student.id, pipeline::Verdict::Refused, *job.refusal, job.notes);
+  pipeline::SubmissionResult result = pipeline::gradeSubmission(setup, job.folder, worker);
+  result.diagnostics.insert(result.diagnostics.begin(), job.notes.begin(), job.notes.end());
+  return result;
+}
+
+/// The result and record of one job. An exception (out of memory in the grader, say) becomes this student's
+/// internal error rather than the end of the batch.
+struct GradedJob {
+  pipeline::SubmissionResult result;
+  report::StudentRecord record;
+};
+
+GradedJob gradeAndRecord(const pipeline::GradingSetup& setup, const report::ReportContext& context,
+                         const ClassJob& job, sandbox::WorkerProcess& worker) {
+  try {
+    pipeline::SubmissionResult result = gradeJob(setup, job, worker);
+    result.submission = job.student.id;
+    report::StudentRecord record = report::studentRecord(result, job.student, job.key, context);
+    return {std::move(result), std::move(record)};
+  } catch (const std::exception& e) {
+    pipeline::SubmissionResult result = pipeline::submissionNotRun(
+        setup, job.student.id, pipeline::Verdict::InternalError,
+        std::string("the grader failed on this submission (") + e.what() + "): this is a problem of the grader",
+        job.notes);
+    report::StudentRecord record = report::studentRecord(result, job.student, job.key, context);
+    return {std::move(result), std::move(record)};
+  }
+}
+
+}  // namespace
+
+std::string journalKey(const std::string& submissionHash, const std::string& rubricHash) {
+  return intake::hashBytes(submissionHash + "\n" + rubricHash + "\n" + std::string(graderVersion()));
+}
+
+Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::ReportContext& context,
+                            const std::vector<ClassJob>& jobs, Journal& journal, const ClassOptions& options,
+                            const ProgressListener& onProgress) {
+  const Clock::time_point start = Clock::now();
+  SharedState shared;
+  shared.records.resize(jobs.size());
+  shared.progress.total = jobs.size();
+
+  // What the journal already holds is not graded again.
+  std::vector<std::size_t> pending;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (const report::StudentRecord* done = journal.find(jobs[i].student.id, jobs[i].key)) {
+      shared.records[i] = *done;
+      ++shared.progress.resumed;
+      ++shared.progress.done;
+      shared.progress.notGraded += done->graded ? 0 : 1;
+    } else {
+      pending.push_back(i);
+    }
+  }
+  if (onProgress) onProgress(shared.progress);
+
+  const std::size_t cores = std::max<std::size_t>(1, std::thread::hardware_concurrency());
+  const std::size_t workers = std::min(std::max<std::size_t>(1, options.workers == 0 ? cores : options.workers),
+                                       std::max<std::size_t>(1, pending.size()));
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> workerStarts{0};
+
+  const auto gradeLoop = [&] {
+    sandbox::WorkerProcess worker(setup.workerExecutable, pipeline::workerLimits(setup), setup.scene.vertexCount());
+    for (;;) {
+      {
+        const std::lock_guard<std::mutex> lock(shared.mutex);
+        if (shared.failure) break;
+      }
+      const std::size_t n = next.fetch_add(1);
+      if (n >= pending.size()) break;
+      const ClassJob& job = jobs[pending[n]];
+      auto [result, record] = gradeAndRecord(setup, context, job, worker);
+
+      // The reports first, then the journal line: a run killed between the two grades the student again and
+      // writes the same bytes.
+      Result<Done> written = writeStudentReports(studentFolder(options.studentsFolder, job.student.id), result, context);
+      const std::lock_guard<std::mutex> lock(shared.mutex);
+      if (written) written = journal.append(record);
+      if (!written) {
+        if (!shared.failure) shared.failure = written.failure();
+        break;
+      }
+      ++shared.gradedNow;
+      shared.peakWorkerKiB = std::max(shared.peakWorkerKiB, result.workerEnvironment.peakResidentKiB);
+      if (!result.workerEnvironment.glslangVersion.empty()) shared.glslangVersion = result.workerEnvironment.glslangVersion;
+      if (!result.glDescription.empty()) shared.glDescription = result.glDescription;
+      ++shared.progress.done;
+      shared.progress.notGraded += record.graded ? 0 : 1;
+      shared.progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+      shared.records[pending[n]] = std::move(record);
+      shared.progress.last = &*shared.records[pending[n]];
+      if (onProgress) onProgress(shared.progress);
+      shared.progress.last = nullptr;
+    }
+    worker.stop();
+    workerStarts += worker.starts();
+  };
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < workers && !pending.empty(); ++t) threads.emplace_back(gradeLoop);
+  for (std::thread& thread : threads) thread.join();
+
+  if (shared.failure) return *shared.failure;
+  ClassRun run;
+  run.resumed = shared.progress.resumed;
+  run.gradedNow = shared.gradedNow;
+  run.workers = pending.empty() ? 0 : workers;
+  run.workerStarts = workerStarts.load();
+  run.peakWorkerResidentKiB = shared.peakWorkerKiB;
+  run.glDescription = shared.glDescription;
+  run.glslangVersion = shared.glslangVersion;
+  for (std::optional<report::StudentRecord>& record : shared.records) run.records.push_back(std::move(*record));
+  run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return run;
+}
+
+}  // namespace grader::batch

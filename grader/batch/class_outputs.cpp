@@ -1,0 +1,196 @@
+#include "grader/batch/class_outputs.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace grader::batch {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+Failure writeFailure(const fs::path& path, int error) {
+  return fail("cannot write " + path.string() + ": " + std::strerror(error), {path.string(), 0, 0},
+              "check that the output folder is writable and the disk is not full");
+}
+
+Result<std::string> readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return fail("cannot read " + path.string(), {path.string(), 0, 0});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+json stampJson(const report::RubricStamp& r) {
+  return {{"id", r.id}, {"title", r.title}, {"total", r.totalPoints}, {"hash", r.hash}};
+}
+
+report::RubricStamp stampFrom(const json& j) {
+  return {j.at("id").get<std::string>(), j.at("title").get<std::string>(), j.at("total").get<double>(),
+          j.at("hash").get<std::string>()};
+}
+
+}  // namespace
+
+Result<Done> writeFileAtomically(const fs::path& path, std::string_view bytes) {
+  std::error_code ec;
+  if (!path.parent_path().empty()) fs::create_directories(path.parent_path(), ec);
+  const fs::path temporary = path.string() + ".tmp-" + std::to_string(::getpid());
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return writeFailure(path, errno);
+  std::size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = errno;
+      ::close(fd);
+      ::unlink(temporary.c_str());
+      return writeFailure(path, error);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fdatasync(fd) != 0 || ::close(fd) != 0) {
+    const int error = errno;
+    ::unlink(temporary.c_str());
+    return writeFailure(path, error);
+  }
+  if (::rename(temporary.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temporary.c_str());
+    return writeFailure(path, error);
+  }
+  // The rename itself is made durable by syncing the folder.
+  const std::string folder = path.parent_path().empty() ? "." : path.parent_path().string();
+  if (const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
+  return Done{};
+}
+
+fs::path studentFolder(const fs::path& studentsFolder, const std::string& studentId) {
+  std::string name;
+  for (const char c : studentId) name += (c == '/' || c == '\\' || c == '\0') ? '_' : c;
+  if (name.empty() || name == "." || name == "..") name = "_" + name;
+  return studentsFolder / name;
+}
+
+Result<Done> writeStudentReports(const fs::path& folder, const pipeline::SubmissionResult& result,
+                                 const report::ReportContext& context) {
+  const std::string text =
+      report::textReport(result, context, pipeline::shaderTextForQuoting(result), {false, true});
+  if (Result<Done> written = writeFileAtomically(folder / "report.txt", text); !written) return written;
+  return writeFileAtomically(folder / "report.json", report::jsonReport(result, context));
+}
+
+Result<Done> writeClassOutputs(const fs::path& outFolder, std::vector<report::StudentRecord> records,
+                               const report::RubricStamp& rubric) {
+  std::sort(records.begin(), records.end(), [](const report::StudentRecord& a, const report::StudentRecord& b) {
+    return a.student.id < b.student.id;
+  });
+  if (Result<Done> written = writeFileAtomically(outFolder / "gradebook.csv", report::gradebookCsv(records)); !written)
+    return written;
+  return writeFileAtomically(outFolder / "results.json", report::classResultsJson(records, rubric));
+}
+
+Result<Done> writeManifest(const fs::path& outFolder, const RunManifest& m) {
+  const json j{{"schema", "grader-run/1"},
+               {"grader", m.graderVersion},
+               {"rubric", stampJson(m.rubric)},
+               {"rubricOrigin", m.rubricOrigin},
+               {"gl", m.glDescription},
+               {"glslang", m.glslangVersion},
+               {"host", m.host},
+               {"startedAt", m.startedAt},
+               {"finishedAt", m.finishedAt},
+               {"shard", m.shard},
+               {"mergedFrom", m.mergedFrom},
+               {"students", m.students},
+               {"resumed", m.resumed},
+               {"gradedNow", m.gradedNow},
+               {"workers", m.workers},
+               {"workerStarts", m.workerStarts},
+               {"seconds", m.seconds},
+               {"peakWorkerResidentKiB", m.peakWorkerResidentKiB},
+               {"peakParentResidentKiB", m.peakParentResidentKiB}};
+  return writeFileAtomically(outFolder / "run-manifest.json", j.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
+}
+
+Result<RunManifest> readManifest(const fs::path& outFolder) {
+  const fs::path path = outFolder / "run-manifest.json";
+  Result<std::string> text = readText(path);
+  if (!text) return text.failure();
+  try {
+    const json j = json::parse(*text);
+    RunManifest m;
+    m.graderVersion = j.at("grader").get<std::string>();
+    m.rubric = stampFrom(j.at("rubric"));
+    m.rubricOrigin = j.at("rubricOrigin").get<std::string>();
+    m.glDescription = j.at("gl").get<std::string>();
+    m.glslangVersion = j.at("glslang").get<std::string>();
+    m.host = j.at("host").get<std::string>();
+    m.startedAt = j.at("startedAt").get<std::string>();
+    m.finishedAt = j.at("finishedAt").get<std::string>();
+    m.shard = j.at("shard").get<std::string>();
+    m.students = j.at("students").get<std::size_t>();
+    m.workers = j.at("workers").get<std::size_t>();
+    m.seconds = j.at("seconds").get<double>();
+    m.peakWorkerResidentKiB = j.at("peakWorkerResidentKiB").get<std::uint64_t>();
+    m.peakParentResidentKiB = j.at("peakParentResidentKiB").get<std::uint64_t>();
+    return m;
+  } catch (const std::exception& e) {
+    return fail(path.string() + " is not a grader run manifest: " + e.what(), {path.string(), 0, 0},
+                "give the output folders of `grader grade` runs");
+  }
+}
+
+Result<ClassResults> readClassResults(const fs::path& outFolder) {
+  const fs::path path = outFolder / "results.json";
+  Result<std::string> text = readText(path);
+  if (!text) {
+    return fail("no results.json in " + outFolder.string(), {path.string(), 0, 0},
+                "give the output folders of finished `grader grade` runs");
+  }
+  try {
+    const json j = json::parse(*text);
+    if (j.at("schema").get<std::string>() != "grader-class/1") return fail(path.string() + " has an unknown schema");
+    ClassResults results;
+    results.rubric = stampFrom(j.at("rubric"));
+    for (const json& student : j.at("students")) {
+      Result<report::StudentRecord> record = report::decodeRecord(student.dump());
+      if (!record) return fail(path.string() + ": " + record.diagnostics().front().message, {path.string(), 0, 0});
+      results.records.push_back(std::move(record).value());
+    }
+    return results;
+  } catch (const std::exception& e) {
+    return fail(path.string() + " is not a grader results file: " + e.what(), {path.string(), 0, 0});
+  }
+}
+
+std::string utcNow() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  ::gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+std::string hostName() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0) return "unknown";
+  return name;
+}
+
+}  // namespace grader::batch

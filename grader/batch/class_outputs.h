@@ -1,0 +1,74 @@
+#pragma once
+/// The files a class's grading leaves in its output folder, each written atomically (a temporary file beside
+/// it, synced, then renamed over it):
+///   gradebook.csv       Moodle's grading-worksheet import (report::gradebookCsv)
+///   results.json        every student's full outcome (report::classResultsJson)
+///   run-manifest.json   what varies from run to run: times, host, versions, counts, peak memory
+///   journal.jsonl       the batch journal (batch/journal.h)
+///   students/<id>/      report.txt and report.json of each student
+/// Everything but the manifest is byte-identical for the same submissions and rubric.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "grader/core/result.h"
+#include "grader/pipeline/grade_submission.h"
+#include "grader/report/class_report.h"
+#include "grader/report/report.h"
+
+namespace grader::batch {
+
+/// Writes `bytes` to `path` atomically: readers see the old file or the new one, never a part.
+Result<Done> writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
+
+/// The folder of a student's reports: studentsFolder/<id>, the id made safe as one file name.
+std::filesystem::path studentFolder(const std::filesystem::path& studentsFolder, const std::string& studentId);
+
+/// Writes report.txt and report.json of one student.
+Result<Done> writeStudentReports(const std::filesystem::path& folder, const pipeline::SubmissionResult& result,
+                                 const report::ReportContext& context);
+
+/// Writes gradebook.csv and results.json into `outFolder`, the records sorted by student id.
+Result<Done> writeClassOutputs(const std::filesystem::path& outFolder, std::vector<report::StudentRecord> records,
+                               const report::RubricStamp& rubric);
+
+/// What varies between runs of the same class, kept apart from the results.
+struct RunManifest {
+  std::string graderVersion;
+  report::RubricStamp rubric;
+  std::string rubricOrigin;
+  std::string glDescription;
+  std::string glslangVersion;
+  std::string host;
+  std::string startedAt;   ///< UTC, ISO 8601
+  std::string finishedAt;
+  std::string shard;       ///< "2/4", or "" for the whole class
+  std::vector<std::string> mergedFrom;  ///< for `grader merge`: the shard folders
+  std::size_t students = 0;
+  std::size_t resumed = 0;
+  std::size_t gradedNow = 0;
+  std::size_t workers = 0;
+  std::size_t workerStarts = 0;
+  double seconds = 0.0;
+  std::uint64_t peakWorkerResidentKiB = 0;
+  std::uint64_t peakParentResidentKiB = 0;
+};
+Result<Done> writeManifest(const std::filesystem::path& outFolder, const RunManifest& manifest);
+Result<RunManifest> readManifest(const std::filesystem::path& outFolder);
+
+/// The records of a finished run's results.json in `outFolder`, and its rubric.
+struct ClassResults {
+  report::RubricStamp rubric;
+  std::vector<report::StudentRecord> records;
+};
+Result<ClassResults> readClassResults(const std::filesystem::path& outFolder);
+
+/// "2026-12-12T16:08:16Z".
+std::string utcNow();
+/// This host's name.
+std::string hostName();
+
+}  // namespace grader::batch

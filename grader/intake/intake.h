@@ -1,0 +1,79 @@
+#pragma once
+/// The intake stage: turns what an instructor downloaded (a folder of student folders or archives, or one
+/// class archive as Moodle's "download all submissions" makes it) into a list of student submissions, each
+/// a folder on disk that the rest of the pipeline reads. Archives are unpacked safely (no entry written
+/// outside its submission, no links or devices created, sizes checked while unpacking).
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grader/core/result.h"
+#include "grader/intake/submission_hash.h"
+
+namespace grader::intake {
+
+/// What one student's submission may hold once unpacked. Checked while unpacking, so an archive bomb stops
+/// early. Also applied to a student's folder taken as it is.
+struct IntakeLimits {
+  std::uint64_t maxSubmissionBytes = 64ull << 20;  ///< unpacked bytes per student
+  std::size_t maxEntries = 20000;                  ///< files per student (archive entries or folder files)
+};
+
+/// One student's submission.
+struct Submission {
+  /// Stable, unique key of the student: Moodle's participant number ("12345") when the name follows Moodle's
+  /// pattern ("Full Name_12345_assignsubmission_file_"), else the folder or archive name without extension.
+  /// A repeated id gets "-2", "-3", ... (in the order of the original names) and a note.
+  std::string id;
+  /// For people: "Anna Puig" for "Anna Puig_12345_assignsubmission_file_"; else the same as id.
+  std::string name;
+  /// What Moodle's grading-worksheet import matches on: "Participant 12345"; else the id.
+  std::string identifier;
+  /// The folder holding the student's files: the original folder when it holds no archive (it is read,
+  /// never written), else workFolder/<id> (unpacked archives plus copies of the loose files). Empty when
+  /// refused.
+  std::filesystem::path folder;
+  /// What intake did or refused: unpacked archives (Note), refused entries (Warning: absolute path, '..',
+  /// link pointing outside, device file), each naming the archive and the entry.
+  Diagnostics notes;
+  /// Set when the submission cannot be graded (damaged or unreadable archive, over a limit): a sentence
+  /// for the instructor and the student, naming the file and the limit.
+  std::optional<std::string> refusal;
+};
+
+struct ClassIntake {
+  std::vector<Submission> submissions;  ///< sorted by id; ids are unique
+  Diagnostics notes;                    ///< about the input as a whole (e.g. skipped loose files)
+};
+
+/// Takes in a class.
+///
+/// `input` is one of
+/// - a folder holding one sub-folder per student, or one archive (.zip, .tar, .tar.gz, .tgz, .tar.bz2,
+///   .tar.xz, .7z, .rar) per student, or a mix; Moodle's flat files ("Anna Puig_12345_assignsubmission_file_
+///   lab3.zip") go to their student; other loose files are skipped with a note;
+/// - one archive holding the whole class, laid out the same way (Moodle: one folder per student named
+///   "Full Name_12345_assignsubmission_file_"; "..._onlinetext_" is ignored when a _file_ folder of the same
+///   student exists). A class archive whose top level is a single folder is unwrapped once. An archive whose
+///   top level (after unwrapping) holds Qt sources or shaders (.cpp, .h, .pro, .qrc, .vert, .frag, .glsl,
+///   CMakeLists.txt) or a "shaders" folder, and no Moodle folder, is one student's submission (id: its name
+///   without extension).
+///
+/// Inside a student's submission, archives the student uploaded (lab3.zip) are unpacked once, not
+/// recursively, each into a folder beside it named after it (lab3/); the archive itself is left out.
+///
+/// Writes only inside `workFolder` (created): workFolder/<id>/ for each student whose submission is an
+/// archive, comes from a class archive, or holds archives (a stale workFolder/<id> is replaced). Symbolic
+/// links in the input are never followed. Fails only when `input` does not exist or is unreadable, when it
+/// holds no submission at all, or when `workFolder` overlaps `input` or cannot be created.
+Result<ClassIntake> takeIn(const std::filesystem::path& input, const std::filesystem::path& workFolder,
+                           const IntakeLimits& limits = {});
+
+/// "64 MiB", "512 KiB", "1000 bytes": a limit as refusals show it.
+std::string formatByteLimit(std::uint64_t bytes);
+
+}  // namespace grader::intake

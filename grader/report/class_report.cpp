@@ -1,0 +1,237 @@
+#include "grader/report/class_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+namespace grader::report {
+namespace {
+
+using nlohmann::json;
+
+std::string points(double p) { return fmt::format("{:g}", p); }
+
+/// The first fault set of each output that is wrong and explained: what the student is told to fix.
+std::vector<model::FaultId> diagnosedFaults(const pipeline::SubmissionResult& result) {
+  std::vector<model::FaultId> faults;
+  if (!result.diagnosis) return faults;
+  for (const diagnose::OutputDiagnosis* output : {&result.diagnosis->colour, &result.diagnosis->position}) {
+    if (!output->explained() || output->correct()) continue;
+    for (const model::FaultId fault : output->matches.front().faults.list())
+      if (std::find(faults.begin(), faults.end(), fault) == faults.end()) faults.push_back(fault);
+  }
+  return faults;
+}
+
+std::string feedbackText(const pipeline::SubmissionResult& result, const ReportContext& context) {
+  std::string out = fmt::format("{}/{}: {}\n", points(result.score.points), points(result.score.maxPoints),
+                                result.summary);
+  for (const score::CriterionResult& c : result.score.criteria) {
+    out += fmt::format("{} {} ({}/{})", c.passed ? "[ok]" : "[failed]", c.title, points(c.points), points(c.maxPoints));
+    if (!c.passed && !c.explanation.empty()) out += ": " + c.explanation;
+    out += "\n";
+  }
+  for (const model::FaultId fault : diagnosedFaults(result)) {
+    const diagnose::FaultText& text = context.catalogue.entry(fault).text(context.language);
+    out += text.title;
+    if (const auto line = result.faultLines.find(fault); line != result.faultLines.end())
+      out += fmt::format(" ({}:{})", result.shaderPath, line->second);
+    out += fmt::format(". {}: {}\n", diagnose::reportWords(context.language).fix, text.fix);
+  }
+  if (result.diagnosis && !result.diagnosis->colour.explained())
+    out += "The colours differ from the reference in a way no known mistake explains: compare your equations with "
+           "the lab's, term by term.\n";
+  for (const Diagnostic& d : result.diagnostics) {
+    if (d.severity != Severity::Error) continue;
+    out += formatDiagnostic(d) + "\n";
+  }
+  return out;
+}
+
+/// RFC 4180: a field with a comma, quote or line break is quoted, quotes doubled.
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+/// Moodle shows feedback comments as HTML: the text is escaped and its lines joined with <br>.
+std::string moodleFeedback(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\n': out += "<br>"; break;
+      case '\r': break;
+      default: out += c;
+    }
+  }
+  while (out.size() >= 4 && out.compare(out.size() - 4, 4, "<br>") == 0) out.resize(out.size() - 4);
+  return out;
+}
+
+json recordJson(const StudentRecord& r, bool withResult) {
+  json j{{"id", r.student.id},
+         {"name", r.student.name},
+         {"identifier", r.student.identifier},
+         {"key", r.key},
+         {"verdict", r.verdict},
+         {"graded", r.graded},
+         {"points", r.points ? json(*r.points) : json(nullptr)},
+         {"maxPoints", r.maxPoints},
+         {"summary", r.summary},
+         {"faults", r.faults},
+         {"failedCriteria", r.failedCriteria},
+         {"diagnosis", r.diagnosis},
+         {"feedback", r.feedback}};
+  if (withResult) j["result"] = json::parse(r.resultJson);
+  return j;
+}
+
+}  // namespace
+
+StudentRecord studentRecord(const pipeline::SubmissionResult& result, const StudentIdentity& student, std::string key,
+                            const ReportContext& context) {
+  StudentRecord record;
+  record.student = student;
+  record.key = std::move(key);
+  record.verdict = pipeline::verdictName(result.verdict);
+  record.graded = pipeline::isGraded(result.verdict);
+  if (result.verdict != pipeline::Verdict::InternalError) record.points = result.score.points;
+  record.maxPoints = result.score.maxPoints;
+  record.summary = result.summary;
+  for (const model::FaultId fault : diagnosedFaults(result)) record.faults.emplace_back(model::faultKey(fault));
+  for (const score::CriterionResult& c : result.score.criteria)
+    if (!c.passed) record.failedCriteria.push_back(c.id);
+  if (result.diagnosis) {
+    for (const diagnose::OutputDiagnosis* o : {&result.diagnosis->colour, &result.diagnosis->position}) {
+      if (o->correct()) continue;
+      std::string named = o->explained() ? faultTitles(o->matches.front().faults, context) : "unexplained";
+      if (o->ambiguous()) named += " (or " + std::to_string(o->matches.size() - 1) + " other)";
+      record.diagnosis += (record.diagnosis.empty() ? "" : "; ") + named;
+    }
+  }
+  record.feedback = result.verdict == pipeline::Verdict::InternalError
+                        ? "Not graded: the grader failed on this submission (" + result.summary +
+                              "). The instructor will grade it again.\n"
+                        : feedbackText(result, context);
+  record.resultJson = json::parse(jsonReport(result, context)).dump(-1, ' ', false, json::error_handler_t::replace);
+  return record;
+}
+
+std::string encodeRecord(const StudentRecord& record) {
+  json j = recordJson(record, false);
+  j["result"] = json::parse(record.resultJson);
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+Result<StudentRecord> decodeRecord(std::string_view line) {
+  try {
+    const json j = json::parse(line);
+    StudentRecord r;
+    r.student = {j.at("id").get<std::string>(), j.at("name").get<std::string>(),
+                 j.at("identifier").get<std::string>()};
+    r.key = j.at("key").get<std::string>();
+    r.verdict = j.at("verdict").get<std::string>();
+    r.graded = j.at("graded").get<bool>();
+    if (!j.at("points").is_null()) r.points = j.at("points").get<double>();
+    r.maxPoints = j.at("maxPoints").get<double>();
+    r.summary = j.at("summary").get<std::string>();
+    r.faults = j.at("faults").get<std::vector<std::string>>();
+    r.failedCriteria = j.at("failedCriteria").get<std::vector<std::string>>();
+    r.diagnosis = j.at("diagnosis").get<std::string>();
+    r.feedback = j.at("feedback").get<std::string>();
+    r.resultJson = j.at("result").dump(-1, ' ', false, json::error_handler_t::replace);
+    if (r.student.id.empty() || r.key.empty()) return fail("a record without a student id or key");
+    return r;
+  } catch (const std::exception& e) {
+    return fail(std::string("not a student record: ") + e.what());
+  }
+}
+
+std::string gradebookCsv(const std::vector<StudentRecord>& records) {
+  std::string out = "Identifier,Full name,Grade,Maximum Grade,Feedback comments\r\n";
+  for (const StudentRecord& r : records) {
+    out += csvField(r.student.identifier) + "," + csvField(r.student.name) + "," +
+           (r.points ? points(*r.points) : std::string()) + "," + points(r.maxPoints) + "," +
+           csvField(moodleFeedback(r.feedback)) + "\r\n";
+  }
+  return out;
+}
+
+std::string classResultsJson(const std::vector<StudentRecord>& records, const RubricStamp& rubric) {
+  json students = json::array();
+  for (const StudentRecord& r : records) students.push_back(recordJson(r, true));
+  const json j{{"schema", "grader-class/1"},
+               {"rubric", {{"id", rubric.id}, {"title", rubric.title}, {"total", rubric.totalPoints},
+                           {"hash", rubric.hash}}},
+               {"students", students}};
+  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
+ClassSummary summariseClass(const std::vector<StudentRecord>& records) {
+  ClassSummary summary;
+  summary.students = records.size();
+  std::map<std::string, std::size_t> faults;
+  double total = 0.0;
+  std::size_t graded = 0;
+  for (const StudentRecord& r : records) {
+    ++summary.verdicts[r.verdict];
+    if (r.verdict == pipeline::verdictName(pipeline::Verdict::Passed)) {
+      ++summary.passed;
+    } else if (r.graded) {
+      ++summary.failed;
+    } else {
+      ++summary.notGraded;
+    }
+    if (r.graded && r.points) {
+      total += *r.points;
+      ++graded;
+    }
+    summary.maxPoints = std::max(summary.maxPoints, r.maxPoints);
+    for (const std::string& fault : r.faults) ++faults[fault];
+  }
+  summary.meanPoints = graded == 0 ? 0.0 : total / static_cast<double>(graded);
+  for (const auto& [fault, students] : faults) summary.faults.push_back({fault, students});
+  std::stable_sort(summary.faults.begin(), summary.faults.end(),
+                   [](const FaultCount& a, const FaultCount& b) { return a.students > b.students; });
+  return summary;
+}
+
+std::string classTable(const std::vector<StudentRecord>& records) {
+  std::string out = fmt::format("{:<40} {:<16} {:>7}  {:<40} {}\n", "submission", "verdict", "points",
+                                "failed criteria", "diagnosis");
+  for (const StudentRecord& r : records) {
+    std::string failed;
+    for (const std::string& c : r.failedCriteria) failed += (failed.empty() ? "" : ", ") + c;
+    out += fmt::format("{:<40} {:<16} {:>7}  {:<40} {}\n", r.student.id, r.verdict,
+                       (r.points ? points(*r.points) : std::string("-")) + "/" + points(r.maxPoints),
+                       failed.empty() ? "-" : failed, r.diagnosis.empty() ? "-" : r.diagnosis);
+  }
+  return out;
+}
+
+std::string classSummaryText(const ClassSummary& summary, const ReportContext& context, std::size_t topFaults) {
+  std::string out = fmt::format("{} submissions: {} passed, {} failed, {} could not be graded; mean {:.2f} / {}\n",
+                                summary.students, summary.passed, summary.failed, summary.notGraded,
+                                summary.meanPoints, points(summary.maxPoints));
+  std::string verdicts;
+  for (const auto& [verdict, students] : summary.verdicts)
+    verdicts += (verdicts.empty() ? "" : ", ") + fmt::format("{} {}", students, verdict);
+  out += "verdicts: " + verdicts + "\n";
+  if (!summary.faults.empty()) out += "most frequent mistakes:\n";
+  for (std::size_t i = 0; i < summary.faults.size() && i < topFaults; ++i) {
+    const FaultCount& f = summary.faults[i];
+    const std::optional<model::FaultId> fault = model::parseFaultKey(f.fault);
+    const std::string title = fault ? context.catalogue.entry(*fault).text(context.language).title : f.fault;
+    out += fmt::format("  {:>4}  {} [{}]\n", f.students, title, f.fault);
+  }
+  return out;
+}
+
+}  // namespace grader::report

@@ -1,0 +1,92 @@
+#pragma once
+/// What a class's grading keeps of each student, and the class-wide outputs made from it: the gradebook that
+/// Moodle imports, results.json and the closing summary. Nothing here varies from run to run: the same
+/// submissions and rubric give the same bytes.
+
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "grader/core/result.h"
+#include "grader/report/report.h"
+
+namespace grader::report {
+
+/// Who a submission belongs to, as the course platform knows them.
+struct StudentIdentity {
+  std::string id;          ///< unique key: "12345" (Moodle's participant number) or the folder name
+  std::string name;        ///< "Anna Puig"
+  std::string identifier;  ///< what the gradebook import matches on: "Participant 12345"
+};
+
+/// One student's outcome as a batch journals it.
+struct StudentRecord {
+  StudentIdentity student;
+  std::string key;       ///< hash of the submission, the rubric and the grader version
+  std::string verdict;   ///< pipeline::verdictName
+  bool graded = false;   ///< pipeline::isGraded: the work was graded (even with 0 points)
+  /// The grade, absent only when the grader itself failed (internal error): the gradebook leaves it empty
+  /// rather than give a zero nobody earned.
+  std::optional<double> points;
+  double maxPoints = 0.0;
+  std::string summary;              ///< one sentence
+  std::vector<std::string> faults;  ///< diagnosed fault keys (colour, then position), for the class summary
+  std::vector<std::string> failedCriteria;  ///< ids of the rubric's criteria that failed
+  std::string diagnosis;  ///< one line: the diagnosed mistakes' titles, "unexplained", or "" when correct
+  std::string feedback;             ///< plain text, one line per item, for the gradebook
+  std::string resultJson;           ///< the student's grader-result/1 document, compact
+};
+
+/// The record of `result`, graded for `student`.
+StudentRecord studentRecord(const pipeline::SubmissionResult& result, const StudentIdentity& student, std::string key,
+                            const ReportContext& context);
+
+/// The record as one line of JSON (no newline), and back. Decoding names what is wrong.
+std::string encodeRecord(const StudentRecord& record);
+Result<StudentRecord> decodeRecord(std::string_view line);
+
+/// The rubric as class outputs name it.
+struct RubricStamp {
+  std::string id;
+  std::string title;
+  double totalPoints = 0.0;
+  std::string hash;  ///< of the rubric's text
+};
+
+/// gradebook.csv for Moodle's "upload a grading worksheet" import: Identifier, Full name, Grade, Maximum
+/// Grade, Feedback comments (HTML-escaped, lines joined with <br>), one row per record in the given order,
+/// RFC 4180 quoting.
+std::string gradebookCsv(const std::vector<StudentRecord>& records);
+
+/// results.json: schema "grader-class/1", the rubric, and every student's record with its full result.
+std::string classResultsJson(const std::vector<StudentRecord>& records, const RubricStamp& rubric);
+
+struct FaultCount {
+  std::string fault;  ///< catalogue key
+  std::size_t students = 0;
+};
+
+/// The class at a glance.
+struct ClassSummary {
+  std::size_t students = 0;
+  std::size_t passed = 0;     ///< every criterion passed
+  std::size_t failed = 0;     ///< graded, some criteria failed (compile errors included)
+  std::size_t notGraded = 0;  ///< timed out, crashed, no shader, unreadable, internal error
+  std::map<std::string, std::size_t> verdicts;  ///< verdict name -> students
+  std::vector<FaultCount> faults;               ///< most frequent first (then by key)
+  double meanPoints = 0.0;                      ///< over the graded students
+  double maxPoints = 0.0;
+};
+ClassSummary summariseClass(const std::vector<StudentRecord>& records);
+
+/// A table for a terminal: one line per record (id, verdict, points, failed criteria, diagnosis).
+std::string classTable(const std::vector<StudentRecord>& records);
+
+/// The closing summary for a terminal: the counts, then the most frequent diagnoses (at most `topFaults`)
+/// by their titles in `context`'s language.
+std::string classSummaryText(const ClassSummary& summary, const ReportContext& context, std::size_t topFaults = 5);
+
+}  // namespace grader::report

@@ -1,0 +1,1 @@
+grader_test(report_test SOURCES class_report_test.cpp DEPS grader_report)
