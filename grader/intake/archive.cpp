@@ -19,9 +19,9 @@ namespace fs = std::filesystem;
 
 constexpr std::size_t kReadBlockBytes = 64 * 1024;
 
-constexpr std::array<std::string_view, 13> kArchiveExtensions{
-    ".tar.gz", ".tgz", ".tar.bz2", ".tbz2", ".tbz", ".tar.xz", ".txz", ".tar.zst", ".tzst", ".tar", ".zip", ".7z",
-    ".rar"};
+constexpr std::array<std::string_view, 13> kArchiveExtensions{".tar.gz", ".tgz", ".tar.bz2", ".tbz2", ".tbz",
+                                                              ".tar.xz", ".txz", ".tar.zst", ".tzst", ".tar",
+                                                              ".zip",    ".7z",  ".rar"};
 
 std::string lowercase(std::string_view text) {
   std::string out(text);
@@ -140,7 +140,9 @@ Diagnostic note(std::string_view /*archiveName*/, std::string message) {
   return {Severity::Note, {}, std::move(message), ""};
 }
 
-std::string inQuotes(std::string_view text) { return "'" + std::string(text) + "'"; }
+std::string inQuotes(std::string_view text) {
+  return "'" + std::string(text) + "'";
+}
 
 /// The refusal of an entry whose path would leave the submission, or nullopt.
 std::optional<std::string> pathRefusal(const EntryPath& path, std::string_view archiveName) {
@@ -171,19 +173,20 @@ WriteStatus writeEntryData(struct archive* a, struct archive_entry* entry, Unpac
   fs::create_directories(file.parent_path(), ec);
   if (ec) {
     target.notes.push_back(warning(archiveName, "skipped the entry " + inQuotes(path.raw) + " in " +
-                                                    std::string(archiveName) + ": cannot create its folder (" +
-                                                    ec.message() + ")"));
+                                                    std::string(archiveName) +
+                                                    ": cannot create its folder (" + ec.message() + ")"));
     return WriteStatus::Skipped;
   }
   FileDescriptor out(::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644));
   if (out.get() < 0) {
     const int error = errno;
     if (error == EEXIST) {
-      target.notes.push_back(note(archiveName, "skipped the second entry named " + inQuotes(path.raw) + " in " +
-                                                   std::string(archiveName)));
+      target.notes.push_back(note(archiveName, "skipped the second entry named " + inQuotes(path.raw) +
+                                                   " in " + std::string(archiveName)));
     } else {
       target.notes.push_back(warning(archiveName, "skipped the entry " + inQuotes(path.raw) + " in " +
-                                                      std::string(archiveName) + ": " + std::strerror(error)));
+                                                      std::string(archiveName) + ": " +
+                                                      std::strerror(error)));
     }
     return WriteStatus::Skipped;
   }
@@ -228,7 +231,9 @@ WriteStatus writeEntryData(struct archive* a, struct archive_entry* entry, Unpac
 
 }  // namespace
 
-bool isArchiveName(std::string_view fileName) { return !archiveExtension(fileName).empty(); }
+bool isArchiveName(std::string_view fileName) {
+  return !archiveExtension(fileName).empty();
+}
 
 std::string archiveStem(std::string_view fileName) {
   return std::string(fileName.substr(0, fileName.size() - archiveExtension(fileName).size()));
@@ -255,15 +260,18 @@ EntryPath parseEntryPath(std::string_view raw) {
   return path;
 }
 
-std::string overBytesRefusal(std::string_view subject, const IntakeLimits& limits, std::string_view stoppedAt) {
+std::string overBytesRefusal(std::string_view subject, const IntakeLimits& limits,
+                             std::string_view stoppedAt) {
   return std::string(subject) + " is larger than the " + formatByteLimit(limits.maxSubmissionBytes) +
          " limit per submission (stopped at " + inQuotes(stoppedAt) +
          "); hand it in again without build folders, binaries or videos.";
 }
 
-std::string overEntriesRefusal(std::string_view subject, const IntakeLimits& limits, std::string_view stoppedAt) {
+std::string overEntriesRefusal(std::string_view subject, const IntakeLimits& limits,
+                               std::string_view stoppedAt) {
   return std::string(subject) + " holds more than the " + std::to_string(limits.maxEntries) +
-         " files allowed per submission (stopped at " + inQuotes(stoppedAt) + "); hand it in again without build folders.";
+         " files allowed per submission (stopped at " + inQuotes(stoppedAt) +
+         "); hand it in again without build folders.";
 }
 
 std::string damagedArchiveRefusal(std::string_view archiveName, std::string_view libarchiveMessage) {
@@ -301,7 +309,8 @@ UnpackOutcome unpackArchive(const fs::path& archive, std::string_view archiveNam
     const EntryPath path = parseEntryPath(rawName);
     const EntryRoute where = route(path);
     if (!where.target) {
-      if (std::optional<std::string> refused = pathRefusal(path, name)) outcome.unrouted.push_back(warning(name, *refused));
+      if (std::optional<std::string> refused = pathRefusal(path, name))
+        outcome.unrouted.push_back(warning(name, *refused));
       continue;
     }
     UnpackTarget& target = *where.target;
@@ -341,8 +350,8 @@ UnpackOutcome unpackArchive(const fs::path& archive, std::string_view archiveNam
         std::error_code ec;
         fs::create_directories(toPath(target.root, where.path), ec);
         if (ec) {
-          target.notes.push_back(warning(name, "skipped the folder " + inQuotes(path.raw) + " in " + name + ": " +
-                                                   ec.message()));
+          target.notes.push_back(warning(
+              name, "skipped the folder " + inQuotes(path.raw) + " in " + name + ": " + ec.message()));
         }
         continue;
       }
@@ -350,9 +359,9 @@ UnpackOutcome unpackArchive(const fs::path& archive, std::string_view archiveNam
         const char* linkTarget = symlinkTarget(entry);
         const std::string shown = linkTarget ? linkTarget : "";
         if (staysInside(parent, parseEntryPath(shown))) {
-          target.notes.push_back(note(name, "skipped the symbolic link " + inQuotes(path.raw) + " -> " + inQuotes(shown) +
-                                                " in " + name +
-                                                " (links are not unpacked; it points inside the submission)"));
+          target.notes.push_back(
+              note(name, "skipped the symbolic link " + inQuotes(path.raw) + " -> " + inQuotes(shown) +
+                             " in " + name + " (links are not unpacked; it points inside the submission)"));
         } else {
           target.notes.push_back(warning(name, "refused the symbolic link " + inQuotes(path.raw) + " -> " +
                                                    inQuotes(shown) + " in " + name +
@@ -366,12 +375,12 @@ UnpackOutcome unpackArchive(const fs::path& archive, std::string_view archiveNam
                                                  ": device files are not unpacked"));
         continue;
       case AE_IFIFO:
-        target.notes.push_back(warning(name, "refused the FIFO " + inQuotes(path.raw) + " in " + name +
-                                                 ": FIFOs are not unpacked"));
+        target.notes.push_back(warning(
+            name, "refused the FIFO " + inQuotes(path.raw) + " in " + name + ": FIFOs are not unpacked"));
         continue;
       case AE_IFSOCK:
-        target.notes.push_back(warning(name, "refused the socket " + inQuotes(path.raw) + " in " + name +
-                                                 ": sockets are not unpacked"));
+        target.notes.push_back(warning(
+            name, "refused the socket " + inQuotes(path.raw) + " in " + name + ": sockets are not unpacked"));
         continue;
       case AE_IFREG:
         break;
@@ -385,7 +394,8 @@ UnpackOutcome unpackArchive(const fs::path& archive, std::string_view archiveNam
     switch (writeEntryData(a, entry, target, file, path, subject, name, buffer, error)) {
       case WriteStatus::Written:
         ++outcome.files;
-        if (target.collectArchives && isArchiveName(where.path.back())) target.archives.push_back(joinParts(where.path));
+        if (target.collectArchives && isArchiveName(where.path.back()))
+          target.archives.push_back(joinParts(where.path));
         break;
       case WriteStatus::Skipped:
         break;

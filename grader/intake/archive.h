@@ -8,11 +8,12 @@
 /// Formats read: zip, tar (ustar, pax, GNU), 7z, rar; compressions: gzip, bzip2, xz, lzma, zstd. Not
 /// libarchive's format_all: its mtree reader takes file contents from the grading machine's own disk.
 
+#include <locale.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <locale.h>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -44,8 +45,8 @@ struct UnpackTarget {
   std::filesystem::path root;  ///< the student's folder in the work folder; created when first needed
   std::string name;            ///< names the submission in refusals when it comes from a class archive
   IntakeLimits limits;
-  std::uint64_t bytes = 0;     ///< bytes of the files written into root
-  std::size_t entries = 0;     ///< entries unpacked or files copied
+  std::uint64_t bytes = 0;  ///< bytes of the files written into root
+  std::size_t entries = 0;  ///< entries unpacked or files copied
   Diagnostics notes;
   std::optional<std::string> refusal;  ///< once set, nothing more is written for this target
   bool collectArchives = false;        ///< record the archive files written, to unpack them afterwards
@@ -96,8 +97,10 @@ Result<ArchiveListing> listArchive(const std::filesystem::path& archive, std::st
 
 /// Refusals over a limit: "<subject> is larger than the 64 MiB limit per submission (stopped at 'x'); ..."
 /// and "<subject> holds more than the 20000 files allowed per submission (stopped at 'x'); ...".
-std::string overBytesRefusal(std::string_view subject, const IntakeLimits& limits, std::string_view stoppedAt);
-std::string overEntriesRefusal(std::string_view subject, const IntakeLimits& limits, std::string_view stoppedAt);
+std::string overBytesRefusal(std::string_view subject, const IntakeLimits& limits,
+                             std::string_view stoppedAt);
+std::string overEntriesRefusal(std::string_view subject, const IntakeLimits& limits,
+                               std::string_view stoppedAt);
 
 /// The refusal of a damaged archive, naming it and what libarchive said.
 std::string damagedArchiveRefusal(std::string_view archiveName, std::string_view libarchiveMessage);

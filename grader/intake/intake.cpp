@@ -57,13 +57,21 @@ struct Item {
 };
 
 // Messages name the files they are about themselves, so they carry no location.
-Diagnostic makeNote(std::string message) { return {Severity::Note, {}, std::move(message), ""}; }
-Diagnostic makeWarning(std::string message) { return {Severity::Warning, {}, std::move(message), ""}; }
+Diagnostic makeNote(std::string message) {
+  return {Severity::Note, {}, std::move(message), ""};
+}
+Diagnostic makeWarning(std::string message) {
+  return {Severity::Warning, {}, std::move(message), ""};
+}
 
-std::string inQuotes(std::string_view text) { return "'" + std::string(text) + "'"; }
+std::string inQuotes(std::string_view text) {
+  return "'" + std::string(text) + "'";
+}
 
 /// Names that are never submissions: macOS metadata and hidden files.
-bool ignoredName(std::string_view name) { return name.empty() || name.front() == '.' || name == "__MACOSX"; }
+bool ignoredName(std::string_view name) {
+  return name.empty() || name.front() == '.' || name == "__MACOSX";
+}
 
 /// Groups class-level items into students: Moodle's names by participant number (the online text left
 /// out when the student also handed in files), every other folder or archive on its own.
@@ -84,11 +92,13 @@ std::vector<Student> groupStudents(const std::vector<Item>& items, Diagnostics& 
       Source source{item.folder ? SourceKind::Folder : SourceKind::File, item.name, item.diskPath,
                     item.folder ? "" : parsed->fileName};
       if (!item.folder && source.fileName.empty()) source.fileName = item.name;
-      (parsed->plugin == "onlinetext" ? entry.onlineText : entry.student.sources).push_back(std::move(source));
+      (parsed->plugin == "onlinetext" ? entry.onlineText : entry.student.sources)
+          .push_back(std::move(source));
       continue;
     }
     if (item.folder) {
-      students.push_back({item.name, item.name, false, {{SourceKind::Folder, item.name, item.diskPath, ""}}, {}});
+      students.push_back(
+          {item.name, item.name, false, {{SourceKind::Folder, item.name, item.diskPath, ""}}, {}});
     } else if (isArchiveName(item.name)) {
       const std::string stem = archiveStem(item.name);
       students.push_back({stem, stem, false, {{SourceKind::Archive, item.name, item.diskPath, ""}}, {}});
@@ -134,8 +144,8 @@ std::vector<NamedStudent> assignIds(std::vector<Student> students) {
       }
       taken.insert(id);
       student.notes.push_back(makeNote(inQuotes(student.sources.front().name) + " has the same id " +
-                                       inQuotes(student.key) + " as " + inQuotes(first->second) + ": its id is " +
-                                       inQuotes(id)));
+                                       inQuotes(student.key) + " as " + inQuotes(first->second) +
+                                       ": its id is " + inQuotes(id)));
       if (!student.moodle) student.name = id;
     }
     named.push_back({std::move(student), id});
@@ -155,7 +165,9 @@ Submission emptySubmission(const NamedStudent& named) {
 // ---------------------------------------------------------------------------------------------------------
 // Making a student's folder.
 
-std::vector<std::string> splitGeneric(const std::string& path) { return parseEntryPath(path).parts; }
+std::vector<std::string> splitGeneric(const std::string& path) {
+  return parseEntryPath(path).parts;
+}
 
 /// A folder name beside an archive for its contents: its stem, or the stem with "-unpacked" when taken.
 std::vector<std::string> unpackFolderFor(const fs::path& root, const std::string& archiveRelative) {
@@ -167,14 +179,15 @@ std::vector<std::string> unpackFolderFor(const fs::path& root, const std::string
     for (const std::string& part : parts) candidate /= part;
     std::error_code ec;
     if (!fs::exists(fs::symlink_status(candidate, ec))) return parts;
-    parts.back() = (stem.empty() ? "unpacked" : stem) + "-unpacked" + (attempt > 1 ? "-" + std::to_string(attempt) : "");
+    parts.back() =
+        (stem.empty() ? "unpacked" : stem) + "-unpacked" + (attempt > 1 ? "-" + std::to_string(attempt) : "");
   }
 }
 
 /// An archive the student uploaded, to be unpacked once into a folder beside it.
 struct UploadedArchive {
   fs::path file;
-  std::string relative;  ///< its place in the student's folder, generic form: names it in messages
+  std::string relative;       ///< its place in the student's folder, generic form: names it in messages
   bool inWorkFolder = false;  ///< a copy in the student's work folder (removed once unpacked)
 };
 
@@ -272,18 +285,19 @@ FolderScan scanFolder(const fs::path& folder, const std::string& name, UnpackTar
       const fs::path resolved = linkTarget.is_absolute() ? linkTarget : it->path().parent_path() / linkTarget;
       if (lexicallyWithin(resolved, folder)) {
         target.notes.push_back(makeNote("ignored the symbolic link " + inQuotes(shown) + " -> " +
-                                            inQuotes(linkTarget.string()) + " in " + name + " (links are not followed)"));
+                                        inQuotes(linkTarget.string()) + " in " + name +
+                                        " (links are not followed)"));
       } else {
         target.notes.push_back(makeWarning("ignored the symbolic link " + inQuotes(shown) + " -> " +
-                                               inQuotes(linkTarget.string()) + " in " + name +
-                                               ": it points outside the submission"));
+                                           inQuotes(linkTarget.string()) + " in " + name +
+                                           ": it points outside the submission"));
       }
       continue;
     }
     if (fs::is_directory(status)) continue;
     if (!fs::is_regular_file(status)) {
       target.notes.push_back(makeWarning("ignored " + inQuotes(shown) + " in " + name +
-                                             ": it is not a regular file (a device file, FIFO or socket)"));
+                                         ": it is not a regular file (a device file, FIFO or socket)"));
       continue;
     }
     const std::string generic = relative.generic_string();
@@ -292,7 +306,8 @@ FolderScan scanFolder(const fs::path& folder, const std::string& name, UnpackTar
       continue;
     }
     const std::uintmax_t size = it->file_size(statusError);
-    if (!statusError && size > target.limits.maxSubmissionBytes - std::min(target.limits.maxSubmissionBytes, target.bytes)) {
+    if (!statusError &&
+        size > target.limits.maxSubmissionBytes - std::min(target.limits.maxSubmissionBytes, target.bytes)) {
       target.refusal = overBytesRefusal("the folder " + name, target.limits, shown);
       return scan;
     }
@@ -360,17 +375,20 @@ Submission takeInFromDisk(const NamedStudent& named, const fs::path& workFolder,
         for (const std::string& file : scan.files) {
           if (target.refusal) break;
           if (!copyRegularFile(source.diskPath / file, target.root / file, error)) {
-            target.notes.push_back(makeWarning("could not copy " + inQuotes(file) + " from " + source.name + ": " + error));
+            target.notes.push_back(
+                makeWarning("could not copy " + inQuotes(file) + " from " + source.name + ": " + error));
           }
         }
-        for (const std::string& archive : scan.archives) uploaded.push_back({source.diskPath / archive, archive, false});
+        for (const std::string& archive : scan.archives)
+          uploaded.push_back({source.diskPath / archive, archive, false});
         break;
       }
       case SourceKind::Archive: {
         target.collectArchives = true;
         unpackInto(source.diskPath, source.name, target, {});
         target.collectArchives = false;
-        for (const std::string& archive : target.archives) uploaded.push_back({target.root / archive, archive, true});
+        for (const std::string& archive : target.archives)
+          uploaded.push_back({target.root / archive, archive, true});
         target.archives.clear();
         break;
       }
@@ -383,7 +401,8 @@ Submission takeInFromDisk(const NamedStudent& named, const fs::path& workFolder,
         const std::uintmax_t size = fs::file_size(source.diskPath, ec);
         if (++target.entries > limits.maxEntries) {
           target.refusal = overEntriesRefusal(named.student.name + "'s files", limits, source.name);
-        } else if (!ec && size > limits.maxSubmissionBytes - std::min(limits.maxSubmissionBytes, target.bytes)) {
+        } else if (!ec &&
+                   size > limits.maxSubmissionBytes - std::min(limits.maxSubmissionBytes, target.bytes)) {
           target.refusal = overBytesRefusal(named.student.name + "'s files", limits, source.name);
         } else if (!copyRegularFile(source.diskPath, target.root / source.fileName, error)) {
           target.notes.push_back(makeWarning("could not copy " + source.name + ": " + error));
@@ -403,11 +422,12 @@ Submission takeInFromDisk(const NamedStudent& named, const fs::path& workFolder,
 // Inputs.
 
 bool isSourceFileName(std::string_view name) {
-  static constexpr std::array<std::string_view, 11> kExtensions{".cpp", ".h", ".hpp", ".pro", ".qrc", ".vert",
-                                                                ".frag", ".glsl", ".vs", ".fs", ".ui"};
+  static constexpr std::array<std::string_view, 11> kExtensions{
+      ".cpp", ".h", ".hpp", ".pro", ".qrc", ".vert", ".frag", ".glsl", ".vs", ".fs", ".ui"};
   if (name == "CMakeLists.txt") return true;
-  return std::any_of(kExtensions.begin(), kExtensions.end(),
-                     [&](std::string_view extension) { return name.size() > extension.size() && name.ends_with(extension); });
+  return std::any_of(kExtensions.begin(), kExtensions.end(), [&](std::string_view extension) {
+    return name.size() > extension.size() && name.ends_with(extension);
+  });
 }
 
 bool isShadersFolderName(std::string_view name) {
@@ -463,15 +483,19 @@ struct ItemRoute {
   const Source* source = nullptr;
 };
 
-std::string containerFileName(const Source& source) { return ".intake-" + source.name; }
+std::string containerFileName(const Source& source) {
+  return ".intake-" + source.name;
+}
 
-Result<ClassIntake> takeInClassArchive(const fs::path& input, const fs::path& workFolder, const IntakeLimits& limits) {
+Result<ClassIntake> takeInClassArchive(const fs::path& input, const fs::path& workFolder,
+                                       const IntakeLimits& limits) {
   const std::string archiveName = input.filename().string();
   Result<ArchiveListing> listing = listArchive(input, archiveName);
   if (!listing) {
     return fail("cannot read " + input.string() + ": it is damaged or is not an archive (" +
                     listing.diagnostics().front().message + ")",
-                {input.string(), 0, 0}, "give the folder of submissions or the archive downloaded from Moodle");
+                {input.string(), 0, 0},
+                "give the folder of submissions or the archive downloaded from Moodle");
   }
 
   ClassIntake intake;
@@ -486,10 +510,11 @@ Result<ClassIntake> takeInClassArchive(const fs::path& input, const fs::path& wo
   }
   students = groupStudents(layout.items, intake.notes);
   if (students.empty()) {
-    Failure failure = fail("no submissions in " + archiveName +
-                               ": expected one folder or archive per student (as Moodle's \"download all submissions\" "
-                               "makes them)",
-                           {archiveName, 0, 0});
+    Failure failure =
+        fail("no submissions in " + archiveName +
+                 ": expected one folder or archive per student (as Moodle's \"download all submissions\" "
+                 "makes them)",
+             {archiveName, 0, 0});
     failure.diagnostics.insert(failure.diagnostics.end(), intake.notes.begin(), intake.notes.end());
     return failure;
   }
@@ -535,11 +560,11 @@ Result<ClassIntake> takeInClassArchive(const fs::path& input, const fs::path& wo
   const std::optional<std::string> damage = outcome.damage ? outcome.damage : listing->damage;
   if (damage) {
     intake.notes.push_back(makeWarning(archiveName + " is damaged (" + *damage +
-                                           "): the submissions after the damage are missing or incomplete; "
-                                           "download it again"));
+                                       "): the submissions after the damage are missing or incomplete; "
+                                       "download it again"));
     if (outcome.damagedTarget && !outcome.damagedTarget->refusal) {
-      outcome.damagedTarget->refusal = archiveName + " is damaged inside " + outcome.damagedTarget->name + " (" +
-                                       *damage + "); download the submissions again.";
+      outcome.damagedTarget->refusal = archiveName + " is damaged inside " + outcome.damagedTarget->name +
+                                       " (" + *damage + "); download the submissions again.";
     }
   }
 
@@ -561,17 +586,39 @@ Result<ClassIntake> takeInClassArchive(const fs::path& input, const fs::path& wo
       fs::remove(file, ec);
     }
     target.collectArchives = false;
-    for (const std::string& archive : target.archives) uploaded.push_back({target.root / archive, archive, true});
+    for (const std::string& archive : target.archives)
+      uploaded.push_back({target.root / archive, archive, true});
     unpackUploaded(target, uploaded);
     finish(submissions[i], target);
   }
   intake.submissions = std::move(submissions);
-  intake.notes.push_back(makeNote("unpacked " + archiveName + ": " + std::to_string(intake.submissions.size()) +
-                                      (intake.submissions.size() == 1 ? " submission" : " submissions")));
+  intake.notes.push_back(makeNote("unpacked " + archiveName + ": " +
+                                  std::to_string(intake.submissions.size()) +
+                                  (intake.submissions.size() == 1 ? " submission" : " submissions")));
   return intake;
 }
 
-Result<ClassIntake> takeInFolder(const fs::path& input, const fs::path& workFolder, const IntakeLimits& limits) {
+/// The first part of `path` below `folder` ("" when `path` is not strictly inside it), symbolic links
+/// resolved.
+std::string firstPartWithin(const fs::path& path, const fs::path& folder) {
+  std::error_code ec;
+  const fs::path canonicalPath = fs::weakly_canonical(path, ec);
+  const fs::path canonicalFolder = fs::weakly_canonical(folder, ec);
+  const auto [end, unused] = std::mismatch(canonicalFolder.begin(), canonicalFolder.end(),
+                                           canonicalPath.begin(), canonicalPath.end());
+  if (end != canonicalFolder.end() || unused == canonicalPath.end()) return "";
+  return unused->string();
+}
+
+bool sameOrWithin(const fs::path& path, const fs::path& folder) {
+  std::error_code ec;
+  return fs::weakly_canonical(path, ec) == fs::weakly_canonical(folder, ec) ||
+         !firstPartWithin(path, folder).empty();
+}
+
+/// `workItem`: the name of the input's entry that holds the work folder ("" if none); it is left out.
+Result<ClassIntake> takeInFolder(const fs::path& input, const fs::path& workFolder,
+                                 const std::string& workItem, const IntakeLimits& limits) {
   ClassIntake intake;
   std::vector<Item> items;
   std::error_code ec;
@@ -579,6 +626,11 @@ Result<ClassIntake> takeInFolder(const fs::path& input, const fs::path& workFold
   for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
     const std::string name = it->path().filename().string();
     if (ignoredName(name)) continue;
+    if (name == workItem) {
+      intake.notes.push_back(
+          makeNote("skipped " + inQuotes(name) + ": it holds the work folder " + workFolder.string()));
+      continue;
+    }
     std::error_code statusError;
     const fs::file_status status = it->symlink_status(statusError);
     if (fs::is_symlink(status)) {
@@ -589,7 +641,8 @@ Result<ClassIntake> takeInFolder(const fs::path& input, const fs::path& workFold
                                         inQuotes(target.string()) + " (links are not followed)"));
       } else {
         intake.notes.push_back(makeWarning("skipped the symbolic link " + inQuotes(name) + " -> " +
-                                           inQuotes(target.string()) + ": it points outside " + input.string()));
+                                           inQuotes(target.string()) + ": it points outside " +
+                                           input.string()));
       }
       continue;
     }
@@ -598,7 +651,8 @@ Result<ClassIntake> takeInFolder(const fs::path& input, const fs::path& workFold
     } else if (fs::is_regular_file(status)) {
       items.push_back({name, false, it->path()});
     } else {
-      intake.notes.push_back(makeWarning("skipped " + inQuotes(name) + ": it is not a regular file or folder"));
+      intake.notes.push_back(
+          makeWarning("skipped " + inQuotes(name) + ": it is not a regular file or folder"));
     }
   }
   if (ec) {
@@ -607,23 +661,16 @@ Result<ClassIntake> takeInFolder(const fs::path& input, const fs::path& workFold
   std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.name < b.name; });
   std::vector<Student> students = groupStudents(items, intake.notes);
   if (students.empty()) {
-    Failure failure = fail("no submissions in " + input.string() +
-                               ": expected one folder or archive per student, or one archive of the whole class",
-                           {input.string(), 0, 0});
+    Failure failure =
+        fail("no submissions in " + input.string() +
+                 ": expected one folder or archive per student, or one archive of the whole class",
+             {input.string(), 0, 0});
     failure.diagnostics.insert(failure.diagnostics.end(), intake.notes.begin(), intake.notes.end());
     return failure;
   }
   for (const NamedStudent& named : assignIds(std::move(students)))
     intake.submissions.push_back(takeInFromDisk(named, workFolder, limits));
   return intake;
-}
-
-bool within(const fs::path& path, const fs::path& folder) {
-  std::error_code ec;
-  const fs::path a = fs::weakly_canonical(path, ec);
-  const fs::path b = fs::weakly_canonical(folder, ec);
-  auto [end, unused] = std::mismatch(b.begin(), b.end(), a.begin(), a.end());
-  return end == b.end();
 }
 
 }  // namespace
@@ -642,9 +689,9 @@ Result<ClassIntake> takeIn(const fs::path& input, const fs::path& workFolder, co
     return fail("no such file or folder: " + input.string(), {input.string(), 0, 0},
                 "give the folder of submissions or the archive downloaded from Moodle");
   }
-  if (within(workFolder, input) || within(input, workFolder)) {
-    return fail("the work folder " + workFolder.string() + " and the input " + input.string() +
-                    " overlap: intake writes into the work folder and never into the input",
+  if (sameOrWithin(input, workFolder)) {
+    return fail("the input " + input.string() + " is inside the work folder " + workFolder.string() +
+                    ": intake replaces what it finds there",
                 {input.string(), 0, 0}, "choose a work folder outside the input");
   }
   fs::create_directories(workFolder, ec);
@@ -652,11 +699,12 @@ Result<ClassIntake> takeIn(const fs::path& input, const fs::path& workFolder, co
     return fail("cannot create the work folder " + workFolder.string() + ": " + ec.message(),
                 {workFolder.string(), 0, 0});
   }
-  Result<ClassIntake> intake = fs::is_directory(status) ? takeInFolder(input, workFolder, limits)
-                               : fs::is_regular_file(status)
-                                   ? takeInClassArchive(input, workFolder, limits)
-                                   : Result<ClassIntake>(fail(input.string() + " is neither a folder nor an archive",
-                                                              {input.string(), 0, 0}));
+  Result<ClassIntake> intake =
+      fs::is_directory(status) ? takeInFolder(input, workFolder, firstPartWithin(workFolder, input), limits)
+      : fs::is_regular_file(status)
+          ? takeInClassArchive(input, workFolder, limits)
+          : Result<ClassIntake>(
+                fail(input.string() + " is neither a folder nor an archive", {input.string(), 0, 0}));
   if (intake) {
     std::sort(intake->submissions.begin(), intake->submissions.end(),
               [](const Submission& a, const Submission& b) { return a.id < b.id; });

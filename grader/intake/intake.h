@@ -68,8 +68,10 @@ struct ClassIntake {
 ///
 /// Writes only inside `workFolder` (created): workFolder/<id>/ for each student whose submission is an
 /// archive, comes from a class archive, or holds archives (a stale workFolder/<id> is replaced). Symbolic
-/// links in the input are never followed. Fails only when `input` does not exist or is unreadable, when it
-/// holds no submission at all, or when `workFolder` overlaps `input` or cannot be created.
+/// links in the input are never followed. A work folder inside the input folder is allowed: the input's
+/// entry holding it is left out (with a note). Fails only when `input` does not exist or is unreadable, when
+/// it holds no submission at all, when `input` is (inside) `workFolder`, or when `workFolder` cannot be
+/// created.
 Result<ClassIntake> takeIn(const std::filesystem::path& input, const std::filesystem::path& workFolder,
                            const IntakeLimits& limits = {});
 

@@ -12,7 +12,8 @@ std::optional<MoodleName> parseMoodleName(std::string_view name) {
     const std::size_t underscore = name.rfind('_', marker == 0 ? 0 : marker - 1);
     if (underscore == std::string_view::npos || underscore == 0 || marker == 0) continue;
     const std::string_view number = name.substr(underscore + 1, marker - underscore - 1);
-    if (number.empty() || !std::all_of(number.begin(), number.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    if (number.empty() ||
+        !std::all_of(number.begin(), number.end(), [](char c) { return c >= '0' && c <= '9'; }))
       continue;
     const std::size_t pluginStart = marker + kMarker.size();
     const std::size_t pluginEnd = name.find('_', pluginStart);

@@ -41,7 +41,9 @@ void updateWithLength(XXH3_state_t* state, std::uint64_t length) {
 
 }  // namespace
 
-std::string hashBytes(std::string_view bytes) { return hex(XXH3_128bits(bytes.data(), bytes.size())); }
+std::string hashBytes(std::string_view bytes) {
+  return hex(XXH3_128bits(bytes.data(), bytes.size()));
+}
 
 std::string hashSubmissionFolder(const fs::path& folder) {
   std::vector<std::string> files;

@@ -92,7 +92,9 @@ bool clutterFolder(std::string_view name) {
          name == "__MACOSX" || name == ".qtc_clangd" || name == "CMakeFiles";
 }
 
-bool clutterFile(std::string_view name) { return name.starts_with("moc_") || name.starts_with("._"); }
+bool clutterFile(std::string_view name) {
+  return name.starts_with("moc_") || name.starts_with("._");
+}
 
 /// A file a glob matched.
 struct Candidate {
@@ -136,7 +138,8 @@ struct ProjectReference {
   std::vector<std::string> sourceFolder;  ///< its folder's components
 };
 
-std::vector<ProjectReference> projectReferences(const fs::path& submission, const std::vector<std::string>& files) {
+std::vector<ProjectReference> projectReferences(const fs::path& submission,
+                                                const std::vector<std::string>& files) {
   std::vector<ProjectReference> references;
   std::size_t read = 0;
   for (const std::string& file : files) {
@@ -192,7 +195,8 @@ ReferenceMatch matchReference(const ProjectReference& reference, const Candidate
   std::string_view name = reference.reference.name;
   if (name.starts_with("qrc:")) name.remove_prefix(4);
   if (name.starts_with(":")) name.remove_prefix(1);  // a Qt resource path: ":/shaders/x.vert"
-  const bool absolute = name.starts_with("/") || name.starts_with("\\") || (name.size() > 1 && name[1] == ':');
+  const bool absolute =
+      name.starts_with("/") || name.starts_with("\\") || (name.size() > 1 && name[1] == ':');
   const std::vector<std::string> parts = components(name);
   if (parts.empty()) return {};
   ReferenceMatch match{static_cast<int>(reference.reference.kind), 0, 0, &reference};
@@ -208,10 +212,12 @@ ReferenceMatch matchReference(const ProjectReference& reference, const Candidate
   // Trailing parts, case-insensitively (students write on Windows and macOS): the name's parts end the
   // candidate's path, or (an absolute path from the student's machine) the candidate's path ends the name.
   std::vector<std::string> tail;
-  std::copy_if(parts.begin(), parts.end(), std::back_inserter(tail), [](const std::string& p) { return p != ".."; });
+  std::copy_if(parts.begin(), parts.end(), std::back_inserter(tail),
+               [](const std::string& p) { return p != ".."; });
   std::size_t common = 0;
   while (common < tail.size() && common < candidate.parts.size() &&
-         lowercase(tail[tail.size() - 1 - common]) == lowercase(candidate.parts[candidate.parts.size() - 1 - common]))
+         lowercase(tail[tail.size() - 1 - common]) ==
+             lowercase(candidate.parts[candidate.parts.size() - 1 - common]))
     ++common;
   if (common == 0 || (common != tail.size() && common != candidate.parts.size())) return {};
   match.resolution = 1;
@@ -267,8 +273,10 @@ Diagnostic chooseAmong(std::vector<Candidate>& candidates, const std::string& gl
     others += (listed++ ? ", " : "") + candidates[i].path;
   }
   std::swap(candidates[0], candidates[chosen]);
-  return {Severity::Note, {candidates[0].path, 0, 0},
-          "graded " + candidates[0].path + ": " + reason + "; not graded: " + others, ""};
+  return {Severity::Note,
+          {candidates[0].path, 0, 0},
+          "graded " + candidates[0].path + ": " + reason + "; not graded: " + others,
+          ""};
 }
 
 }  // namespace
@@ -354,7 +362,8 @@ std::vector<ShaderReference> shaderReferencesInQrc(std::string_view qrc) {
     std::string_view name = qrc.substr(open + 1, close - open - 1);
     while (!name.empty() && std::isspace(static_cast<unsigned char>(name.front()))) name.remove_prefix(1);
     while (!name.empty() && std::isspace(static_cast<unsigned char>(name.back()))) name.remove_suffix(1);
-    const int line = 1 + static_cast<int>(std::count(qrc.begin(), qrc.begin() + static_cast<std::ptrdiff_t>(open), '\n'));
+    const int line =
+        1 + static_cast<int>(std::count(qrc.begin(), qrc.begin() + static_cast<std::ptrdiff_t>(open), '\n'));
     if (!name.empty()) references.push_back({ShaderReference::Kind::QrcEntry, std::string(name), line});
   }
   return references;
@@ -381,7 +390,8 @@ Result<LocatedShader> locateVertexShader(const fs::path& submission, const std::
     files.push_back(relative.generic_string());
   }
   if (ec) {
-    return fail("cannot read the folder " + submission.string() + ": " + ec.message(), {submission.string(), 0, 0});
+    return fail("cannot read the folder " + submission.string() + ": " + ec.message(),
+                {submission.string(), 0, 0});
   }
   const auto depth = [](const std::string& p) { return std::count(p.begin(), p.end(), '/'); };
   std::sort(files.begin(), files.end(), [&](const std::string& a, const std::string& b) {

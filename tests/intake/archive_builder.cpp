@@ -21,16 +21,24 @@ namespace fs = std::filesystem;
 TestEntry file(std::string path, std::string content) {
   return {TestEntry::Kind::File, std::move(path), std::move(content), 0, ""};
 }
-TestEntry zeroFile(std::string path, std::uint64_t zeros) { return {TestEntry::Kind::File, std::move(path), "", zeros, ""}; }
-TestEntry folder(std::string path) { return {TestEntry::Kind::Folder, std::move(path), "", 0, ""}; }
+TestEntry zeroFile(std::string path, std::uint64_t zeros) {
+  return {TestEntry::Kind::File, std::move(path), "", zeros, ""};
+}
+TestEntry folder(std::string path) {
+  return {TestEntry::Kind::Folder, std::move(path), "", 0, ""};
+}
 TestEntry symlink(std::string path, std::string target) {
   return {TestEntry::Kind::Symlink, std::move(path), "", 0, std::move(target)};
 }
 TestEntry hardlink(std::string path, std::string target) {
   return {TestEntry::Kind::Hardlink, std::move(path), "", 0, std::move(target)};
 }
-TestEntry fifo(std::string path) { return {TestEntry::Kind::Fifo, std::move(path), "", 0, ""}; }
-TestEntry charDevice(std::string path) { return {TestEntry::Kind::CharDevice, std::move(path), "", 0, ""}; }
+TestEntry fifo(std::string path) {
+  return {TestEntry::Kind::Fifo, std::move(path), "", 0, ""};
+}
+TestEntry charDevice(std::string path) {
+  return {TestEntry::Kind::CharDevice, std::move(path), "", 0, ""};
+}
 
 namespace {
 

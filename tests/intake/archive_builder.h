@@ -30,7 +30,8 @@ TestEntry fifo(std::string path);
 TestEntry charDevice(std::string path);
 
 /// Writes `entries` into a new archive `file` (names are UTF-8; zip entries get the UTF-8 flag).
-void writeArchive(const std::filesystem::path& file, ArchiveFormat format, const std::vector<TestEntry>& entries);
+void writeArchive(const std::filesystem::path& file, ArchiveFormat format,
+                  const std::vector<TestEntry>& entries);
 
 /// `size` bytes from a fixed pseudo-random sequence (incompressible, so truncation hits the data).
 std::string randomBytes(std::size_t size, std::uint32_t seed = 1);

@@ -90,7 +90,8 @@ TEST_F(IntakeTest, AFolderOfFoldersTakesEachFolderAsItIs) {
 
 TEST_F(IntakeTest, AFolderOfArchivesUnpacksEachIntoTheWorkFolder) {
   fs::create_directories(input());
-  writeArchive(input() / "anna.zip", ArchiveFormat::Zip, {fixtures::file("Lab3/shaders/basicLlumShader.vert", kShader)});
+  writeArchive(input() / "anna.zip", ArchiveFormat::Zip,
+               {fixtures::file("Lab3/shaders/basicLlumShader.vert", kShader)});
   writeArchive(input() / "bernat.tar.gz", ArchiveFormat::TarGz, {fixtures::file("shaders/a.vert", kShader)});
   writeArchive(input() / "carla.tgz", ArchiveFormat::TarGz, {fixtures::file("x.vert", kShader)});
   writeArchive(input() / "dani.tar", ArchiveFormat::Tar, {fixtures::file("y.vert", kShader)});
@@ -111,13 +112,16 @@ TEST_F(IntakeTest, AMoodleClassZipGivesParticipantNumbersAndNames) {
   fs::create_directories(input());
   const fs::path lab3 = root() / "lab3.zip";
   writeArchive(lab3, ArchiveFormat::Zip,
-               {fixtures::file("lab3/shaders/basicLlumShader.vert", kShader), fixtures::file("lab3/MyGLWidget.cpp", "")});
+               {fixtures::file("lab3/shaders/basicLlumShader.vert", kShader),
+                fixtures::file("lab3/MyGLWidget.cpp", "")});
   const fs::path classZip = input() / "IDI-Lab3-123.zip";
-  writeArchive(classZip, ArchiveFormat::Zip,
-               {fixtures::file("Núria Vidal Roca_12345_assignsubmission_file_/Lab 3/shaders/basicLlumShader.vert", kShader),
-                fixtures::file("Anna Puig i Font_23456_assignsubmission_file_/lab3.zip", readFile(lab3)),
-                fixtures::file("Anna Puig i Font_23456_assignsubmission_onlinetext_/onlinetext.html", "<p>done</p>"),
-                fixtures::file("Pere Soler_34567_assignsubmission_onlinetext_/onlinetext.html", "<p>no files</p>")});
+  writeArchive(
+      classZip, ArchiveFormat::Zip,
+      {fixtures::file("Núria Vidal Roca_12345_assignsubmission_file_/Lab 3/shaders/basicLlumShader.vert",
+                      kShader),
+       fixtures::file("Anna Puig i Font_23456_assignsubmission_file_/lab3.zip", readFile(lab3)),
+       fixtures::file("Anna Puig i Font_23456_assignsubmission_onlinetext_/onlinetext.html", "<p>done</p>"),
+       fixtures::file("Pere Soler_34567_assignsubmission_onlinetext_/onlinetext.html", "<p>no files</p>")});
   fs::remove(lab3);
   const ClassIntake intake = takeInOk(classZip);
   EXPECT_THAT(ids(intake), ElementsAre("12345", "23456", "34567"));
@@ -133,13 +137,15 @@ TEST_F(IntakeTest, AMoodleClassZipGivesParticipantNumbersAndNames) {
   EXPECT_TRUE(fs::exists(anna.folder / "lab3/lab3/shaders/basicLlumShader.vert"));
   EXPECT_FALSE(fs::exists(anna.folder / "lab3.zip")) << "the unpacked archive replaces the upload";
   EXPECT_FALSE(fs::exists(anna.folder / "onlinetext.html"));
-  EXPECT_THAT(text(anna.notes),
-              HasSubstr("ignored Anna Puig i Font_23456_assignsubmission_onlinetext_: the online text, since the "
-                        "student also handed in files"));
+  EXPECT_THAT(
+      text(anna.notes),
+      HasSubstr("ignored Anna Puig i Font_23456_assignsubmission_onlinetext_: the online text, since the "
+                "student also handed in files"));
   EXPECT_THAT(text(anna.notes), HasSubstr("unpacked lab3.zip (2 files) into lab3/"));
 
   const Submission& pere = byId(intake, "34567");
-  EXPECT_EQ(readFile(pere.folder / "onlinetext.html"), "<p>no files</p>") << "only an online text: that is it";
+  EXPECT_EQ(readFile(pere.folder / "onlinetext.html"), "<p>no files</p>")
+      << "only an online text: that is it";
   EXPECT_THAT(text(intake.notes), HasSubstr("unpacked IDI-Lab3-123.zip: 3 submissions"));
 }
 
@@ -245,7 +251,8 @@ TEST_F(IntakeTest, DuplicateIdsGetSuffixesAndANote) {
   const Submission& second = byId(intake, "anna-2");
   EXPECT_EQ(second.name, "anna-2");
   EXPECT_EQ(second.identifier, "anna-2");
-  EXPECT_THAT(text(second.notes), HasSubstr("'anna.tar.gz' has the same id 'anna' as 'anna': its id is 'anna-2'"));
+  EXPECT_THAT(text(second.notes),
+              HasSubstr("'anna.tar.gz' has the same id 'anna' as 'anna': its id is 'anna-2'"));
   EXPECT_TRUE(fs::exists(byId(intake, "anna-3").folder / "x.vert"));
 }
 
@@ -271,9 +278,11 @@ TEST_F(IntakeTest, EntriesWithAbsolutePathsOrDotDotAreRefusedAndNotWritten) {
   const ClassIntake intake = takeInOk(input());
   const Submission& anna = byId(intake, "anna");
   EXPECT_FALSE(anna.refusal);
-  EXPECT_THAT(text(anna.notes), HasSubstr("warning: refused the entry '../evil.vert' in anna.zip: its path climbs"));
+  EXPECT_THAT(text(anna.notes),
+              HasSubstr("warning: refused the entry '../evil.vert' in anna.zip: its path climbs"));
   EXPECT_THAT(text(anna.notes), HasSubstr("refused the entry 'shaders/../../../evil.vert' in anna.zip"));
-  EXPECT_THAT(text(anna.notes), HasSubstr("warning: refused the entry '/etc/evil' in anna.zip: its path is absolute"));
+  EXPECT_THAT(text(anna.notes),
+              HasSubstr("warning: refused the entry '/etc/evil' in anna.zip: its path is absolute"));
   EXPECT_THAT(text(anna.notes), HasSubstr("refused the entry '" + escapee + "' in anna.zip"));
   EXPECT_FALSE(fs::exists("/etc/evil"));
   EXPECT_THAT(listTree(work()), ElementsAre("anna", "anna/shaders", "anna/shaders/basicLlumShader.vert"));
@@ -281,12 +290,13 @@ TEST_F(IntakeTest, EntriesWithAbsolutePathsOrDotDotAreRefusedAndNotWritten) {
 
 TEST_F(IntakeTest, LinksAreNeverCreated) {
   fs::create_directories(input());
-  writeArchive(input() / "anna.tar.gz", ArchiveFormat::TarGz,
-               {fixtures::file("shaders/basicLlumShader.vert", kShader),
-                fixtures::symlink("shaders/passwd.vert", "/etc/passwd"), fixtures::symlink("shaders/up", "../../x"),
-                fixtures::symlink("shaders/alias.vert", "basicLlumShader.vert"),
-                fixtures::hardlink("copy.vert", "shaders/basicLlumShader.vert"),
-                fixtures::hardlink("stolen", "/etc/shadow")});
+  writeArchive(
+      input() / "anna.tar.gz", ArchiveFormat::TarGz,
+      {fixtures::file("shaders/basicLlumShader.vert", kShader),
+       fixtures::symlink("shaders/passwd.vert", "/etc/passwd"), fixtures::symlink("shaders/up", "../../x"),
+       fixtures::symlink("shaders/alias.vert", "basicLlumShader.vert"),
+       fixtures::hardlink("copy.vert", "shaders/basicLlumShader.vert"),
+       fixtures::hardlink("stolen", "/etc/shadow")});
   writeArchive(input() / "bernat.zip", ArchiveFormat::Zip,
                {fixtures::file("x.vert", kShader), fixtures::symlink("y.vert", "/etc/passwd")});
   const ClassIntake intake = takeInOk(input());
@@ -294,8 +304,9 @@ TEST_F(IntakeTest, LinksAreNeverCreated) {
   EXPECT_THAT(anna, HasSubstr("warning: refused the symbolic link 'shaders/passwd.vert' -> '/etc/passwd' in "
                               "anna.tar.gz: it points outside the submission"));
   EXPECT_THAT(anna, HasSubstr("warning: refused the symbolic link 'shaders/up' -> '../../x' in anna.tar.gz"));
-  EXPECT_THAT(anna, HasSubstr("note: skipped the symbolic link 'shaders/alias.vert' -> 'basicLlumShader.vert' in "
-                              "anna.tar.gz (links are not unpacked; it points inside the submission)"));
+  EXPECT_THAT(anna,
+              HasSubstr("note: skipped the symbolic link 'shaders/alias.vert' -> 'basicLlumShader.vert' in "
+                        "anna.tar.gz (links are not unpacked; it points inside the submission)"));
   EXPECT_THAT(anna, HasSubstr("note: skipped the hard link 'copy.vert' -> 'shaders/basicLlumShader.vert'"));
   EXPECT_THAT(anna, HasSubstr("warning: refused the hard link 'stolen' -> '/etc/shadow'"));
   EXPECT_THAT(text(byId(intake, "bernat").notes),
@@ -322,13 +333,15 @@ TEST_F(IntakeTest, AZipBombStopsAtTheLimitAndLeavesNothing) {
   fs::create_directories(input());
   writeArchive(input() / "bomb.zip", ArchiveFormat::Zip,
                {fixtures::file("x.vert", kShader), fixtures::zeroFile("zeros.bin", 100ull << 20)});
-  writeArchive(input() / "bomb2.tar.gz", ArchiveFormat::TarGz, {fixtures::zeroFile("zeros.bin", 100ull << 20)});
+  writeArchive(input() / "bomb2.tar.gz", ArchiveFormat::TarGz,
+               {fixtures::zeroFile("zeros.bin", 100ull << 20)});
   writeFile(input() / "fine/x.vert", kShader);
   const ClassIntake intake = takeInOk(input(), {.maxSubmissionBytes = 1 << 20});
   for (const char* id : {"bomb", "bomb2"}) {
     const Submission& bomb = byId(intake, id);
     ASSERT_TRUE(bomb.refusal) << id;
-    EXPECT_THAT(*bomb.refusal, HasSubstr(" is larger than the 1 MiB limit per submission (stopped at 'zeros.bin')"));
+    EXPECT_THAT(*bomb.refusal,
+                HasSubstr(" is larger than the 1 MiB limit per submission (stopped at 'zeros.bin')"));
     EXPECT_TRUE(bomb.folder.empty());
     EXPECT_FALSE(fs::exists(work() / id)) << "the partial unpack is removed";
   }
@@ -338,7 +351,8 @@ TEST_F(IntakeTest, AZipBombStopsAtTheLimitAndLeavesNothing) {
 
 TEST_F(IntakeTest, TheLimitCountsEverythingWhileUnpacking) {
   std::vector<fixtures::TestEntry> entries;
-  for (int i = 0; i < 30; ++i) entries.push_back(fixtures::zeroFile("build/part" + std::to_string(i) + ".o", 64 << 10));
+  for (int i = 0; i < 30; ++i)
+    entries.push_back(fixtures::zeroFile("build/part" + std::to_string(i) + ".o", 64 << 10));
   fs::create_directories(input());
   writeArchive(input() / "anna.zip", ArchiveFormat::Zip, entries);
   const ClassIntake intake = takeInOk(input(), {.maxSubmissionBytes = 1 << 20});
@@ -359,25 +373,30 @@ TEST_F(IntakeTest, TooManyEntriesAreRefused) {
   writeFile(input() / "bernat/c", "");
   const ClassIntake intake = takeInOk(input(), {.maxEntries = 2});
   ASSERT_TRUE(byId(intake, "anna").refusal);
-  EXPECT_THAT(*byId(intake, "anna").refusal, HasSubstr("anna.tar.gz holds more than the 2 files allowed per submission"));
+  EXPECT_THAT(*byId(intake, "anna").refusal,
+              HasSubstr("anna.tar.gz holds more than the 2 files allowed per submission"));
   ASSERT_TRUE(byId(intake, "bernat").refusal);
-  EXPECT_THAT(*byId(intake, "bernat").refusal, HasSubstr("the folder bernat holds more than the 2 files allowed"));
+  EXPECT_THAT(*byId(intake, "bernat").refusal,
+              HasSubstr("the folder bernat holds more than the 2 files allowed"));
 }
 
 TEST_F(IntakeTest, AFolderOverTheLimitIsRefused) {
   writeFile(input() / "anna/build/lab3", fixtures::randomBytes(2 << 20));
   const ClassIntake intake = takeInOk(input(), {.maxSubmissionBytes = 1 << 20});
   ASSERT_TRUE(byId(intake, "anna").refusal);
-  EXPECT_THAT(*byId(intake, "anna").refusal,
-              HasSubstr("the folder anna is larger than the 1 MiB limit per submission (stopped at 'build/lab3')"));
+  EXPECT_THAT(
+      *byId(intake, "anna").refusal,
+      HasSubstr("the folder anna is larger than the 1 MiB limit per submission (stopped at 'build/lab3')"));
 }
 
 TEST_F(IntakeTest, ATruncatedArchiveIsRefusedNamingIt) {
   fs::create_directories(input());
-  for (const auto& [name, format] : {std::pair{"anna.zip", ArchiveFormat::Zip}, {"bernat.tar.gz", ArchiveFormat::TarGz}}) {
+  for (const auto& [name, format] :
+       {std::pair{"anna.zip", ArchiveFormat::Zip}, {"bernat.tar.gz", ArchiveFormat::TarGz}}) {
     const fs::path archive = input() / name;
     writeArchive(archive, format,
-                 {fixtures::file("shaders/x.vert", kShader), fixtures::file("big.bin", fixtures::randomBytes(200000))});
+                 {fixtures::file("shaders/x.vert", kShader),
+                  fixtures::file("big.bin", fixtures::randomBytes(200000))});
     fs::resize_file(archive, fs::file_size(archive) / 2);
   }
   const ClassIntake intake = takeInOk(input());
@@ -416,9 +435,10 @@ TEST_F(IntakeTest, SymbolicLinksInTheInputAreNotFollowed) {
   EXPECT_THAT(ids(intake), ElementsAre("anna", "carla"));
   EXPECT_THAT(text(intake.notes), HasSubstr("warning: skipped the symbolic link 'bernat' -> '" +
                                             (root() / "secret").string() + "': it points outside"));
-  EXPECT_THAT(text(byId(intake, "anna").notes),
-              HasSubstr("warning: ignored the symbolic link 'answers.vert' -> '" +
-                        (root() / "secret/answers.vert").string() + "' in anna: it points outside the submission"));
+  EXPECT_THAT(
+      text(byId(intake, "anna").notes),
+      HasSubstr("warning: ignored the symbolic link 'answers.vert' -> '" +
+                (root() / "secret/answers.vert").string() + "' in anna: it points outside the submission"));
   EXPECT_FALSE(fs::exists(byId(intake, "carla").folder / "answers.vert")) << "the copy leaves links out";
   EXPECT_TRUE(fs::exists(byId(intake, "carla").folder / "x.vert"));
 }
@@ -426,18 +446,22 @@ TEST_F(IntakeTest, SymbolicLinksInTheInputAreNotFollowed) {
 TEST_F(IntakeTest, AHostileClassArchiveWritesNothingOutsideTheWorkFolder) {
   fs::create_directories(input());
   const fs::path classZip = input() / "class.zip";
-  writeArchive(classZip, ArchiveFormat::Zip,
-               {fixtures::file("Anna Puig_23456_assignsubmission_file_/x.vert", kShader),
-                fixtures::file("Anna Puig_23456_assignsubmission_file_/../../escaped.vert", "evil"),
-                fixtures::file("../escaped.vert", "evil"), fixtures::file((root() / "escaped.vert").string(), "evil"),
-                fixtures::symlink("Anna Puig_23456_assignsubmission_file_/other", "../Jordi Mas_45678_assignsubmission_file_"),
-                fixtures::file("Jordi Mas_45678_assignsubmission_file_/x.vert", kShader)});
+  writeArchive(
+      classZip, ArchiveFormat::Zip,
+      {fixtures::file("Anna Puig_23456_assignsubmission_file_/x.vert", kShader),
+       fixtures::file("Anna Puig_23456_assignsubmission_file_/../../escaped.vert", "evil"),
+       fixtures::file("../escaped.vert", "evil"), fixtures::file((root() / "escaped.vert").string(), "evil"),
+       fixtures::symlink("Anna Puig_23456_assignsubmission_file_/other",
+                         "../Jordi Mas_45678_assignsubmission_file_"),
+       fixtures::file("Jordi Mas_45678_assignsubmission_file_/x.vert", kShader)});
   const ClassIntake intake = takeInOk(classZip);
   EXPECT_THAT(ids(intake), ElementsAre("23456", "45678"));
   EXPECT_THAT(text(intake.notes), HasSubstr("refused the entry '../escaped.vert' in class.zip"));
-  EXPECT_THAT(text(intake.notes), HasSubstr("refused the entry '" + (root() / "escaped.vert").string() + "'"));
+  EXPECT_THAT(text(intake.notes),
+              HasSubstr("refused the entry '" + (root() / "escaped.vert").string() + "'"));
   const std::string anna = text(byId(intake, "23456").notes);
-  EXPECT_THAT(anna, HasSubstr("refused the entry 'Anna Puig_23456_assignsubmission_file_/../../escaped.vert'"));
+  EXPECT_THAT(anna,
+              HasSubstr("refused the entry 'Anna Puig_23456_assignsubmission_file_/../../escaped.vert'"));
   EXPECT_THAT(anna, HasSubstr("refused the symbolic link 'Anna Puig_23456_assignsubmission_file_/other'"));
   EXPECT_THAT(listTree(work()), ElementsAre("23456", "23456/x.vert", "45678", "45678/x.vert"));
 }
@@ -451,8 +475,9 @@ TEST_F(IntakeTest, AZipBombInAClassArchiveRefusesOnlyThatStudent) {
   const ClassIntake intake = takeInOk(classZip, {.maxSubmissionBytes = 1 << 20});
   const Submission& anna = byId(intake, "23456");
   ASSERT_TRUE(anna.refusal);
-  EXPECT_THAT(*anna.refusal, HasSubstr("Anna Puig_23456_assignsubmission_file_ (in class.zip) is larger than the "
-                                       "1 MiB limit per submission"));
+  EXPECT_THAT(*anna.refusal,
+              HasSubstr("Anna Puig_23456_assignsubmission_file_ (in class.zip) is larger than the "
+                        "1 MiB limit per submission"));
   EXPECT_FALSE(fs::exists(work() / "23456"));
   EXPECT_FALSE(byId(intake, "45678").refusal);
 }
@@ -460,9 +485,10 @@ TEST_F(IntakeTest, AZipBombInAClassArchiveRefusesOnlyThatStudent) {
 TEST_F(IntakeTest, ADamagedClassArchiveKeepsTheStudentsBeforeTheDamage) {
   fs::create_directories(input());
   const fs::path classTar = input() / "class.tar.gz";
-  writeArchive(classTar, ArchiveFormat::TarGz,
-               {fixtures::file("Anna Puig_23456_assignsubmission_file_/x.vert", kShader),
-                fixtures::file("Jordi Mas_45678_assignsubmission_file_/big.bin", fixtures::randomBytes(400000))});
+  writeArchive(
+      classTar, ArchiveFormat::TarGz,
+      {fixtures::file("Anna Puig_23456_assignsubmission_file_/x.vert", kShader),
+       fixtures::file("Jordi Mas_45678_assignsubmission_file_/big.bin", fixtures::randomBytes(400000))});
   fs::resize_file(classTar, fs::file_size(classTar) * 3 / 4);
   const ClassIntake intake = takeInOk(classTar);
   EXPECT_THAT(ids(intake), ElementsAre("23456", "45678"));
@@ -493,15 +519,32 @@ TEST_F(IntakeTest, AClassArchiveThatIsNotAnArchiveFails) {
   writeFile(input() / "class.zip", fixtures::randomBytes(1000, 3));
   Result<ClassIntake> intake = takeIn(input() / "class.zip", work(), {});
   ASSERT_FALSE(intake);
-  EXPECT_THAT(intake.diagnostics()[0].message, HasSubstr("cannot read " + (input() / "class.zip").string() + ": it is damaged or is not an archive ("));
+  EXPECT_THAT(intake.diagnostics()[0].message, HasSubstr("cannot read " + (input() / "class.zip").string() +
+                                                         ": it is damaged or is not an archive ("));
 }
 
-TEST_F(IntakeTest, AWorkFolderInsideTheInputFails) {
-  writeFile(input() / "anna/x.vert", kShader);
-  Result<ClassIntake> intake = takeIn(input(), input() / "work", {});
+TEST_F(IntakeTest, AnInputInsideTheWorkFolderFails) {
+  writeFile(work() / "class/anna/x.vert", kShader);
+  Result<ClassIntake> intake = takeIn(work() / "class", work(), {});
   ASSERT_FALSE(intake);
-  EXPECT_THAT(intake.diagnostics()[0].message, HasSubstr("overlap"));
-  EXPECT_FALSE(fs::exists(input() / "work"));
+  EXPECT_EQ(intake.diagnostics()[0].message, "the input " + (work() / "class").string() +
+                                                 " is inside the work folder " + work().string() +
+                                                 ": intake replaces what it finds there");
+  ASSERT_FALSE(takeIn(work(), work(), {}));
+}
+
+TEST_F(IntakeTest, AWorkFolderInsideTheInputIsLeftOut) {
+  writeFile(input() / "anna/x.vert", kShader);
+  writeArchive(input() / "bernat.zip", ArchiveFormat::Zip, {fixtures::file("x.vert", kShader)});
+  Result<ClassIntake> intake = takeIn(input(), input() / "out/intake", {});
+  ASSERT_TRUE(intake);
+  EXPECT_THAT(ids(*intake), ElementsAre("anna", "bernat"));
+  EXPECT_EQ(intake->submissions[1].folder, input() / "out/intake/bernat");
+  EXPECT_THAT(text(intake->notes), HasSubstr("skipped 'out': it holds the work folder"));
+  Result<ClassIntake> again = takeIn(input(), input() / "out/intake", {});
+  ASSERT_TRUE(again);
+  EXPECT_THAT(ids(*again), ElementsAre("anna", "bernat"))
+      << "a second run does not take in the first's output";
 }
 
 // --- Hashing what intake made ---------------------------------------------------------------------------
@@ -510,7 +553,8 @@ TEST_F(IntakeTest, AFolderAndTheSameFilesUnpackedHashTheSame) {
   writeFile(input() / "anna/shaders/x.vert", kShader);
   writeArchive(input() / "bernat.zip", ArchiveFormat::Zip, {fixtures::file("shaders/x.vert", kShader)});
   const ClassIntake intake = takeInOk(input());
-  EXPECT_EQ(hashSubmissionFolder(byId(intake, "anna").folder), hashSubmissionFolder(byId(intake, "bernat").folder));
+  EXPECT_EQ(hashSubmissionFolder(byId(intake, "anna").folder),
+            hashSubmissionFolder(byId(intake, "bernat").folder));
 }
 
 }  // namespace

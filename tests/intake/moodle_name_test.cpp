@@ -15,7 +15,8 @@ TEST(MoodleName, ParsesAStudentsFolder) {
 }
 
 TEST(MoodleName, ParsesAFlatFileAndTheOnlineText) {
-  const std::optional<MoodleName> file = parseMoodleName("Anna Puig_23456_assignsubmission_file_lab3 final.zip");
+  const std::optional<MoodleName> file =
+      parseMoodleName("Anna Puig_23456_assignsubmission_file_lab3 final.zip");
   ASSERT_TRUE(file);
   EXPECT_EQ(file->fileName, "lab3 final.zip");
   const std::optional<MoodleName> text = parseMoodleName("Anna Puig_23456_assignsubmission_onlinetext_");
