@@ -11,3 +11,11 @@ grader_default_options(grading_bench)
 add_executable(fault_power fault_power.cpp)
 target_link_libraries(fault_power PRIVATE grader_score)
 grader_default_options(fault_power)
+
+# A whole class through `grader grade` against the summed GL floor of its shaders.
+# Run: build/default/bench/class_bench [students] [repetitions] [workers]
+add_executable(class_bench class_bench.cpp)
+target_link_libraries(class_bench PRIVATE grader_worker_job nlohmann_json::nlohmann_json)
+target_compile_definitions(class_bench PRIVATE GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRADER_EXE="$<TARGET_FILE:grader>")
+add_dependencies(class_bench grader grader-worker)
+grader_default_options(class_bench)

@@ -1,0 +1,184 @@
+// Benchmark of grading a whole class, as an instructor runs it: `grader grade CLASS --workers N` (the real
+// command: intake, N persistent workers, parent-side judging, per-student reports, journal, gradebook),
+// against the floor, measured in the same run: the bare GL cost of the same shaders (GL compile + link, first
+// draw, every scenario's transform-feedback captures), summed over the class and divided by N (perfect
+// parallelism). The class is generated from submissions-sample/: every sample, repeated with a distinct
+// comment so that no two submissions are byte-identical.
+//
+// Usage: class_bench [students (default 300)] [repetitions (default 3)] [workers (default 2)]
+// Prints medians; the machine is shared and noisy.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "grader/bind/binding.h"
+#include "grader/glsl/source.h"
+#include "grader/glsl/validate.h"
+#include "grader/gl/backend.h"
+#include "grader/rubric/load.h"
+#include "grader/run/harness_run.h"
+#include "grader/scene/harness_scene.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using namespace grader;
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+double seconds(const std::function<void()>& work) {
+  const Clock::time_point start = Clock::now();
+  work();
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Runs `argv` to completion, stdout and stderr discarded; returns its exit code.
+int runProcess(const std::vector<std::string>& argv) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    ::execv(args[0], args.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// The class: `students` folders made from the samples in turn; returns every student's vertex shader.
+std::vector<fs::path> generateClass(const fs::path& classFolder, std::size_t students) {
+  std::vector<fs::path> samples;
+  for (const auto& entry : fs::directory_iterator(fs::path(GRADER_SOURCE_DIR) / "submissions-sample"))
+    if (entry.is_directory()) samples.push_back(entry.path());
+  std::sort(samples.begin(), samples.end());
+  std::vector<fs::path> shaders;
+  for (std::size_t s = 0; s < students; ++s) {
+    const fs::path from = samples[s % samples.size()];
+    const fs::path to = classFolder / (from.filename().string() + "-" + std::to_string(s / samples.size()));
+    fs::copy(from, to, fs::copy_options::recursive);
+    for (const auto& entry : fs::recursive_directory_iterator(to)) {
+      const std::string ext = entry.path().extension().string();
+      if (!entry.is_regular_file() || (ext != ".vert" && ext != ".vs")) continue;
+      std::ofstream(entry.path(), std::ios::app) << "\n// variant " << s << "\n";
+      shaders.push_back(entry.path());
+    }
+  }
+  return shaders;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::size_t students = argc > 1 ? std::max(10, std::atoi(argv[1])) : 300;
+  const int repetitions = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
+  const std::size_t workers = argc > 3 ? std::max(1, std::atoi(argv[3])) : 2;
+  ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+  ::setenv("LP_NUM_THREADS", "0", 1);  // as in the workers
+
+  const fs::path root = fs::temp_directory_path() / ("class-bench-" + std::to_string(::getpid()));
+  const fs::path classFolder = root / "class";
+  fs::create_directories(classFolder);
+  const std::vector<fs::path> shaders = generateClass(classFolder, students);
+
+  // The floor's set-up, outside any timing: glslang's reflection gives each shader's binding, as the worker's.
+  const rubric::Rubric rubric = *rubric::builtInRubric(rubric::kDefaultRubricId);
+  const scene::HarnessScene scene = scene::makeHarnessScene();
+  const std::vector<Scenario> scenarios = rubric::rubricScenarios(rubric, scene);
+  const glsl::GlslangProcess glslang;
+  Result<std::unique_ptr<gl::GlBackend>> backend = gl::createOsMesaBackend();
+  if (!backend) {
+    std::fprintf(stderr, "no GL context\n");
+    return 1;
+  }
+  struct FloorJob {
+    gl::ProgramSource program;
+    std::vector<std::vector<gl::DrawBatch>> batches;
+  };
+  std::vector<FloorJob> floorJobs;
+  for (const fs::path& shader : shaders) {
+    Result<glsl::PreparedSource> source = glsl::prepareSource(readFile(shader), shader.filename().string());
+    if (!source) continue;
+    const glsl::Validation validation =
+        glsl::validateShader(glslang, {shader.filename().string(), source->text}, glsl::ShaderStage::Vertex);
+    if (!validation.compiled) continue;
+    Result<bind::Binding> binding =
+        bind::bindInterface(validation.interface, rubric.roles, shader.filename().string(), rubric.uniforms);
+    if (!binding) continue;  // the worker does no GL work for these either
+    floorJobs.push_back({run::harnessProgram(source->text, *binding), run::harnessDrawBatches(*binding, scene, scenarios)});
+  }
+
+  std::vector<double> batch, floor;
+  nlohmann::json manifest;
+  for (int r = 0; r < repetitions; ++r) {
+    const auto measureFloor = [&] {
+      floor.push_back(seconds([&] {
+        for (const FloorJob& job : floorJobs) {
+          const gl::ProgramBuild build = (*backend)->buildProgram(job.program);
+          if (!build.program) continue;
+          for (const std::vector<gl::DrawBatch>& scenarioBatches : job.batches)
+            for (const gl::DrawBatch& b : scenarioBatches) (void)(*backend)->capture(*build.program, b);
+          (*backend)->releaseProgram(*build.program);
+        }
+      }));
+    };
+    const fs::path out = root / ("out-" + std::to_string(r));
+    const auto measureBatch = [&] {
+      batch.push_back(seconds([&] {
+        runProcess({GRADER_EXE, "grade", classFolder.string(), "--out", out.string(), "-q", "--workers",
+                    std::to_string(workers)});
+      }));
+      manifest = nlohmann::json::parse(readFile(out / "run-manifest.json"));
+    };
+    if (r % 2 == 0) {
+      measureFloor();
+      measureBatch();
+    } else {
+      measureBatch();
+      measureFloor();
+    }
+    std::fprintf(stderr, "  repetition %d: batch %.2f s, floor %.2f s (one process)\n", r + 1, batch.back(), floor.back());
+  }
+  const double batchMedian = median(batch), floorMedian = median(floor);
+  const double floorParallel = floorMedian / static_cast<double>(workers);
+  std::printf("class_bench: %zu students (%zu reach the GL), %d repetitions, %zu workers, %zu scenarios, %s\n",
+              students, floorJobs.size(), repetitions, workers, scenarios.size(), (*backend)->description().c_str());
+  std::printf("  grader grade, wall clock          %8.2f s  = %.1f submissions/s (goal >= 10)\n", batchMedian,
+              static_cast<double>(students) / batchMedian);
+  std::printf("  GL floor, one process             %8.2f s  (%.1f ms per shader that reaches the GL)\n", floorMedian,
+              floorMedian * 1e3 / static_cast<double>(std::max<std::size_t>(1, floorJobs.size())));
+  std::printf("  GL floor / %zu workers             %8.2f s\n", workers, floorParallel);
+  std::printf("  ratio batch / floor               %8.2f   (goal <= 1.5)\n", batchMedian / floorParallel);
+  std::printf("  peak resident memory: worker %.0f MiB, parent %.0f MiB; worker processes started: %d\n",
+              manifest.value("peakWorkerResidentKiB", 0.0) / 1024.0, manifest.value("peakParentResidentKiB", 0.0) / 1024.0,
+              manifest.value("workerStarts", 0));
+  fs::remove_all(root);
+  return 0;
+}
