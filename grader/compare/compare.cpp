@@ -54,6 +54,7 @@ ColourComparison compareColours(const std::vector<glm::dvec3>& actual, const std
   double sumSquares = 0.0;
   std::size_t within = 0, judged = 0;
   for (std::size_t v = 0; v < expected.size(); ++v) {
+    if (!finite(actual[v])) ++out.nonFiniteVertices;
     if (nonFinite == NonFinite::Skip && (!finite(actual[v]) || !finite(expected[v]))) continue;
     ++judged;
     const glm::dvec3 a = clampColour(actual[v]);
@@ -87,6 +88,8 @@ PositionComparison comparePositions(const std::vector<glm::dvec4>& actual,
   if (expected.empty()) return out;
   std::size_t within = 0;
   for (std::size_t v = 0; v < expected.size(); ++v) {
+    const glm::dvec4& p = actual[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(p.w)) ++out.nonFiniteVertices;
     const double worst = vertexPositionError(actual[v], expected[v], NanPolicy::LargestError);
     if (worst <= tolerances.position) ++within;
     if (worst > out.maxError) {

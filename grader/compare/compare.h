@@ -17,6 +17,7 @@ struct ColourComparison {
   double shareWithin = 1.0;     ///< share of vertices whose three channels are all within tolerance
   std::size_t worstVertex = 0;  ///< scene-order index of the vertex with maxError
   bool matches = true;          ///< shareWithin >= tolerances.vertexShare
+  std::size_t nonFiniteVertices = 0;  ///< vertices whose raw `actual` colour has a NaN or infinite channel
 };
 
 struct PositionComparison {
@@ -24,6 +25,7 @@ struct PositionComparison {
   double shareWithin = 1.0;
   std::size_t worstVertex = 0;
   bool matches = true;
+  std::size_t nonFiniteVertices = 0;  ///< vertices whose `actual` position has a NaN or infinite coordinate
 };
 
 /// One scenario's comparison of both outputs.

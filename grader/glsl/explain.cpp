@@ -114,6 +114,10 @@ constexpr std::array kRules = {
     HintRule{"^(?:attribute|varying) deprecated",
              "in #version 330 write `in` instead of `attribute`, and `out` (vertex shader) or `in` (fragment "
              "shader) instead of `varying`"},
+    // glslang's parser runs out of stack on thousands of nested parentheses or blocks.
+    HintRule{"memory exhausted",
+             "the shader nests too deep for the compiler (thousands of nested parentheses or blocks): write it "
+             "with fewer levels of nesting"},
 };
 
 #undef GRADER_OPERANDS

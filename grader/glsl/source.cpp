@@ -92,9 +92,9 @@ std::string latin1ToUtf8(std::string_view text) {
 
 Result<PreparedSource> prepareSource(std::string_view bytes, const std::string& path) {
   if (bytes.size() > kMaxShaderBytes) {
-    return fail(path + " is too large to be a shader (" + std::to_string(bytes.size()) +
-                    " bytes; the grader accepts up to " + std::to_string(kMaxShaderBytes / 1024) +
-                    " KB): hand in the shader source only",
+    // The caller may have read only the limit and one byte more: the size is "over the limit", not a count.
+    return fail(path + " is too large to be a shader (over the " + std::to_string(kMaxShaderBytes / 1024) +
+                    " KB the grader accepts): hand in the shader source only",
                 {path, 0, 0});
   }
   if (bytes.starts_with(kUtf8ByteOrderMark)) bytes.remove_prefix(kUtf8ByteOrderMark.size());

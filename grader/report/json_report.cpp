@@ -58,7 +58,8 @@ json resultJson(const pipeline::SubmissionResult& r, const ReportContext& contex
                        {"description", c.worst->scenarioDescription},
                        {"object", c.worst->object},
                        {"error", finite(c.worst->error)},
-                       {"shareWithin", c.worst->shareWithin}};
+                       {"shareWithin", c.worst->shareWithin},
+                       {"nonFiniteVertices", c.worst->nonFiniteVertices}};
     }
     criteria.push_back(std::move(item));
   }

@@ -30,9 +30,19 @@ std::string sourceLine(const std::string& source, int line) {
   return "";
 }
 
-/// The source line `line` quoted under a message, as compilers do.
-std::string quote(const std::string& source, int line) {
-  const std::string text = sourceLine(source, line);
+/// Longest excerpt of a source line shown under a message.
+constexpr std::size_t kMaxQuotedColumns = 120;
+
+/// The source line `line` quoted under a message, as compilers do. A line longer than kMaxQuotedColumns is
+/// cut to a window around `column` (1-based; 0: unknown, the start), marked with "..." where cut.
+std::string quote(const std::string& source, int line, int column = 0) {
+  std::string text = sourceLine(source, line);
+  if (text.size() > kMaxQuotedColumns) {
+    const std::size_t at = column > 0 ? static_cast<std::size_t>(column - 1) : 0;
+    const std::size_t start = at > kMaxQuotedColumns / 2 ? std::min(at - kMaxQuotedColumns / 2, text.size() - kMaxQuotedColumns) : 0;
+    text = (start > 0 ? "..." : "") + text.substr(start, kMaxQuotedColumns) +
+           (start + kMaxQuotedColumns < text.size() ? "..." : "");
+  }
   return text.empty() ? "" : fmt::format("  {:>4} | {}\n", line, text);
 }
 
@@ -133,7 +143,7 @@ std::string textReport(const pipeline::SubmissionResult& result, const ReportCon
       headed = true;
     }
     out += formatDiagnostic(d) + "\n";
-    const std::string quoted = quote(source, d.where.line);
+    const std::string quoted = quote(source, d.where.line, d.where.column);
     out += quoted;
     if (!quoted.empty() && d.where.column > 0)
       out += "       | " + std::string(static_cast<std::size_t>(d.where.column - 1), ' ') + "^\n";

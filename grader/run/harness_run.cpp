@@ -161,6 +161,25 @@ std::vector<std::vector<gl::DrawBatch>> harnessDrawBatches(const bind::Binding& 
   return batches;
 }
 
+namespace {
+
+/// Mesa drops an output that no path to the end of main() writes (after a loop that never ends, say); the
+/// harness's capture of it then fails to link with "Transform feedback varying X undeclared." That is the
+/// harness's wording: the student reads what their shader does instead.
+void explainMissingCapture(Diagnostic& d) {
+  const std::string prefix = "Transform feedback varying ";
+  const std::size_t at = d.message.find(prefix);
+  const std::size_t end = d.message.find(" undeclared", at == std::string::npos ? 0 : at);
+  if (at == std::string::npos || end == std::string::npos) return;
+  const std::string variable = d.message.substr(at + prefix.size(), end - at - prefix.size());
+  d.message = "the GL finds no value of " + variable + " when main() ends: your shader never reaches the end of "
+              "main() with " + variable + " written (a loop that never ends, such as while (true) without a break, "
+              "or a return before it is set)";
+  d.hint = "make every loop end, and set " + variable + " on every path through main()";
+}
+
+}  // namespace
+
 HarnessRun runScenarios(gl::GlBackend& backend, const std::string& vertexSource, const std::string& file,
                         const bind::Binding& binding, const scene::HarnessScene& scene,
                         const std::vector<Scenario>& scenarios, const RunStageListener& onStage) {
@@ -171,6 +190,7 @@ HarnessRun runScenarios(gl::GlBackend& backend, const std::string& vertexSource,
     run.status = RunStatus::GlRejected;
     run.diagnostics = glsl::parseMesaLog(build.vertexLog, file);
     Diagnostics link = glsl::parseMesaLog(build.linkLog, file);
+    for (Diagnostic& d : link) explainMissingCapture(d);
     run.diagnostics.insert(run.diagnostics.end(), link.begin(), link.end());
     if (run.diagnostics.empty())
       run.diagnostics.push_back({Severity::Error, {file, 0, 0}, "the GL compiler rejected the shader", ""});

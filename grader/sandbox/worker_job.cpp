@@ -1,5 +1,6 @@
 #include "grader/sandbox/worker_job.h"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -63,6 +64,20 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
     return result;
   }
   result.binding = *binding;
+  // An output colour declared but never written: the GL would drop it and say only that the harness's
+  // capture has nothing to capture. Say what the student did instead.
+  const bind::RoleBinding& output = binding->of(rubric::Role::OutputColour);
+  const bool outputTouched = std::any_of(validation.facts.begin(), validation.facts.end(),
+                                         [&](const SourceFact& f) { return f.name == output.name; });
+  if (output.kind == bind::BindingKind::Output && !outputTouched) {
+    result.status = WorkerStatus::InterfaceError;
+    result.diagnostics.push_back({Severity::Error, {request.displayPath, output.line, 0},
+                                  "your shader never sets " + output.name +
+                                      ", the output colour: the harness has no colour to grade",
+                                  "assign the lit colour to " + output.name + " in main(), e.g. " + output.name +
+                                      " = Phong(...);"});
+    return result;
+  }
 
   if (!context.backend) {
     onStage("gl-context");

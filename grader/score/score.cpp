@@ -43,6 +43,7 @@ struct ScenarioCheck {
   double error = 0.0;
   double shareWithin = 1.0;
   std::size_t worstVertex = 0;
+  std::size_t nonFiniteVertices = 0;
 };
 
 /// The faults of the diagnosis' best explanation (colour and position), or nullopt when something is unexplained.
@@ -131,20 +132,23 @@ CriterionResult evaluate(const rubric::Criterion& c, const Tolerances& tolerance
       const compare::ColourComparison same = compare::compareColours(
           evidence.student[s].colour, evidence.student[*scenario.cameraInvariantTo].colour, tolerances,
           compare::NonFinite::Skip);
-      check = {same.matches, same.maxError, same.shareWithin, same.worstVertex};
+      check = {same.matches, same.maxError, same.shareWithin, same.worstVertex, same.nonFiniteVertices};
     } else {
       if (!selects(c, scenario)) continue;
       const compare::ScenarioComparison& cmp = evidence.comparisons[s];
       if (c.check == CriterionCheck::Position) {
-        check = {cmp.position.matches, cmp.position.maxError, cmp.position.shareWithin, cmp.position.worstVertex};
+        check = {cmp.position.matches, cmp.position.maxError, cmp.position.shareWithin, cmp.position.worstVertex,
+                 cmp.position.nonFiniteVertices};
       } else {
-        check = {cmp.colour.matches, cmp.colour.maxError, cmp.colour.shareWithin, cmp.colour.worstVertex};
+        check = {cmp.colour.matches, cmp.colour.maxError, cmp.colour.shareWithin, cmp.colour.worstVertex,
+                 cmp.colour.nonFiniteVertices};
       }
     }
     ++r.scenariosChecked;
     if (check.matches) {
       ++r.scenariosMatched;
-    } else if (!worstScenario || check.error > worst.error) {
+    } else if (!worstScenario || check.nonFiniteVertices > worst.nonFiniteVertices ||
+               (check.nonFiniteVertices == worst.nonFiniteVertices && check.error > worst.error)) {
       worstScenario = s;
       worst = check;
     }
@@ -155,7 +159,8 @@ CriterionResult evaluate(const rubric::Criterion& c, const Tolerances& tolerance
   r.passed = r.scenariosChecked > 0 && r.scenariosMatched == r.scenariosChecked;
   if (worstScenario) {
     const Scenario& s = evidence.scenarios[*worstScenario];
-    r.worst = WorstCase{s.id, s.description, objectAt(scene, worst.worstVertex), worst.error, worst.shareWithin};
+    r.worst = WorstCase{s.id, s.description, objectAt(scene, worst.worstVertex), worst.error, worst.shareWithin,
+                        worst.nonFiniteVertices, evidence.student[*worstScenario].size()};
   }
 
   const std::string counted =
@@ -172,7 +177,14 @@ CriterionResult evaluate(const rubric::Criterion& c, const Tolerances& tolerance
   } else {
     r.explanation = (fallback.empty() ? "" : fallback + "; ") + "the colour matches the reference in " + counted;
   }
-  if (r.worst) {
+  if (r.worst && r.worst->nonFiniteVertices > 0) {
+    // A NaN or infinite output is named as such: its "error" after clamping says nothing useful.
+    r.explanation += "; worst: " + r.worst->scenarioId + " (" + r.worst->scenarioDescription + "), where your " +
+                     (c.check == CriterionCheck::Position ? "gl_Position" : "colour") + " is NaN or infinite at " +
+                     std::to_string(r.worst->nonFiniteVertices) + " of " + std::to_string(r.worst->vertices) +
+                     " vertices: look for a division by zero, normalize() of a zero vector or pow() of a negative "
+                     "number";
+  } else if (r.worst) {
     r.explanation += "; worst: " + r.worst->scenarioId + " (" + r.worst->scenarioDescription + "), " +
                      (c.check == CriterionCheck::Position ? "relative error " : "colour off by ") +
                      number(r.worst->error) + " on the " + r.worst->object + ", " + percent(r.worst->shareWithin) +

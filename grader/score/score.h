@@ -22,6 +22,8 @@ struct WorstCase {
   std::string object;     ///< harness object holding the worst vertex ("ellipsoid")
   double error = 0.0;     ///< the comparison's max error there (colour: [0,1]; position: relative)
   double shareWithin = 0.0;
+  std::size_t nonFiniteVertices = 0;  ///< vertices where the student's output is NaN or infinite there
+  std::size_t vertices = 0;           ///< vertices of the scenario
 };
 
 struct CriterionResult {

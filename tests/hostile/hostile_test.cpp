@@ -157,17 +157,15 @@ std::vector<HostileCase> hostileCases() {
        .measuredSeconds = 0.88,
        .boundSeconds = kHangBoundSeconds,
        .mayTimeOut = true},
-      // BUG: Mesa drops everything after `while (true)` without a break, and the harness's transform-feedback
-      // link error ("Transform feedback varying gl_Position undeclared.") reaches the student as the message.
+      // Mesa drops everything after `while (true)` without a break; the harness's transform-feedback link error
+      // ("Transform feedback varying gl_Position undeclared.") is told in the student's terms.
       {.name = "infinite-loop-literal",
        .make = committed("infinite-loop-literal.vert"),
        .verdict = "compile-error",
        .exitCode = 1,
        .message = "never ends",
        .measuredSeconds = 0.08,
-       .mustNotSee = "Transform feedback",
-       .bug = "a `while (true)` without a break is reported as 'Transform feedback varying gl_Position "
-              "undeclared.'"},
+       .mustNotSee = "Transform feedback"},
       {.name = "huge-loop",  // 10^9 iterations with a constant bound: not capped
        .make = committed("huge-loop.vert"),
        .verdict = "timed-out",
@@ -229,9 +227,7 @@ std::vector<HostileCase> hostileCases() {
        .verdict = "compile-error",
        .exitCode = 1,
        .message = "too deep",
-       .measuredSeconds = 0.11,
-       // BUG: glslang's parser stack overflows and the student reads only "memory exhausted", with no hint.
-       .bug = "100000 nested parentheses give 'memory exhausted' with no hint"},
+       .measuredSeconds = 0.11},  // glslang's parser runs out of stack ("memory exhausted"): a hint says why
       {.name = "nested-blocks-5000",
        .make = generated([] {
          return replaceOnce(correctShader(), "void main()\n{\n",
@@ -240,9 +236,7 @@ std::vector<HostileCase> hostileCases() {
        .verdict = "compile-error",
        .exitCode = 1,
        .message = "too deep",
-       .measuredSeconds = 0.12,
-       // BUG: same as parentheses-100000: "memory exhausted", no hint, for a valid (if silly) shader.
-       .bug = "5000 nested blocks give 'memory exhausted' with no hint"},
+       .measuredSeconds = 0.12},
 
       // Files that are not shaders.
       {.name = "ten-megabytes",
@@ -251,9 +245,7 @@ std::vector<HostileCase> hostileCases() {
        .exitCode = 1,
        .message = "is too large to be a shader",
        .measuredSeconds = 0.06,
-       .mustNotSee = "(1048577 bytes",
-       // BUG: the worker reads only the limit + 1 bytes, and the message gives that as the file's size.
-       .bug = "a 10 MB file is reported as '1048577 bytes'"},
+       .mustNotSee = "(1048577 bytes"},
       {.name = "empty",
        .make = committed("empty.vert"),
        .verdict = "invalid-shader",
@@ -414,50 +406,37 @@ std::vector<HostileCase> hostileCases() {
        .make = committed("nan-colour.vert"),
        .verdict = "failed",
        .exitCode = 1,
-       .message = "NaN or infinite",
+       .message = "colour is NaN or infinite at 1516 of 1516 vertices",
        .measuredSeconds = 0.32,
-       .mustNotSee = "colour off by 0 on",
-       // BUG: graded failed (right), but nothing says the colour is NaN; a check even says "colour off by 0
-       // ...
-       // 0.0% of vertices within tolerance" (a NaN difference compares as no difference).
-       .bug = "a NaN colour is not named as such; a check reports it as 'colour off by 0'"},
+       .mustNotSee = "colour off by 0 on"},
       {.name = "infinite-colour",  // fcolor = vec3(1.0 / 0.0)
        .make = committed("infinite-colour.vert"),
        .verdict = "failed",
        .exitCode = 1,
-       .message = "NaN or infinite",
-       .measuredSeconds = 0.33,
-       // BUG: graded failed, but the report only says "colour off by 1" (after clamping), not that it is
-       // infinite.
-       .bug = "an infinite colour is not named as such"},
+       .message = "colour is NaN or infinite at 1516 of 1516 vertices",
+       .measuredSeconds = 0.33},
       {.name = "division-by-zero",  // Phong(...) / (matshin - matshin)
        .make = committed("division-by-zero.vert"),
        .verdict = "failed",
        .exitCode = 1,
-       .message = "NaN or infinite",
-       .measuredSeconds = 0.34,
-       // BUG: graded failed 4/10, the report says "colour off by 0.698" and never that the colour is not
-       // finite.
-       .bug = "a colour divided by zero is not named as NaN or infinite"},
+       // llvmpipe's division by a zero computed at run time leaves finite values here (the captured colours
+       // hold no NaN or infinity): they are graded as colours, clamped like any other.
+       .message = "colour off by 1 on the sphere",
+       .measuredSeconds = 0.34},
       {.name = "nan-position",  // gl_Position = ... * (0.0 / 0.0)
        .make = committed("nan-position.vert"),
        .verdict = "failed",
        .exitCode = 1,
-       .message = "NaN or infinite",
+       .message = "gl_Position is NaN or infinite at 1516 of 1516 vertices",
        .measuredSeconds = 0.34,
-       // BUG: graded failed 9/10; the report says "relative error inf" for a position that is NaN everywhere.
-       .bug = "a NaN gl_Position is reported as 'relative error inf', not as NaN"},
+       .mustNotSee = "relative error inf"},
       {.name = "no-colour-write",
        .make = committed("no-colour-write.vert"),
        .verdict = "interface-error",
        .exitCode = 1,
        .message = "never sets fcolor",
        .measuredSeconds = 0.11,
-       .mustNotSee = "Transform feedback",
-       // BUG: `out vec3 fcolor;` never written: the GL drops it and the student gets compile-error (0 points
-       // for a
-       // shader that compiles) with the harness's "Transform feedback varying fcolor undeclared."
-       .bug = "an fcolor never written gives compile-error 'Transform feedback varying fcolor undeclared.'"},
+       .mustNotSee = "Transform feedback"},
       {.name = "no-position-write",
        .make = committed("no-position-write.vert"),
        .verdict = "compile-error",
@@ -655,9 +634,7 @@ TEST(HostileText, AVeryLongLineIsShownShortened) {
   std::size_t longest = 0;
   std::istringstream lines(run.out);
   for (std::string line; std::getline(lines, line);) longest = std::max(longest, line.size());
-  // BUG: the source excerpt under the error prints the whole 500000-character line (500 KB of spaces).
-  GTEST_SKIP() << "BUG: the excerpt of a 500000-character line is printed whole (longest line today: "
-               << longest << " characters, report " << run.out.size() << " bytes)";
+  // The excerpt under the error is a window of the 500000-character line, not the line.
   EXPECT_LT(longest, 300u);
   EXPECT_LT(run.out.size(), 20000u);
 }
