@@ -54,6 +54,7 @@ CLI::App* addGradeCommand(CLI::App& app, GradeOptions& options) {
       ->check(CLI::Range(1.0, 65536.0))
       ->capture_default_str();
   grade->add_flag("-q,--quiet", options.quiet, "no progress lines");
+  grade->add_flag("--html,!--no-html", options.html, "write report.html with pictures for every student (default)");
   addRubricOptions(*grade, options.rubric);
   addOutputOptions(*grade, options.output);
   return grade;
@@ -107,7 +108,7 @@ int runGrade(const GradeOptions& options) {
   printDiagnostics(std::cerr, journal->notes());
 
   ProgressPrinter progress(std::cerr, ::isatty(STDERR_FILENO) != 0);
-  const batch::ClassOptions classOptions{options.workers, out / "students"};
+  const batch::ClassOptions classOptions{options.workers, out / "students", options.html};
   Result<batch::ClassRun> run = batch::gradeClass(setup, context, jobs, *journal, classOptions,
                                                   [&](const batch::ClassProgress& p) {
                                                     if (!options.quiet) progress.update(p);
@@ -118,7 +119,7 @@ int runGrade(const GradeOptions& options) {
     return toInt(ExitCode::CouldNotGrade);
   }
 
-  Result<Done> written = batch::writeClassOutputs(out, run->records, stamp);
+  Result<Done> written = batch::writeClassOutputs(out, run->records, stamp, {grading.catalogue, context.language});
   if (written) {
     batch::RunManifest manifest;
     manifest.graderVersion = std::string(graderVersion());
@@ -153,8 +154,8 @@ int runGrade(const GradeOptions& options) {
     std::cout << report::classResultsJson(records, stamp);
   } else {
     std::cout << report::classTable(records) << "\n" << report::classSummaryText(summary, context);
-    std::cout << "gradebook: " << (out / "gradebook.csv").string() << ", reports: " << (out / "students").string()
-              << "/\n";
+    std::cout << "gradebook: " << (out / "gradebook.csv").string() << ", summary: " << (out / "summary.html").string()
+              << ", reports: " << (out / "students").string() << "/\n";
   }
   return toInt(summary.notGraded == 0 ? ExitCode::Passed : ExitCode::CouldNotGrade);
 }

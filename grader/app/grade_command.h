@@ -19,6 +19,7 @@ struct GradeOptions {
   std::string shard;        ///< "K/N", or empty
   double maxSubmissionMiB = 64.0;
   bool quiet = false;       ///< no progress
+  bool html = true;         ///< report.html with pictures per student
   RubricOptions rubric;
   OutputOptions output;
 };

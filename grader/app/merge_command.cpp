@@ -13,12 +13,21 @@ CLI::App* addMergeCommand(CLI::App& app, MergeOptions& options) {
   CLI::App* merge = app.add_subcommand("merge", "Join the output folders of `grader grade --shard K/N` runs");
   merge->add_option("-o,--out", options.outFolder, "the merged output folder")->required();
   merge->add_option("shards", options.shards, "the shards' output folders")->required();
+  merge->add_option("--lang", options.language, "language of the class summary: en, ca or es")
+      ->check(CLI::IsMember({"en", "ca", "es"}))
+      ->capture_default_str();
   return merge;
 }
 
 int runMerge(const MergeOptions& options) {
   const std::vector<std::filesystem::path> shards(options.shards.begin(), options.shards.end());
-  Result<batch::MergeOutcome> merged = batch::mergeShards(options.outFolder, shards);
+  Result<diagnose::Catalogue> catalogue = diagnose::Catalogue::builtIn();
+  if (!catalogue) {
+    printDiagnostics(std::cerr, catalogue.diagnostics());
+    return toInt(ExitCode::CouldNotGrade);
+  }
+  const diagnose::Language language = diagnose::parseLanguage(options.language).value_or(diagnose::Language::English);
+  Result<batch::MergeOutcome> merged = batch::mergeShards(options.outFolder, shards, {*catalogue, language});
   if (!merged) {
     printDiagnostics(std::cerr, merged.diagnostics());
     return toInt(ExitCode::UsageError);

@@ -10,6 +10,7 @@ namespace grader::app {
 struct MergeOptions {
   std::string outFolder;
   std::vector<std::string> shards;
+  std::string language = "en";
 };
 
 CLI::App* addMergeCommand(CLI::App& app, MergeOptions& options);

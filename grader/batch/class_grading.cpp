@@ -108,7 +108,8 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
 
       // The reports first, then the journal line: a run killed between the two grades the student again and
       // writes the same bytes.
-      Result<Done> written = writeStudentReports(studentFolder(options.studentsFolder, job.student.id), result, context);
+      Result<Done> written =
+          writeStudentReports(studentFolder(options.studentsFolder, job.student.id), setup, result, context, options.html);
       const std::lock_guard<std::mutex> lock(shared.mutex);
       if (written) written = journal.append(record);
       if (!written) {

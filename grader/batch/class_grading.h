@@ -34,6 +34,7 @@ std::string journalKey(const std::string& submissionHash, const std::string& rub
 struct ClassOptions {
   std::size_t workers = 0;                ///< worker processes; 0: one per core
   std::filesystem::path studentsFolder;   ///< per-student reports go to studentsFolder/<id>/
+  bool html = true;                       ///< also report.html with pictures
 };
 
 /// Where a batch is, after each submission.

@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "grader/report/html_report.h"
+
 namespace grader::batch {
 namespace {
 
@@ -80,28 +82,37 @@ Result<Done> writeFileAtomically(const fs::path& path, std::string_view bytes) {
 }
 
 fs::path studentFolder(const fs::path& studentsFolder, const std::string& studentId) {
-  std::string name;
-  for (const char c : studentId) name += (c == '/' || c == '\\' || c == '\0') ? '_' : c;
-  if (name.empty() || name == "." || name == "..") name = "_" + name;
-  return studentsFolder / name;
+  return studentsFolder / report::safeFileName(studentId);
 }
 
-Result<Done> writeStudentReports(const fs::path& folder, const pipeline::SubmissionResult& result,
-                                 const report::ReportContext& context) {
-  const std::string text =
-      report::textReport(result, context, pipeline::shaderTextForQuoting(result), {false, true});
+Result<Done> writeStudentReports(const fs::path& folder, const pipeline::GradingSetup& setup,
+                                 const pipeline::SubmissionResult& result, const report::ReportContext& context,
+                                 bool html) {
+  const std::string source = pipeline::shaderTextForQuoting(result);
+  const std::string text = report::textReport(result, context, source, {false, true});
   if (Result<Done> written = writeFileAtomically(folder / "report.txt", text); !written) return written;
-  return writeFileAtomically(folder / "report.json", report::jsonReport(result, context));
+  if (Result<Done> written = writeFileAtomically(folder / "report.json", report::jsonReport(result, context)); !written)
+    return written;
+  if (!html) return Done{};
+  Result<std::string> page = report::htmlReport(result, context, source, report::makePictures(setup, result));
+  if (!page) return page.failure();
+  return writeFileAtomically(folder / "report.html", *page);
 }
 
 Result<Done> writeClassOutputs(const fs::path& outFolder, std::vector<report::StudentRecord> records,
-                               const report::RubricStamp& rubric) {
+                               const report::RubricStamp& rubric, const SummaryWords& words) {
   std::sort(records.begin(), records.end(), [](const report::StudentRecord& a, const report::StudentRecord& b) {
     return a.student.id < b.student.id;
   });
   if (Result<Done> written = writeFileAtomically(outFolder / "gradebook.csv", report::gradebookCsv(records)); !written)
     return written;
-  return writeFileAtomically(outFolder / "results.json", report::classResultsJson(records, rubric));
+  if (Result<Done> written = writeFileAtomically(outFolder / "results.json", report::classResultsJson(records, rubric));
+      !written)
+    return written;
+  if (Result<Done> written = writeFileAtomically(outFolder / "summary.csv", report::classSummaryCsv(records)); !written)
+    return written;
+  return writeFileAtomically(outFolder / "summary.html",
+                             report::classSummaryHtml(records, rubric, words.catalogue, words.language));
 }
 
 Result<Done> writeManifest(const fs::path& outFolder, const RunManifest& m) {

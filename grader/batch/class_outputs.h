@@ -5,7 +5,9 @@
 ///   results.json        every student's full outcome (report::classResultsJson)
 ///   run-manifest.json   what varies from run to run: times, host, versions, counts, peak memory
 ///   journal.jsonl       the batch journal (batch/journal.h)
-///   students/<id>/      report.txt and report.json of each student
+///   summary.html        the class at a glance (charts, a table linking every report.html)
+///   summary.csv         the numbers of its charts
+///   students/<id>/      report.txt, report.json and report.html (with pictures) of each student
 /// Everything but the manifest is byte-identical for the same submissions and rubric.
 
 #include <cstdint>
@@ -27,13 +29,21 @@ Result<Done> writeFileAtomically(const std::filesystem::path& path, std::string_
 /// The folder of a student's reports: studentsFolder/<id>, the id made safe as one file name.
 std::filesystem::path studentFolder(const std::filesystem::path& studentsFolder, const std::string& studentId);
 
-/// Writes report.txt and report.json of one student.
-Result<Done> writeStudentReports(const std::filesystem::path& folder, const pipeline::SubmissionResult& result,
-                                 const report::ReportContext& context);
+/// Writes report.txt and report.json of one student, and report.html with pictures when `html`.
+Result<Done> writeStudentReports(const std::filesystem::path& folder, const pipeline::GradingSetup& setup,
+                                 const pipeline::SubmissionResult& result, const report::ReportContext& context,
+                                 bool html);
 
-/// Writes gradebook.csv and results.json into `outFolder`, the records sorted by student id.
+/// What the class-wide HTML needs to name mistakes.
+struct SummaryWords {
+  const diagnose::Catalogue& catalogue;
+  diagnose::Language language = diagnose::Language::English;
+};
+
+/// Writes gradebook.csv, results.json, summary.html and summary.csv into `outFolder`, the records sorted by
+/// student id.
 Result<Done> writeClassOutputs(const std::filesystem::path& outFolder, std::vector<report::StudentRecord> records,
-                               const report::RubricStamp& rubric);
+                               const report::RubricStamp& rubric, const SummaryWords& words);
 
 /// What varies between runs of the same class, kept apart from the results.
 struct RunManifest {

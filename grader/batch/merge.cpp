@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 
 }  // namespace
 
-Result<MergeOutcome> mergeShards(const fs::path& outFolder, const std::vector<fs::path>& shards) {
+Result<MergeOutcome> mergeShards(const fs::path& outFolder, const std::vector<fs::path>& shards,
+                                 const SummaryWords& words) {
   if (shards.empty()) return fail("give the output folders of the shards to merge");
   MergeOutcome merged;
   std::map<std::string, fs::path> owner;  // student id -> the shard that graded them
@@ -91,7 +92,7 @@ Result<MergeOutcome> mergeShards(const fs::path& outFolder, const std::vector<fs
       if (ec) return fail("cannot copy " + entry.path().string() + ": " + ec.message(), {to.string(), 0, 0});
     }
   }
-  if (Result<Done> written = writeClassOutputs(outFolder, merged.records, merged.manifest.rubric); !written)
+  if (Result<Done> written = writeClassOutputs(outFolder, merged.records, merged.manifest.rubric, words); !written)
     return written.failure();
   if (Result<Done> written = writeManifest(outFolder, merged.manifest); !written) return written.failure();
   return merged;

@@ -19,6 +19,7 @@ struct MergeOutcome {
 /// results, manifest, students/) into `outFolder`. Fails, writing nothing, when the shards were graded with
 /// different rubrics or grader versions, when a student appears in two shards, or when shards of one N are
 /// missing or repeated.
-Result<MergeOutcome> mergeShards(const std::filesystem::path& outFolder, const std::vector<std::filesystem::path>& shards);
+Result<MergeOutcome> mergeShards(const std::filesystem::path& outFolder, const std::vector<std::filesystem::path>& shards,
+                                 const SummaryWords& words);
 
 }  // namespace grader::batch

@@ -94,6 +94,7 @@ void judgeWith(const GradingSetup& setup, const sandbox::WorkerResult& worker, c
   result.terms = diagnose::splitTerms(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances);
   const bool lightFromUniforms = worker.binding->of(rubric::Role::LightPosition).kind == bind::BindingKind::Uniform &&
                                  worker.binding->of(rubric::Role::LightColour).kind == bind::BindingKind::Uniform;
+  result.reference = reference;
   result.score = score::scoreRun(setup.rubric, setup.scene,
                                  {setup.scenarios, worker.outputs, comparisons, &*result.diagnosis, &result.terms,
                                   lightFromUniforms});
@@ -118,6 +119,7 @@ void judgeOutputs(const GradingSetup& setup, const sandbox::WorkerResult& worker
                                     ""});
     }
   }
+  result.outputs = worker.outputs;
   const bool passed = result.score.passedAll();
   result.verdict = passed ? Verdict::Passed : Verdict::Failed;
   std::size_t failedCriteria = 0;

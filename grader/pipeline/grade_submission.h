@@ -71,6 +71,10 @@ struct SubmissionResult {
   std::map<model::FaultId, int> faultLines;
   std::vector<diagnose::MetamorphicCheck> checks;  ///< when the shader ran
   std::vector<diagnose::TermCheck> terms;          ///< when the shader ran: ambient, diffuse, specular
+  /// When the shader ran: its outputs per scenario (setup.scenarios order) and the reference it was graded
+  /// against (the rubric's, or an accepted model's), for pictures. Not reported as such.
+  std::vector<VertexOutputs> outputs;
+  std::optional<model::ReferenceSettings> reference;
   std::string glDescription;
   // What varies from run to run: never part of a per-student result's content.
   double seconds = 0.0;           ///< wall clock for this submission

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <nlohmann/json.hpp>
 
 namespace grader::report {
@@ -94,6 +95,26 @@ json recordJson(const StudentRecord& r, bool withResult) {
 }
 
 }  // namespace
+
+std::string safeFileName(const std::string& id) {
+  std::string name;
+  for (const char c : id) name += (c == '/' || c == '\\' || c == '\0') ? '_' : c;
+  if (name.empty() || name == "." || name == "..") name = "_" + name;
+  return name;
+}
+
+std::string percentEncode(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isalnum(u) != 0 || c == '-' || c == '.' || c == '_' || c == '~') {
+      out += c;
+    } else {
+      out += fmt::format("%{:02X}", u);
+    }
+  }
+  return out;
+}
 
 StudentRecord studentRecord(const pipeline::SubmissionResult& result, const StudentIdentity& student, std::string key,
                             const ReportContext& context) {

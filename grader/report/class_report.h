@@ -48,6 +48,11 @@ StudentRecord studentRecord(const pipeline::SubmissionResult& result, const Stud
 std::string encodeRecord(const StudentRecord& record);
 Result<StudentRecord> decodeRecord(std::string_view line);
 
+/// A student id as one file or folder name: '/', '\\' and NUL become '_'; "", "." and ".." get a '_' in front.
+std::string safeFileName(const std::string& id);
+/// `text` percent-encoded for a relative URL path segment (RFC 3986 unreserved characters kept).
+std::string percentEncode(const std::string& text);
+
 /// The rubric as class outputs name it.
 struct RubricStamp {
   std::string id;

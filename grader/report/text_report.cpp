@@ -33,17 +33,27 @@ std::string sourceLine(const std::string& source, int line) {
 /// Longest excerpt of a source line shown under a message.
 constexpr std::size_t kMaxQuotedColumns = 120;
 
-/// The source line `line` quoted under a message, as compilers do. A line longer than kMaxQuotedColumns is
-/// cut to a window around `column` (1-based; 0: unknown, the start), marked with "..." where cut.
+/// Where the excerpt of a line of `length` characters starts, to show `column` (1-based; 0: unknown).
+std::size_t excerptStart(std::size_t length, int column) {
+  if (length <= kMaxQuotedColumns) return 0;
+  const std::size_t at = column > 0 ? static_cast<std::size_t>(column - 1) : 0;
+  return at > kMaxQuotedColumns / 2 ? std::min(at - kMaxQuotedColumns / 2, length - kMaxQuotedColumns) : 0;
+}
+
+/// The source line `line` quoted under a message, as compilers do, with a caret under `column` when known.
+/// A line longer than kMaxQuotedColumns is cut to a window around the column, marked with "..." where cut.
 std::string quote(const std::string& source, int line, int column = 0) {
-  std::string text = sourceLine(source, line);
-  if (text.size() > kMaxQuotedColumns) {
-    const std::size_t at = column > 0 ? static_cast<std::size_t>(column - 1) : 0;
-    const std::size_t start = at > kMaxQuotedColumns / 2 ? std::min(at - kMaxQuotedColumns / 2, text.size() - kMaxQuotedColumns) : 0;
-    text = (start > 0 ? "..." : "") + text.substr(start, kMaxQuotedColumns) +
-           (start + kMaxQuotedColumns < text.size() ? "..." : "");
+  const std::string text = sourceLine(source, line);
+  if (text.empty()) return "";
+  const std::size_t start = excerptStart(text.size(), column);
+  const std::string shown = (start > 0 ? "..." : "") + text.substr(start, kMaxQuotedColumns) +
+                            (start + kMaxQuotedColumns < text.size() ? "..." : "");
+  std::string out = fmt::format("  {:>4} | {}\n", line, shown);
+  if (column > 0) {
+    const std::size_t caret = static_cast<std::size_t>(column - 1) - start + (start > 0 ? 3 : 0);
+    if (caret <= shown.size()) out += "       | " + std::string(caret, ' ') + "^\n";
   }
-  return text.empty() ? "" : fmt::format("  {:>4} | {}\n", line, text);
+  return out;
 }
 
 std::string diagnosisSection(const diagnose::OutputDiagnosis& output, const char* what, const ReportContext& context,
@@ -143,10 +153,7 @@ std::string textReport(const pipeline::SubmissionResult& result, const ReportCon
       headed = true;
     }
     out += formatDiagnostic(d) + "\n";
-    const std::string quoted = quote(source, d.where.line, d.where.column);
-    out += quoted;
-    if (!quoted.empty() && d.where.column > 0)
-      out += "       | " + std::string(static_cast<std::size_t>(d.where.column - 1), ' ') + "^\n";
+    out += quote(source, d.where.line, d.where.column);
   }
 
   if (options.verbose && !result.scenarios.empty()) {

@@ -182,8 +182,8 @@ CriterionResult evaluate(const rubric::Criterion& c, const Tolerances& tolerance
     r.explanation += "; worst: " + r.worst->scenarioId + " (" + r.worst->scenarioDescription + "), where your " +
                      (c.check == CriterionCheck::Position ? "gl_Position" : "colour") + " is NaN or infinite at " +
                      std::to_string(r.worst->nonFiniteVertices) + " of " + std::to_string(r.worst->vertices) +
-                     " vertices: look for a division by zero, normalize() of a zero vector or pow() of a negative "
-                     "number";
+                     " vertices (a division by zero, normalize() of a zero vector, pow() of a negative number, or a "
+                     "value so large it overflows)";
   } else if (r.worst) {
     r.explanation += "; worst: " + r.worst->scenarioId + " (" + r.worst->scenarioDescription + "), " +
                      (c.check == CriterionCheck::Position ? "relative error " : "colour off by ") +

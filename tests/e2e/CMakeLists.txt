@@ -6,3 +6,10 @@ grader_test(e2e_test
 target_compile_definitions(e2e_test PRIVATE GRADER_EXE="$<TARGET_FILE:grader>")
 target_include_directories(e2e_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(e2e_test grader grader-worker)
+
+# The HTML reports in a real headless browser (Debian's chromium, installed by scripts/install-deps.sh).
+grader_test(browser_test SOURCES browser_test.cpp ${PROJECT_SOURCE_DIR}/tests/intake/archive_builder.cpp
+  DEPS grader_intake PkgConfig::OIIO)
+target_compile_definitions(browser_test PRIVATE GRADER_EXE="$<TARGET_FILE:grader>")
+target_include_directories(browser_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(browser_test grader grader-worker)

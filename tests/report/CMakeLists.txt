@@ -1,1 +1,2 @@
-grader_test(report_test SOURCES class_report_test.cpp DEPS grader_report)
+grader_test(report_test SOURCES class_report_test.cpp html_report_test.cpp pictures_test.cpp
+  DEPS grader_report grader_worker_job)

@@ -1,0 +1,166 @@
+#include "grader/report/pictures.h"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "grader/model/lighting_model.h"
+
+namespace grader::report {
+namespace {
+
+bool finite(const glm::dvec3& c) { return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z); }
+bool finite(const glm::dvec4& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w); }
+
+OIIO::ImageBuf toImageBuf(const Picture& picture) {
+  OIIO::ImageBuf buffer(OIIO::ImageSpec(picture.width, picture.height, 3, OIIO::TypeDesc::FLOAT));
+  buffer.set_pixels(OIIO::ROI(0, picture.width, 0, picture.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT,
+                    picture.rgb.data());
+  return buffer;
+}
+
+Picture fromImageBuf(const OIIO::ImageBuf& buffer) {
+  Picture picture{buffer.spec().width, buffer.spec().height, {}};
+  picture.rgb.resize(static_cast<std::size_t>(picture.width) * static_cast<std::size_t>(picture.height) * 3);
+  buffer.get_pixels(OIIO::ROI(0, picture.width, 0, picture.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT,
+                    picture.rgb.data());
+  return picture;
+}
+
+/// One vertex on the screen: pixel coordinates, depth in [0,1] when inside the view volume, 1/w for
+/// perspective-correct interpolation.
+struct ScreenVertex {
+  double x = 0.0, y = 0.0, depth = 0.0, inverseW = 0.0;
+  glm::dvec3 colour{0.0};
+  bool colourFinite = true;
+};
+
+}  // namespace
+
+Picture drawOutputs(const scene::HarnessScene& scene, const VertexOutputs& outputs, int width, int height) {
+  Picture picture{width, height, {}};
+  const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  picture.rgb.resize(pixels * 3);
+  for (std::size_t p = 0; p < pixels; ++p) std::copy(kPictureBackground, kPictureBackground + 3, picture.rgb.begin() + static_cast<std::ptrdiff_t>(3 * p));
+  std::vector<double> depthBuffer(pixels, std::numeric_limits<double>::infinity());
+
+  const auto toScreen = [&](std::size_t v, ScreenVertex& out) {
+    const glm::dvec4& clip = outputs.clipPosition[v];
+    if (!finite(clip) || clip.w <= 1e-9) return false;
+    out.inverseW = 1.0 / clip.w;
+    out.x = (clip.x * out.inverseW * 0.5 + 0.5) * width;
+    out.y = (0.5 - clip.y * out.inverseW * 0.5) * height;  // rows top to bottom
+    out.depth = clip.z * out.inverseW * 0.5 + 0.5;
+    out.colour = outputs.colour[v];
+    out.colourFinite = finite(out.colour);
+    return true;
+  };
+
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    const std::size_t first = scene.firstVertex(o);
+    const std::vector<std::uint32_t>& triangles = scene.objects[o].mesh.triangles;
+    for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
+      ScreenVertex v[3];
+      bool visible = true;
+      for (int k = 0; k < 3; ++k) visible = visible && toScreen(first + triangles[t + static_cast<std::size_t>(k)], v[k]);
+      if (!visible) continue;
+      const double area = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+      if (std::abs(area) < 1e-12) continue;
+      const bool anyNonFinite = !v[0].colourFinite || !v[1].colourFinite || !v[2].colourFinite;
+      const int x0 = std::max(0, static_cast<int>(std::floor(std::min({v[0].x, v[1].x, v[2].x}))));
+      const int x1 = std::min(width - 1, static_cast<int>(std::ceil(std::max({v[0].x, v[1].x, v[2].x}))));
+      const int y0 = std::max(0, static_cast<int>(std::floor(std::min({v[0].y, v[1].y, v[2].y}))));
+      const int y1 = std::min(height - 1, static_cast<int>(std::ceil(std::max({v[0].y, v[1].y, v[2].y}))));
+      for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+          const double px = x + 0.5, py = y + 0.5;
+          // Barycentric weights of the pixel centre (both windings: the harness draws without culling).
+          const double w0 = ((v[1].x - px) * (v[2].y - py) - (v[2].x - px) * (v[1].y - py)) / area;
+          const double w1 = ((v[2].x - px) * (v[0].y - py) - (v[0].x - px) * (v[2].y - py)) / area;
+          const double w2 = 1.0 - w0 - w1;
+          if (w0 < 0.0 || w1 < 0.0 || w2 < 0.0) continue;
+          const double depth = w0 * v[0].depth + w1 * v[1].depth + w2 * v[2].depth;
+          if (depth < 0.0 || depth > 1.0) continue;  // outside the near and far planes
+          const std::size_t index = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
+          if (depth >= depthBuffer[index]) continue;
+          depthBuffer[index] = depth;
+          float* pixel = &picture.rgb[3 * index];
+          if (anyNonFinite) {
+            std::copy(kNonFiniteColour, kNonFiniteColour + 3, pixel);
+            continue;
+          }
+          const double p0 = w0 * v[0].inverseW, p1 = w1 * v[1].inverseW, p2 = w2 * v[2].inverseW;
+          const glm::dvec3 colour = (p0 * v[0].colour + p1 * v[1].colour + p2 * v[2].colour) / (p0 + p1 + p2);
+          for (int c = 0; c < 3; ++c) pixel[c] = static_cast<float>(std::clamp(colour[c], 0.0, 1.0));
+        }
+      }
+    }
+  }
+  return picture;
+}
+
+PictureComparison comparePictures(const Picture& student, const Picture& reference) {
+  const OIIO::ImageBuf a = toImageBuf(student), b = toImageBuf(reference);
+  const float oneLevel = 1.0f / 255.0f;
+  const OIIO::ImageBufAlgo::CompareResults r = OIIO::ImageBufAlgo::compare(a, b, oneLevel, oneLevel);
+  return {r.meanerror, r.rms_error, r.PSNR, r.maxerror, static_cast<std::size_t>(r.nfail),
+          static_cast<std::size_t>(student.width) * static_cast<std::size_t>(student.height)};
+}
+
+Picture heatMap(const Picture& student, const Picture& reference) {
+  const OIIO::ImageBuf difference = OIIO::ImageBufAlgo::absdiff(toImageBuf(student), toImageBuf(reference));
+  const OIIO::ImageBuf largest = OIIO::ImageBufAlgo::maxchan(difference);
+  const OIIO::ImageBuf scaled =
+      OIIO::ImageBufAlgo::clamp(OIIO::ImageBufAlgo::mul(largest, static_cast<float>(1.0 / kHeatMapFullScale)), 0.0f, 1.0f);
+  return fromImageBuf(OIIO::ImageBufAlgo::color_map(scaled, 0, "inferno"));
+}
+
+std::vector<ScenarioPictures> makePictures(const pipeline::GradingSetup& setup, const pipeline::SubmissionResult& result,
+                                           int size, std::size_t limit) {
+  std::vector<ScenarioPictures> pictures;
+  if (!result.reference || result.outputs.size() != setup.scenarios.size()) return pictures;
+  std::vector<std::pair<std::size_t, std::string>> chosen;
+  std::set<std::size_t> taken;
+  const auto choose = [&](std::optional<std::size_t> s, const std::string& why) {
+    if (s && chosen.size() < limit && taken.insert(*s).second) chosen.emplace_back(*s, why);
+  };
+  for (const score::CriterionResult& c : result.score.criteria)
+    if (!c.passed && c.worst) choose(findScenario(setup.scenarios, c.worst->scenarioId), "the worst case of '" + c.title + "'");
+  for (const char* view : {"base", "camera-orbit-60", "light-left"})
+    choose(findScenario(setup.scenarios, view), "a reference view");
+  for (const auto& [s, why] : chosen) {
+    const VertexOutputs expected = model::evaluateScenario(setup.scene, setup.scenarios[s], *result.reference);
+    ScenarioPictures p;
+    p.scenarioId = setup.scenarios[s].id;
+    p.description = setup.scenarios[s].description;
+    p.why = why;
+    p.student = drawOutputs(setup.scene, result.outputs[s], size, size);
+    p.reference = drawOutputs(setup.scene, expected, size, size);
+    p.difference = heatMap(p.student, p.reference);
+    p.comparison = comparePictures(p.student, p.reference);
+    pictures.push_back(std::move(p));
+  }
+  return pictures;
+}
+
+Result<std::string> encodePng(const Picture& picture) {
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create("picture.png");
+  if (!out) return fail("OpenImageIO cannot write PNG: " + OIIO::geterror());
+  out->set_ioproxy(&memory);
+  const OIIO::ImageSpec spec(picture.width, picture.height, 3, OIIO::TypeDesc::UINT8);
+  if (!out->open("picture.png", spec) ||
+      !out->write_image(OIIO::TypeDesc::FLOAT, picture.rgb.data()) || !out->close()) {
+    return fail("OpenImageIO could not encode a PNG: " + out->geterror());
+  }
+  return std::string(bytes.begin(), bytes.end());
+}
+
+}  // namespace grader::report

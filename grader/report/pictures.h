@@ -1,0 +1,76 @@
+#pragma once
+/// Pictures for reports: the student's shading and the reference's side by side, with a difference heat map,
+/// for the scenarios that matter. Both pictures are drawn the same way from per-vertex outputs (the student's
+/// as OSMesa captured them, the reference's from the CPU model): the harness's fragment shader only passes
+/// the per-vertex colour on, so triangles with perspective-correct Gouraud interpolation and a depth test are
+/// exactly what it shows, and a difference in the heat map comes from the shaders alone, never from two
+/// rasterisers. No GL here: this runs in the grader process. Images are written and compared with OpenImageIO.
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "grader/core/result.h"
+#include "grader/core/vertex_outputs.h"
+#include "grader/pipeline/grade_submission.h"
+#include "grader/scene/harness_scene.h"
+
+namespace grader::report {
+
+/// An RGB picture, rows top to bottom, channels in [0,1].
+struct Picture {
+  int width = 0;
+  int height = 0;
+  std::vector<float> rgb;  ///< 3 * width * height
+};
+
+/// Background of every picture: dark grey, apart from black (a common wrong colour) and the heat map's zero.
+inline constexpr float kPictureBackground[3] = {0.16f, 0.16f, 0.18f};
+
+/// Pixel colour of a vertex whose colour is NaN or infinite, so that the student sees where.
+inline constexpr float kNonFiniteColour[3] = {1.0f, 0.0f, 1.0f};
+
+/// Draws `outputs` (clip positions and colours of every vertex of `scene`, in scene order): each object's
+/// triangles, clipped to the view volume per pixel, depth-tested, colours interpolated perspective-correctly
+/// then clamped to [0,1] as a framebuffer stores them. Triangles with a vertex at or behind the eye (w <= 0)
+/// or a non-finite position are left out; a non-finite colour is drawn in kNonFiniteColour.
+Picture drawOutputs(const scene::HarnessScene& scene, const VertexOutputs& outputs, int width, int height);
+
+/// OpenImageIO's comparison of two pictures of one size.
+struct PictureComparison {
+  double meanError = 0.0;  ///< mean absolute channel difference
+  double rmsError = 0.0;
+  double psnr = 0.0;       ///< dB; infinite when identical
+  double maxError = 0.0;
+  std::size_t pixelsOff = 0;  ///< pixels off by more than one 8-bit level in some channel
+  std::size_t pixels = 0;
+};
+PictureComparison comparePictures(const Picture& student, const Picture& reference);
+
+/// Where the pictures differ: the largest channel difference per pixel, through OpenImageIO's "inferno"
+/// colour map, scaled so that a difference of kHeatMapFullScale or more is the brightest colour.
+inline constexpr double kHeatMapFullScale = 0.25;
+Picture heatMap(const Picture& student, const Picture& reference);
+
+/// One scenario's pictures.
+struct ScenarioPictures {
+  std::string scenarioId;
+  std::string description;  ///< the scenario in words ("camera orbited 60 degrees around the scene")
+  std::string why;          ///< why it is shown ("worst case of 'specular'", "a reference view")
+  Picture student;
+  Picture reference;
+  Picture difference;
+  PictureComparison comparison;
+};
+
+/// The pictures worth showing for `result` (a shader that ran): the worst scenario of each failed
+/// criterion, then reference views (the base scene, a camera orbit, a moved light), at most `limit`. Empty
+/// when the shader did not run.
+std::vector<ScenarioPictures> makePictures(const pipeline::GradingSetup& setup, const pipeline::SubmissionResult& result,
+                                           int size = 256, std::size_t limit = 4);
+
+/// Encodes `picture` as PNG (8 bits per channel) with OpenImageIO.
+Result<std::string> encodePng(const Picture& picture);
+
+}  // namespace grader::report
