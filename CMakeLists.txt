@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(GRADER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(GRADER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GRADER_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; instruments every grader target)" OFF)
 option(GRADER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRADER_BUILD_BENCH "Build the benchmarks under bench/" ON)
 

@@ -1,14 +1,23 @@
 # Compile options shared by every target of the project.
 function(grader_default_options target)
   # -Wno-restrict, -Wno-maybe-uninitialized: at -O2/-O3 GCC 12 reports false positives inside std::string
-  # (operator+, and brace-initialised structs holding strings; GCC bugs 105329 and 107919).
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict
-                                           -Wno-maybe-uninitialized)
+  # (operator+, and brace-initialised structs holding strings; GCC bugs 105329 and 107919). GCC-only: clang
+  # does not know them.
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion
+                                           $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict> $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   if(GRADER_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(GRADER_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+  if(GRADER_FUZZ)
+    # Coverage instrumentation for libFuzzer, ASan and UBSan (UB aborts, so the fuzzer reports it). Each
+    # *_fuzzer executable adds -fsanitize=fuzzer at link time (tests/fuzz/CMakeLists.txt); other executables
+    # get the sanitizers' runtimes, whose weak coverage callbacks do nothing.
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                                             -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()

@@ -162,7 +162,13 @@ Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<r
     }
 
     if (b.kind == BindingKind::Absent) {
-      if (spec.required) {
+      if (spec.required && spec.names.empty()) {
+        // Only a rubric built in code can ask for this: the loader makes a role without names optional.
+        errors.push_back({Severity::Error, {},
+                          "the rubric requires the " + std::string(rubric::roleDescription(spec.role)) +
+                              " but accepts no name for it",
+                          "list its names under [interface] in the rubric, or make it optional"});
+      } else if (spec.required) {
         errors.push_back({Severity::Error, {file, 0, 0},
                           "your shader has no " + std::string(rubric::roleDescription(spec.role)) +
                               ": the harness looks for " + placeText(rule.place) + " named " +

@@ -1,6 +1,7 @@
 #include "grader/locate/locate.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <fstream>
 #include <iterator>
@@ -45,15 +46,23 @@ std::vector<std::string_view> split(std::string_view path) {
   return parts;
 }
 
-bool matchParts(const std::vector<std::string_view>& pattern, std::size_t p, const std::vector<std::string_view>& path,
-                std::size_t t) {
-  if (p == pattern.size()) return t == path.size();
-  if (pattern[p] == "**") {
-    for (std::size_t skip = t; skip <= path.size(); ++skip)
-      if (matchParts(pattern, p + 1, path, skip)) return true;
-    return false;
+/// Whether the pattern's parts match the path's. Dynamic programming over (pattern part, path part): each
+/// '**' either matches no more parts or one more, so the cost is patterns x parts; trying every split of the
+/// path between the '**' instead is exponential in their number ("**/**/**/.../x" against a deep path).
+bool matchParts(const std::vector<std::string_view>& pattern, const std::vector<std::string_view>& path) {
+  const std::size_t columns = path.size() + 1;
+  // rest[p * columns + t]: pattern parts p.. match path parts t..
+  std::vector<char> rest((pattern.size() + 1) * columns, 0);
+  rest[pattern.size() * columns + path.size()] = 1;
+  for (std::size_t p = pattern.size(); p-- > 0;) {
+    for (std::size_t t = columns; t-- > 0;) {
+      const bool more = t < path.size();
+      rest[p * columns + t] = pattern[p] == "**"
+                                  ? rest[(p + 1) * columns + t] || (more && rest[p * columns + t + 1])
+                                  : more && rest[(p + 1) * columns + t + 1] && segmentMatch(pattern[p], path[t]);
+    }
   }
-  return t < path.size() && segmentMatch(pattern[p], path[t]) && matchParts(pattern, p + 1, path, t + 1);
+  return rest[0] != 0;
 }
 
 std::string lowercase(std::string_view text) {
@@ -282,7 +291,7 @@ Diagnostic chooseAmong(std::vector<Candidate>& candidates, const std::string& gl
 }  // namespace
 
 bool globMatch(std::string_view pattern, std::string_view path) {
-  return matchParts(split(pattern), 0, split(path), 0);
+  return matchParts(split(pattern), split(path));
 }
 
 std::vector<ShaderReference> shaderReferencesInCpp(std::string_view s) {
@@ -292,6 +301,13 @@ std::vector<ShaderReference> shaderReferencesInCpp(std::string_view s) {
   };
   int line = 1;
   std::size_t statement = 0;  // where the current statement began: a load call's literals follow it there
+  // Whether the statement names a load call before the current literal. Each literal searches only the text
+  // after the one before it (backed up by a name's length less one), not the whole statement again: a long
+  // statement of many literals would otherwise cost its length squared (a 1 MiB source: minutes).
+  constexpr std::array<std::string_view, 2> kLoadCalls{"compileSourceFile", "addShaderFromSourceFile"};
+  constexpr std::size_t kLongestLoadCall = std::max(kLoadCalls[0].size(), kLoadCalls[1].size());
+  bool statementLoads = false;
+  std::size_t searchedTo = 0;  // the statement's text before this was searched for kLoadCalls
   for (std::size_t i = 0; i < s.size(); ++i) {
     const char c = s[i];
     const char next = i + 1 < s.size() ? s[i + 1] : '\0';
@@ -309,6 +325,7 @@ std::vector<ShaderReference> shaderReferencesInCpp(std::string_view s) {
       i = stop - 1;
     } else if (c == ';' || c == '{' || c == '}') {
       statement = i + 1;
+      statementLoads = false;
     } else if (c == '\'') {
       if (i > 0 && identifierChar(s[i - 1])) continue;  // a digit separator: 1'000
       std::size_t j = i + 1;
@@ -339,9 +356,14 @@ std::vector<ShaderReference> shaderReferencesInCpp(std::string_view s) {
         }
         i = j < s.size() && s[j] == '\n' ? j - 1 : j;
       }
-      const std::string_view before = s.substr(statement, literalStart - statement);
-      if (before.find("compileSourceFile") != std::string_view::npos ||
-          before.find("addShaderFromSourceFile") != std::string_view::npos) {
+      if (!statementLoads) {
+        const std::size_t from = std::max(statement, searchedTo - std::min(searchedTo, kLongestLoadCall - 1));
+        const std::string_view unsearched = s.substr(from, literalStart - from);
+        for (std::string_view call : kLoadCalls)
+          statementLoads = statementLoads || unsearched.find(call) != std::string_view::npos;
+        searchedTo = literalStart;
+      }
+      if (statementLoads) {
         references.push_back({ShaderReference::Kind::LoadCall, text, literalLine});
       } else if (lowercase(text).ends_with(".vert")) {
         references.push_back({ShaderReference::Kind::Literal, text, literalLine});
@@ -353,18 +375,32 @@ std::vector<ShaderReference> shaderReferencesInCpp(std::string_view s) {
 
 std::vector<ShaderReference> shaderReferencesInQrc(std::string_view qrc) {
   std::vector<ShaderReference> references;
-  for (std::size_t at = qrc.find("<file"); at != std::string_view::npos; at = qrc.find("<file", at + 1)) {
+  // Linear in the text: an entry's "<file" inside another entry starts none, and lines are counted on from the
+  // entry before (else "<file <file <file ...>" or many entries cost the text's length squared).
+  constexpr std::string_view kClose = "</file>";
+  int line = 1;
+  std::size_t counted = 0;  // newlines before this are in `line`
+  for (std::size_t at = qrc.find("<file"); at != std::string_view::npos;) {
     const char after = at + 5 < qrc.size() ? qrc[at + 5] : '\0';
-    if (after != '>' && after != ' ' && after != '\t' && after != '\n' && after != '\r') continue;  // <files>
+    if (after != '>' && after != ' ' && after != '\t' && after != '\n' && after != '\r') {  // <files>
+      at = qrc.find("<file", at + 1);
+      continue;
+    }
     const std::size_t open = qrc.find('>', at);
-    const std::size_t close = qrc.find("</file>", at);
-    if (open == std::string_view::npos || close == std::string_view::npos || close < open) continue;
+    const std::size_t close = qrc.find(kClose, at);
+    if (open == std::string_view::npos || close == std::string_view::npos) break;  // no later entry ends
+    if (close < open) {
+      at = qrc.find("<file", at + 1);
+      continue;
+    }
     std::string_view name = qrc.substr(open + 1, close - open - 1);
     while (!name.empty() && std::isspace(static_cast<unsigned char>(name.front()))) name.remove_prefix(1);
     while (!name.empty() && std::isspace(static_cast<unsigned char>(name.back()))) name.remove_suffix(1);
-    const int line =
-        1 + static_cast<int>(std::count(qrc.begin(), qrc.begin() + static_cast<std::ptrdiff_t>(open), '\n'));
+    line += static_cast<int>(std::count(qrc.begin() + static_cast<std::ptrdiff_t>(counted),
+                                        qrc.begin() + static_cast<std::ptrdiff_t>(open), '\n'));
+    counted = open;
     if (!name.empty()) references.push_back({ShaderReference::Kind::QrcEntry, std::string(name), line});
+    at = qrc.find("<file", close + kClose.size());
   }
   return references;
 }

@@ -54,7 +54,8 @@ struct ShaderReference {
 
 /// The shader names in C++ source text (comments skipped), in order.
 std::vector<ShaderReference> shaderReferencesInCpp(std::string_view source);
-/// The <file> entries of a Qt resource file (.qrc), in order.
+/// The <file> entries of a Qt resource file (.qrc), in order. Entries do not nest: a "<file" inside an
+/// entry is part of its name.
 std::vector<ShaderReference> shaderReferencesInQrc(std::string_view qrc);
 
 }  // namespace grader::locate
