@@ -15,6 +15,10 @@
 namespace grader::report {
 namespace {
 
+/// OpenImageIO's algorithms on one thread: these pictures are small, and the batch already keeps every core
+/// busy with one grading thread per worker.
+constexpr int kThreads = 1;
+
 bool finite(const glm::dvec3& c) { return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z); }
 bool finite(const glm::dvec4& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w); }
 
@@ -23,14 +27,6 @@ OIIO::ImageBuf toImageBuf(const Picture& picture) {
   buffer.set_pixels(OIIO::ROI(0, picture.width, 0, picture.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT,
                     picture.rgb.data());
   return buffer;
-}
-
-Picture fromImageBuf(const OIIO::ImageBuf& buffer) {
-  Picture picture{buffer.spec().width, buffer.spec().height, {}};
-  picture.rgb.resize(static_cast<std::size_t>(picture.width) * static_cast<std::size_t>(picture.height) * 3);
-  buffer.get_pixels(OIIO::ROI(0, picture.width, 0, picture.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT,
-                    picture.rgb.data());
-  return picture;
 }
 
 /// One vertex on the screen: pixel coordinates, depth in [0,1] when inside the view volume, 1/w for
@@ -77,12 +73,14 @@ Picture drawOutputs(const scene::HarnessScene& scene, const VertexOutputs& outpu
       const int x1 = std::min(width - 1, static_cast<int>(std::ceil(std::max({v[0].x, v[1].x, v[2].x}))));
       const int y0 = std::max(0, static_cast<int>(std::floor(std::min({v[0].y, v[1].y, v[2].y}))));
       const int y1 = std::min(height - 1, static_cast<int>(std::ceil(std::max({v[0].y, v[1].y, v[2].y}))));
+      // Barycentric weights of pixel centres (both windings: the harness draws without culling), stepped
+      // along each row.
+      const double dw0 = (v[1].y - v[2].y) / area, dw1 = (v[2].y - v[0].y) / area;
       for (int y = y0; y <= y1; ++y) {
-        for (int x = x0; x <= x1; ++x) {
-          const double px = x + 0.5, py = y + 0.5;
-          // Barycentric weights of the pixel centre (both windings: the harness draws without culling).
-          const double w0 = ((v[1].x - px) * (v[2].y - py) - (v[2].x - px) * (v[1].y - py)) / area;
-          const double w1 = ((v[2].x - px) * (v[0].y - py) - (v[0].x - px) * (v[2].y - py)) / area;
+        const double px0 = x0 + 0.5, py = y + 0.5;
+        double w0 = ((v[1].x - px0) * (v[2].y - py) - (v[2].x - px0) * (v[1].y - py)) / area;
+        double w1 = ((v[2].x - px0) * (v[0].y - py) - (v[0].x - px0) * (v[2].y - py)) / area;
+        for (int x = x0; x <= x1; ++x, w0 += dw0, w1 += dw1) {
           const double w2 = 1.0 - w0 - w1;
           if (w0 < 0.0 || w1 < 0.0 || w2 < 0.0) continue;
           const double depth = w0 * v[0].depth + w1 * v[1].depth + w2 * v[2].depth;
@@ -108,17 +106,27 @@ Picture drawOutputs(const scene::HarnessScene& scene, const VertexOutputs& outpu
 PictureComparison comparePictures(const Picture& student, const Picture& reference) {
   const OIIO::ImageBuf a = toImageBuf(student), b = toImageBuf(reference);
   const float oneLevel = 1.0f / 255.0f;
-  const OIIO::ImageBufAlgo::CompareResults r = OIIO::ImageBufAlgo::compare(a, b, oneLevel, oneLevel);
+  const OIIO::ImageBufAlgo::CompareResults r = OIIO::ImageBufAlgo::compare(a, b, oneLevel, oneLevel, OIIO::ROI::All(), kThreads);
   return {r.meanerror, r.rms_error, r.PSNR, r.maxerror, static_cast<std::size_t>(r.nfail),
           static_cast<std::size_t>(student.width) * static_cast<std::size_t>(student.height)};
 }
 
 Picture heatMap(const Picture& student, const Picture& reference) {
-  const OIIO::ImageBuf difference = OIIO::ImageBufAlgo::absdiff(toImageBuf(student), toImageBuf(reference));
-  const OIIO::ImageBuf largest = OIIO::ImageBufAlgo::maxchan(difference);
-  const OIIO::ImageBuf scaled =
-      OIIO::ImageBufAlgo::clamp(OIIO::ImageBufAlgo::mul(largest, static_cast<float>(1.0 / kHeatMapFullScale)), 0.0f, 1.0f);
-  return fromImageBuf(OIIO::ImageBufAlgo::color_map(scaled, 0, "inferno"));
+  // The "inferno" colour map (perceptually uniform, readable in grey and by colour-blind people), as knots
+  // every eighth of the way from 0 to 1, interpolated linearly.
+  static constexpr float kInferno[9][3] = {{0.001f, 0.000f, 0.014f}, {0.133f, 0.047f, 0.316f}, {0.341f, 0.062f, 0.429f},
+                                           {0.533f, 0.134f, 0.416f}, {0.735f, 0.216f, 0.330f}, {0.902f, 0.354f, 0.204f},
+                                           {0.978f, 0.557f, 0.035f}, {0.962f, 0.788f, 0.175f}, {0.988f, 0.998f, 0.645f}};
+  Picture out{student.width, student.height, std::vector<float>(student.rgb.size())};
+  for (std::size_t p = 0; p + 2 < student.rgb.size(); p += 3) {
+    float largest = 0.0f;
+    for (std::size_t c = 0; c < 3; ++c) largest = std::max(largest, std::abs(student.rgb[p + c] - reference.rgb[p + c]));
+    const float t = std::min(1.0f, largest / static_cast<float>(kHeatMapFullScale)) * 8.0f;
+    const auto knot = std::min<std::size_t>(7, static_cast<std::size_t>(t));
+    const float f = t - static_cast<float>(knot);
+    for (std::size_t c = 0; c < 3; ++c) out.rgb[p + c] = kInferno[knot][c] + f * (kInferno[knot + 1][c] - kInferno[knot][c]);
+  }
+  return out;
 }
 
 std::vector<ScenarioPictures> makePictures(const pipeline::GradingSetup& setup, const pipeline::SubmissionResult& result,
@@ -155,9 +163,13 @@ Result<std::string> encodePng(const Picture& picture) {
   std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create("picture.png");
   if (!out) return fail("OpenImageIO cannot write PNG: " + OIIO::geterror());
   out->set_ioproxy(&memory);
-  const OIIO::ImageSpec spec(picture.width, picture.height, 3, OIIO::TypeDesc::UINT8);
-  if (!out->open("picture.png", spec) ||
-      !out->write_image(OIIO::TypeDesc::FLOAT, picture.rgb.data()) || !out->close()) {
+  OIIO::ImageSpec spec(picture.width, picture.height, 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("png:compressionLevel", 1);  // pictures of flat shading compress well even so, and fast
+  // 8-bit pixels converted here: OpenImageIO would convert floats on its thread pool, row by row.
+  std::vector<unsigned char> pixels(picture.rgb.size());
+  for (std::size_t i = 0; i < pixels.size(); ++i)
+    pixels[i] = static_cast<unsigned char>(std::lround(std::clamp(picture.rgb[i], 0.0f, 1.0f) * 255.0f));
+  if (!out->open("picture.png", spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) || !out->close()) {
     return fail("OpenImageIO could not encode a PNG: " + out->geterror());
   }
   return std::string(bytes.begin(), bytes.end());

@@ -48,8 +48,8 @@ struct PictureComparison {
 };
 PictureComparison comparePictures(const Picture& student, const Picture& reference);
 
-/// Where the pictures differ: the largest channel difference per pixel, through OpenImageIO's "inferno"
-/// colour map, scaled so that a difference of kHeatMapFullScale or more is the brightest colour.
+/// Where the pictures differ: the largest channel difference per pixel, through the "inferno" colour map
+/// (black: equal), scaled so that a difference of kHeatMapFullScale or more is the brightest colour.
 inline constexpr double kHeatMapFullScale = 0.25;
 Picture heatMap(const Picture& student, const Picture& reference);
 
@@ -68,7 +68,7 @@ struct ScenarioPictures {
 /// criterion, then reference views (the base scene, a camera orbit, a moved light), at most `limit`. Empty
 /// when the shader did not run.
 std::vector<ScenarioPictures> makePictures(const pipeline::GradingSetup& setup, const pipeline::SubmissionResult& result,
-                                           int size = 256, std::size_t limit = 4);
+                                           int size = 256, std::size_t limit = 3);
 
 /// Encodes `picture` as PNG (8 bits per channel) with OpenImageIO.
 Result<std::string> encodePng(const Picture& picture);
