@@ -2,11 +2,17 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <ostream>
 
+#include "grader/batch/class_outputs.h"
 #include "grader/rubric/load.h"
 
 namespace grader::app {
@@ -24,6 +30,123 @@ void addOutputOptions(CLI::App& command, OutputOptions& options) {
   command.add_option("--format", options.format, "text or json")->check(CLI::IsMember({"text", "json"}));
   command.add_option("--lang", options.language, "feedback language: en, ca or es (default: the rubric's)")
       ->check(CLI::IsMember({"en", "ca", "es"}));
+}
+
+namespace {
+
+struct NamedFormat {
+  ReportFormat format;
+  const char* name;
+};
+constexpr std::array<NamedFormat, 5> kReportFormats{{{ReportFormat::Text, "text"},
+                                                     {ReportFormat::Json, "json"},
+                                                     {ReportFormat::Junit, "junit"},
+                                                     {ReportFormat::Github, "github"},
+                                                     {ReportFormat::Gradescope, "gradescope"}}};
+
+/// Why `path` cannot be written as a report file, or "" when it can be: its folder must exist.
+std::string unwritablePathReason(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return "'" + path + "' is a folder, not a file";
+  const fs::path folder = fs::path(path).parent_path();
+  if (!folder.empty() && !fs::is_directory(folder, ec)) return "there is no folder '" + folder.string() + "'";
+  return "";
+}
+
+}  // namespace
+
+const char* reportFormatName(ReportFormat format) {
+  for (const NamedFormat& f : kReportFormats)
+    if (f.format == format) return f.name;
+  return "text";
+}
+
+void addReportOutputOptions(CLI::App& command, OutputOptions& options) {
+  command
+      .add_option("--format", options.formats,
+                  "FORMAT or FORMAT=PATH, repeatable; FORMAT: text, json, junit, github or gradescope. Without a "
+                  "path to stdout (one at most), with one written to that file (default: text)")
+      ->allow_extra_args(false)
+      ->type_name("FORMAT[=PATH]");
+  command.add_option("--lang", options.language, "feedback language: en, ca or es (default: the rubric's)")
+      ->check(CLI::IsMember({"en", "ca", "es"}));
+  command.add_option("--github-summary", options.githubSummary,
+                     "with --format github: append a Markdown summary to this file (default: $GITHUB_STEP_SUMMARY)");
+  command.add_option("--github-path-prefix", options.githubPathPrefix,
+                     "with --format github: prepended to the shader's path in annotations (the path from the "
+                     "repository's root to where grader runs)");
+}
+
+Result<std::vector<ReportDestination>> parseReportDestinations(const OutputOptions& options) {
+  namespace fs = std::filesystem;
+  std::vector<ReportDestination> destinations;
+  Diagnostics errors;
+  const auto error = [&errors](const std::string& value, const std::string& message, const std::string& hint = "") {
+    errors.push_back({Severity::Error, {}, "--format " + value + ": " + message, hint});
+  };
+  std::string stdoutValue;  // the value that goes to stdout, once one does
+  std::vector<std::string> paths;  // lexically normal, to find one given twice
+  std::vector<std::string> values = options.formats;
+  if (values.empty()) values.push_back("text");
+  for (const std::string& value : values) {
+    const std::size_t equals = value.find('=');
+    const std::string name = value.substr(0, equals);
+    const auto known = std::find_if(kReportFormats.begin(), kReportFormats.end(),
+                                    [&name](const NamedFormat& f) { return name == f.name; });
+    if (known == kReportFormats.end()) {
+      error(value, "unknown format '" + name + "'", "use text, json, junit, github or gradescope, each alone or as FORMAT=PATH");
+      continue;
+    }
+    ReportDestination destination{known->format, equals == std::string::npos ? "" : value.substr(equals + 1)};
+    if (equals != std::string::npos && destination.path.empty()) {
+      error(value, "no file after '='", "write " + name + "=PATH, or " + name + " alone for stdout");
+      continue;
+    }
+    if (destination.path.empty()) {
+      if (!stdoutValue.empty()) {
+        error(value, "'" + stdoutValue + "' already goes to stdout", "give all formats but one a file: " + name + "=PATH");
+        continue;
+      }
+      stdoutValue = value;
+    } else {
+      if (const std::string reason = unwritablePathReason(destination.path); !reason.empty()) {
+        error(value, "cannot write the report: " + reason);
+        continue;
+      }
+      const std::string normal = fs::path(destination.path).lexically_normal().string();
+      if (std::find(paths.begin(), paths.end(), normal) != paths.end()) {
+        error(value, "'" + destination.path + "' is given twice");
+        continue;
+      }
+      paths.push_back(normal);
+    }
+    destinations.push_back(std::move(destination));
+  }
+  if (!options.githubSummary.empty()) {
+    if (const std::string reason = unwritablePathReason(options.githubSummary); !reason.empty())
+      errors.push_back({Severity::Error, {}, "--github-summary " + options.githubSummary + ": " + reason, ""});
+  }
+  if (!errors.empty()) return Failure{std::move(errors)};
+  return destinations;
+}
+
+std::string githubSummaryPath(const OutputOptions& options) {
+  if (!options.githubSummary.empty()) return options.githubSummary;
+  if (const char* env = std::getenv("GITHUB_STEP_SUMMARY"); env != nullptr) return env;
+  return "";
+}
+
+Status writeReportFile(const std::string& path, const std::string& text) {
+  return batch::writeFileAtomically(path, text);
+}
+
+Status appendToFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::app);
+  out << text;
+  out.flush();
+  if (!out) return fail("cannot append to " + path + ": " + std::strerror(errno), {path, 0, 0});
+  return success();
 }
 
 diagnose::Language reportLanguage(const OutputOptions& options, const rubric::Rubric& rubric) {

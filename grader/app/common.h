@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "grader/core/result.h"
 #include "grader/app/exit_codes.h"
@@ -24,14 +25,47 @@ struct RubricOptions {
 
 /// Registers --rubric, --timeout and --memory-mib on a grading subcommand.
 void addRubricOptions(CLI::App& command, RubricOptions& options);
-/// How results are shown.
-struct OutputOptions {
-  std::string format = "text";  ///< text | json
-  std::string language;         ///< en | ca | es; empty: the rubric's
+/// A format a report is written in.
+enum class ReportFormat { Text, Json, Junit, Github, Gradescope };
+const char* reportFormatName(ReportFormat format);
+
+/// One value of check's --format: a format and where it goes.
+struct ReportDestination {
+  ReportFormat format = ReportFormat::Text;
+  std::string path;  ///< the file to write (atomically); empty: stdout
 };
 
-/// Registers --format and --lang.
+/// How results are shown.
+struct OutputOptions {
+  std::string format = "text";  ///< grade's --format: text | json
+  /// check's --format values as given, each FORMAT or FORMAT=PATH (parseReportDestinations reads them);
+  /// none: text on stdout.
+  std::vector<std::string> formats;
+  std::string language;         ///< en | ca | es; empty: the rubric's
+  std::string githubSummary;    ///< check --github-summary: where the github format appends its Markdown summary
+  std::string githubPathPrefix; ///< check --github-path-prefix: prepended to the shader's path in annotations
+};
+
+/// Registers --format (one of text, json) and --lang: grade's options.
 void addOutputOptions(CLI::App& command, OutputOptions& options);
+
+/// Registers check's output options: --format (repeatable, FORMAT or FORMAT=PATH), --lang, --github-summary,
+/// --github-path-prefix.
+void addReportOutputOptions(CLI::App& command, OutputOptions& options);
+
+/// The destinations check's --format values ask for, in the order given, or usage errors (one per bad value):
+/// an unknown format, an empty path, a path whose folder does not exist or that is a folder, two values for
+/// stdout, a path given twice; and --github-summary's folder not existing. No value: text on stdout.
+Result<std::vector<ReportDestination>> parseReportDestinations(const OutputOptions& options);
+
+/// Where the github format's step summary goes: --github-summary, else $GITHUB_STEP_SUMMARY, else "" (none).
+std::string githubSummaryPath(const OutputOptions& options);
+
+/// Writes `text` to `path` atomically (a temporary file beside it, then renamed over it).
+Status writeReportFile(const std::string& path, const std::string& text);
+
+/// Appends `text` to `path` (created when missing), as GitHub expects of $GITHUB_STEP_SUMMARY.
+Status appendToFile(const std::string& path, const std::string& text);
 
 /// The language to report in: --lang, else the rubric's.
 diagnose::Language reportLanguage(const OutputOptions& options, const rubric::Rubric& rubric);
