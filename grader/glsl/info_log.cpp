@@ -1,6 +1,8 @@
 #include "grader/glsl/info_log.h"
 
+#include <algorithm>
 #include <array>
+#include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -46,16 +48,18 @@ std::vector<std::string_view> splitLines(std::string_view log) {
 }
 
 /// Reads the decimal number at the front of `text` and removes it; nullopt (text untouched) if none.
+/// Takes a run of digits from the front of `text`. Every digit is consumed (a `#line 2000000000` makes
+/// ten-digit lines); the value saturates at INT_MAX rather than overflow.
 std::optional<int> takeNumber(std::string_view& text) {
   std::size_t digits = 0;
-  int value = 0;
-  while (digits < text.size() && isDigit(text[digits]) && digits < 9) {
-    value = value * 10 + (text[digits] - '0');
+  long long value = 0;
+  while (digits < text.size() && isDigit(text[digits])) {
+    value = std::min<long long>(value * 10 + (text[digits] - '0'), std::numeric_limits<int>::max());
     ++digits;
   }
   if (digits == 0) return std::nullopt;
   text.remove_prefix(digits);
-  return value;
+  return static_cast<int>(value);
 }
 
 bool takePrefix(std::string_view& text, std::string_view prefix) {

@@ -418,11 +418,24 @@ Result<LocatedShader> locateVertexShader(const fs::path& submission, const std::
   }
 
   std::vector<std::string> files;
+  Diagnostics skipped;  // links and special files a glob matches: never read, but the student is told
   fs::recursive_directory_iterator it(submission, fs::directory_options::skip_permission_denied, ec);
   for (; !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    if (it->is_symlink(ec) || !it->is_regular_file(ec)) continue;
     const fs::path relative = it->path().lexically_relative(submission);
     if (relative.empty() || macMetadata(relative)) continue;
+    const bool link = it->is_symlink(ec);
+    if (link || !it->is_regular_file(ec)) {
+      const std::string path = relative.generic_string();
+      if (it->is_directory(ec) && !link) continue;
+      if (std::none_of(globs.begin(), globs.end(), [&](const std::string& g) { return globMatch(g, path); })) continue;
+      std::error_code linkError;
+      const std::string reason =
+          link ? "it is a symbolic link (to '" + fs::read_symlink(it->path(), linkError).string() + "'): links are not followed"
+               : "it is not a regular file (a device file, FIFO or socket)";
+      skipped.push_back({Severity::Warning, {path, 0, 0}, "ignored '" + path + "': " + reason,
+                         "hand in the shader file itself"});
+      continue;
+    }
     files.push_back(relative.generic_string());
   }
   if (ec) {
@@ -439,14 +452,17 @@ Result<LocatedShader> locateVertexShader(const fs::path& submission, const std::
     for (const std::string& file : files)
       if (globMatch(glob, file)) candidates.push_back(makeCandidate(file));
     if (candidates.empty()) continue;
-    if (candidates.size() == 1) return LocatedShader{submission / candidates[0].path, candidates[0].path, {}};
-    const Diagnostic note = chooseAmong(candidates, glob, projectReferences(submission, files));
-    return LocatedShader{submission / candidates[0].path, candidates[0].path, {note}};
+    if (candidates.size() == 1) return LocatedShader{submission / candidates[0].path, candidates[0].path, skipped};
+    skipped.push_back(chooseAmong(candidates, glob, projectReferences(submission, files)));
+    return LocatedShader{submission / candidates[0].path, candidates[0].path, skipped};
   }
   std::string tried;
   for (const std::string& glob : globs) tried += (tried.empty() ? "" : ", ") + glob;
-  return fail("no vertex shader found in " + submission.string() + " (looked for " + tried + ")",
-              {submission.string(), 0, 0}, "hand in your vertex shader, e.g. shaders/basicLlumShader.vert");
+  Failure none = fail("no vertex shader found in " + submission.string() + " (looked for " + tried + ")",
+                      {submission.string(), 0, 0}, "hand in your vertex shader, e.g. shaders/basicLlumShader.vert");
+  if (!skipped.empty()) none.diagnostics.front().message += "; " + skipped.front().message;
+  none.diagnostics.insert(none.diagnostics.end(), skipped.begin(), skipped.end());
+  return none;
 }
 
 }  // namespace grader::locate

@@ -371,10 +371,7 @@ std::vector<HostileCase> hostileCases() {
        .exitCode = 1,
        .message = "at line 2000000008",
        .measuredSeconds = 0.11,
-       .mustNotSee = "line-directive-huge.vert:2000000008:",
-       // BUG: the info-log parser reads at most 9 digits of a line number: the location stays in the message.
-       .bug = "a 10-digit line number is left in the message ('FILE:2000000008: ...') and the summary has no "
-              "line"},
+       .mustNotSee = "line-directive-huge.vert:2000000008:"},
 
       // The interface the harness needs (default rubric).
       missing("vertex position input", "missing-vertex.vert"),
@@ -452,11 +449,7 @@ std::vector<HostileCase> hostileCases() {
        .exitCode = 2,
        .message = "symbolic link",
        .measuredSeconds = 0.04,
-       .mustNotSee = "root:",
-       // BUG: not followed (right), but `check FOLDER` says only "no vertex shader found in ..." beside a
-       // file of
-       // exactly the name it looks for; `grade` does say "ignored the symbolic link ... -> '/etc/passwd'".
-       .bug = "check of a folder does not say its shader was a symbolic link that was ignored"},
+       .mustNotSee = "root:"},
       {.name = "fifo",  // a named pipe given as the shader: must not block on open or read
        .make = [](const fs::path& shader) { ASSERT_EQ(::mkfifo(shader.c_str(), 0600), 0); },
        .verdict = "no-shader",
