@@ -5,6 +5,7 @@
 #include "grader/app/exit_codes.h"
 #include "grader/pipeline/grade_submission.h"
 #include "grader/report/formats.h"
+#include "grader/report/html_report.h"
 #include "grader/report/report.h"
 
 namespace grader::app {
@@ -21,8 +22,9 @@ CLI::App* addCheckCommand(CLI::App& app, CheckOptions& options) {
 namespace {
 
 /// The report in `format`. Colours only for text on a terminal.
-std::string reportText(ReportFormat format, bool toStdout, const pipeline::SubmissionResult& result,
-                       const report::ReportContext& context, const std::string& source, const CheckOptions& options) {
+std::string reportText(ReportFormat format, bool toStdout, const pipeline::GradingSetup& setup,
+                       const pipeline::SubmissionResult& result, const report::ReportContext& context,
+                       const std::string& source, const CheckOptions& options) {
   switch (format) {
     case ReportFormat::Text:
       return report::textReport(result, context, source, {toStdout && stdoutIsColourTerminal(), options.verbose});
@@ -31,6 +33,12 @@ std::string reportText(ReportFormat format, bool toStdout, const pipeline::Submi
     case ReportFormat::Github:
       return report::githubAnnotations(result, context, {options.output.githubPathPrefix});
     case ReportFormat::Gradescope: return report::gradescopeResults(result, context, source);
+    case ReportFormat::Html: {
+      Result<std::string> page = report::htmlReport(result, context, source, report::makePictures(setup, result));
+      if (page) return *page;
+      // Without its pictures (they could not be encoded), the report still says everything else.
+      return report::htmlReport(result, context, source, {}).value();
+    }
   }
   return "";
 }
@@ -55,7 +63,7 @@ int runCheck(const CheckOptions& options) {
   bool github = false;
   for (const ReportDestination& destination : *destinations) {
     github = github || destination.format == ReportFormat::Github;
-    const std::string text = reportText(destination.format, destination.path.empty(), result, context, source, options);
+    const std::string text = reportText(destination.format, destination.path.empty(), grading.setup, result, context, source, options);
     if (destination.path.empty()) {
       std::cout << text;
     } else if (const Status status = writeReportFile(destination.path, text); !status) {

@@ -38,11 +38,12 @@ struct NamedFormat {
   ReportFormat format;
   const char* name;
 };
-constexpr std::array<NamedFormat, 5> kReportFormats{{{ReportFormat::Text, "text"},
+constexpr std::array<NamedFormat, 6> kReportFormats{{{ReportFormat::Text, "text"},
                                                      {ReportFormat::Json, "json"},
                                                      {ReportFormat::Junit, "junit"},
                                                      {ReportFormat::Github, "github"},
-                                                     {ReportFormat::Gradescope, "gradescope"}}};
+                                                     {ReportFormat::Gradescope, "gradescope"},
+                                                     {ReportFormat::Html, "html"}}};
 
 /// Why `path` cannot be written as a report file, or "" when it can be: its folder must exist.
 std::string unwritablePathReason(const std::string& path) {
@@ -65,7 +66,7 @@ const char* reportFormatName(ReportFormat format) {
 void addReportOutputOptions(CLI::App& command, OutputOptions& options) {
   command
       .add_option("--format", options.formats,
-                  "FORMAT or FORMAT=PATH, repeatable; FORMAT: text, json, junit, github or gradescope. Without a "
+                  "FORMAT or FORMAT=PATH, repeatable; FORMAT: text, json, junit, github, gradescope or html. Without a "
                   "path to stdout (one at most), with one written to that file (default: text)")
       ->allow_extra_args(false)
       ->type_name("FORMAT[=PATH]");
@@ -95,7 +96,7 @@ Result<std::vector<ReportDestination>> parseReportDestinations(const OutputOptio
     const auto known = std::find_if(kReportFormats.begin(), kReportFormats.end(),
                                     [&name](const NamedFormat& f) { return name == f.name; });
     if (known == kReportFormats.end()) {
-      error(value, "unknown format '" + name + "'", "use text, json, junit, github or gradescope, each alone or as FORMAT=PATH");
+      error(value, "unknown format '" + name + "'", "use text, json, junit, github, gradescope or html, each alone or as FORMAT=PATH");
       continue;
     }
     ReportDestination destination{known->format, equals == std::string::npos ? "" : value.substr(equals + 1)};

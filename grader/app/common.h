@@ -26,7 +26,7 @@ struct RubricOptions {
 /// Registers --rubric, --timeout and --memory-mib on a grading subcommand.
 void addRubricOptions(CLI::App& command, RubricOptions& options);
 /// A format a report is written in.
-enum class ReportFormat { Text, Json, Junit, Github, Gradescope };
+enum class ReportFormat { Text, Json, Junit, Github, Gradescope, Html };
 const char* reportFormatName(ReportFormat format);
 
 /// One value of check's --format: a format and where it goes.

@@ -102,6 +102,21 @@ TEST_F(Browser, AStudentsReportLoadsWithItsPictures) {
   EXPECT_GT(countPixels(shot.image, [](float r, float g, float b) { return r > 0.9f && g < 0.1f && b > 0.9f; }), 1000u);
 }
 
+TEST_F(Browser, CheckWritesTheSameReportForOneStudent) {
+  const fs::path page = root->path() / "check-report.html";
+  const CliRun run = runGrader("check " + shellQuote((kSamples / "gina-l-not-normalised").string()) + " --format html=" +
+                               shellQuote(page.string()) + " --format text");
+  EXPECT_EQ(run.exitCode, 1) << run.err;  // graded, criteria failed
+  EXPECT_THAT(run.out, HasSubstr("L is not normalised"));
+  const std::string html = readFile(page);
+  EXPECT_THAT(html, HasSubstr("<h2>Pictures</h2>"));
+  EXPECT_THAT(html, HasSubstr("<b>L is not normalised</b>"));
+  const Screenshot shot = screenshot(page, root->path(), 1800);
+  expectNoConsoleError(shot);
+  ASSERT_TRUE(shot.image.initialized()) << "no screenshot";
+  EXPECT_GT(countPixels(shot.image, [](float r, float g, float b) { return b > 0.45f && r < 0.3f && g < 0.3f; }), 5000u);
+}
+
 TEST_F(Browser, AScriptInAStudentsShaderStaysText) {
   ASSERT_EQ(graded->exitCode, 0) << graded->err;
   const fs::path page = root->path() / "out" / "students" / "mallory" / "report.html";
