@@ -1,5 +1,6 @@
 // Benchmark of grading a whole class, as an instructor runs it: `grader grade CLASS --workers N` (the real
-// command: intake, N persistent workers, parent-side judging, per-student reports, journal, gradebook),
+// command: intake, N persistent workers, parent-side judging, per-student reports, journal, gradebook; once
+// with --no-html, once with the HTML reports and their pictures, the default),
 // against the floor, measured in the same run: the bare GL cost of the same shaders (GL compile + link, first
 // draw, every scenario's transform-feedback captures), summed over the class and divided by N (perfect
 // parallelism). The class is generated from submissions-sample/: every sample, repeated with a distinct
@@ -135,7 +136,7 @@ int main(int argc, char** argv) {
     floorJobs.push_back({run::harnessProgram(source->text, *binding), run::harnessDrawBatches(*binding, scene, scenarios)});
   }
 
-  std::vector<double> batch, floor;
+  std::vector<double> batch, batchHtml, floor;
   nlohmann::json manifest;
   for (int r = 0; r < repetitions; ++r) {
     const auto measureFloor = [&] {
@@ -149,13 +150,18 @@ int main(int argc, char** argv) {
         }
       }));
     };
-    const fs::path out = root / ("out-" + std::to_string(r));
     const auto measureBatch = [&] {
+      const fs::path out = root / ("out-" + std::to_string(r));
       batch.push_back(seconds([&] {
-        runProcess({GRADER_EXE, "grade", classFolder.string(), "--out", out.string(), "-q", "--workers",
+        runProcess({GRADER_EXE, "grade", classFolder.string(), "--out", out.string(), "-q", "--no-html", "--workers",
                     std::to_string(workers)});
       }));
       manifest = nlohmann::json::parse(readFile(out / "run-manifest.json"));
+      const fs::path outHtml = root / ("out-html-" + std::to_string(r));
+      batchHtml.push_back(seconds([&] {
+        runProcess({GRADER_EXE, "grade", classFolder.string(), "--out", outHtml.string(), "-q", "--workers",
+                    std::to_string(workers)});
+      }));
     };
     if (r % 2 == 0) {
       measureFloor();
@@ -164,18 +170,22 @@ int main(int argc, char** argv) {
       measureBatch();
       measureFloor();
     }
-    std::fprintf(stderr, "  repetition %d: batch %.2f s, floor %.2f s (one process)\n", r + 1, batch.back(), floor.back());
+    std::fprintf(stderr, "  repetition %d: batch %.2f s, with HTML %.2f s, floor %.2f s (one process)\n", r + 1,
+                 batch.back(), batchHtml.back(), floor.back());
   }
   const double batchMedian = median(batch), floorMedian = median(floor);
   const double floorParallel = floorMedian / static_cast<double>(workers);
   std::printf("class_bench: %zu students (%zu reach the GL), %d repetitions, %zu workers, %zu scenarios, %s\n",
               students, floorJobs.size(), repetitions, workers, scenarios.size(), (*backend)->description().c_str());
-  std::printf("  grader grade, wall clock          %8.2f s  = %.1f submissions/s (goal >= 10)\n", batchMedian,
+  std::printf("  grader grade --no-html, wall clock %7.2f s  = %.1f submissions/s (goal >= 10)\n", batchMedian,
               static_cast<double>(students) / batchMedian);
+  std::printf("  grader grade (HTML reports too)   %8.2f s  = %.1f submissions/s\n", median(batchHtml),
+              static_cast<double>(students) / median(batchHtml));
   std::printf("  GL floor, one process             %8.2f s  (%.1f ms per shader that reaches the GL)\n", floorMedian,
               floorMedian * 1e3 / static_cast<double>(std::max<std::size_t>(1, floorJobs.size())));
   std::printf("  GL floor / %zu workers             %8.2f s\n", workers, floorParallel);
   std::printf("  ratio batch / floor               %8.2f   (goal <= 1.5)\n", batchMedian / floorParallel);
+  std::printf("  ratio batch with HTML / floor     %8.2f\n", median(batchHtml) / floorParallel);
   std::printf("  peak resident memory: worker %.0f MiB, parent %.0f MiB; worker processes started: %d\n",
               manifest.value("peakWorkerResidentKiB", 0.0) / 1024.0, manifest.value("peakParentResidentKiB", 0.0) / 1024.0,
               manifest.value("workerStarts", 0));

@@ -7,6 +7,8 @@
 //                           draw, every capture, with the draws prepared beforehand.
 //   grader side             the parent's work after the worker (pipeline::judgeOutputs): reference model,
 //                           compare, score, diagnosis, metamorphic checks, per-term split.
+//   full grading / floor    the worker job plus the grader side, per repetition: one submission's whole
+//                           grading in a warm worker against the bare GL work.
 //   diagnosis search        fault matching alone (every single fault and every pair, colour and position)
 //                           for a correct shader, a one-fault shader and outputs no fault explains.
 //   cold check              `grader check` of one submission, process start to exit (exec of the worker
@@ -96,7 +98,7 @@ int main(int argc, char** argv) {
   const std::vector<std::vector<gl::DrawBatch>> batches = run::harnessDrawBatches(*warm.binding, scene, scenarios);
   const gl::ProgramSource program = run::harnessProgram(source, *warm.binding);
 
-  std::vector<double> job, floor, graderSide, cold;
+  std::vector<double> job, floor, graderSide, fullGrading, cold;
   std::vector<double> searchCorrect, searchOneFault, searchUnexplained;
   const model::ReferenceSettings correct = rubric::referenceSettings(rubric, warm.binding->lightConstants());
   // Outputs of a one-fault shader and outputs nothing explains, made from the correct shader's.
@@ -135,6 +137,7 @@ int main(int argc, char** argv) {
       pipeline::judgeOutputs(setup, result, judged);
       if (judged.score.points != rubric.totalPoints) std::fprintf(stderr, "unexpected score %g\n", judged.score.points);
     }));
+    fullGrading.push_back(job.back() + graderSide.back());
   }
   for (int i = 0; i < repetitions; ++i) {
     const auto search = [&](const std::vector<VertexOutputs>& student, std::vector<double>& times, std::size_t& tried) {
@@ -157,6 +160,8 @@ int main(int argc, char** argv) {
   std::printf("  ratio job / floor        %8.2f   (goal <= 1.3)\n", jobMedian / floorMedian);
   std::printf("  grader side (judgeOutputs)  %8.1f ms = %.2f of the floor\n", median(graderSide) * 1e3,
               median(graderSide) / floorMedian);
+  std::printf("  full grading (job + judging) %7.1f ms = %.2f x the floor   (goal <= 1.3)\n", median(fullGrading) * 1e3,
+              median(fullGrading) / floorMedian);
   std::printf("  diagnosis search, correct shader    %6.2f ms = %.3f of the floor (%zu candidates)\n",
               median(searchCorrect) * 1e3, median(searchCorrect) / floorMedian, candidates[0]);
   std::printf("  diagnosis search, one fault        %6.2f ms = %.3f of the floor (%zu candidates)\n",

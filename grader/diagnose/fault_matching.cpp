@@ -35,8 +35,9 @@ class Matcher {
  public:
   Matcher(const scene::HarnessScene& scene, const std::vector<Scenario>& scenarios,
           const std::vector<VertexOutputs>& student, const model::ReferenceSettings& correct,
-          const Tolerances& tolerances)
-      : scene_(scene), scenarios_(scenarios), student_(student), correct_(correct), tolerances_(tolerances) {
+          const Tolerances& tolerances, const std::vector<VertexOutputs>* reference)
+      : scene_(scene), scenarios_(scenarios), student_(student), correct_(correct), tolerances_(tolerances),
+        reference_(reference != nullptr && reference->size() == scenarios.size() ? reference : nullptr) {
     const std::size_t n = scene.vertexCount();
     for (std::size_t o = 0; o < scene.objects.size(); ++o)
       for (std::size_t i = 0; i < scene.objects[o].mesh.positions.size(); ++i) vertexObject_.push_back({o, i});
@@ -60,19 +61,30 @@ class Matcher {
     for (std::size_t k = 0; k < scenarioOrder_.size(); ++k) {
       const std::size_t s = scenarioOrder_[k];
       const Scenario& scenario = scenarios_[s];
+      // The correct model's outputs are known when the caller computed them; any other set is shaded.
+      const VertexOutputs* known = faults.empty() && reference_ != nullptr ? &(*reference_)[s] : nullptr;
       std::vector<model::ObjectShader> shaders;
-      shaders.reserve(scene_.objects.size());
-      for (std::size_t o = 0; o < scene_.objects.size(); ++o) shaders.emplace_back(scenario.objects[o], scenario, settings);
+      if (known == nullptr) {
+        shaders.reserve(scene_.objects.size());
+        for (std::size_t o = 0; o < scene_.objects.size(); ++o) shaders.emplace_back(scenario.objects[o], scenario, settings);
+      }
       std::size_t misses = 0;
       for (std::size_t v : order_) {
-        const auto [o, i] = vertexObject_[v];
-        const scene::Mesh& mesh = scene_.objects[o].mesh;
-        const model::ShadedVertex predicted = shaders[o].shade(mesh.positions[i], mesh.normals[i]);
-        const double error =
-            output == Output::Colour
-                ? compare::vertexColourError(student_[s].colour[v], predicted.colour(), compare::NanPolicy::EqualToNan)
-                : compare::vertexPositionError(student_[s].clipPosition[v], predicted.clipPosition,
-                                               compare::NanPolicy::EqualToNan);
+        double error = 0.0;
+        if (known != nullptr) {
+          error = output == Output::Colour
+                      ? compare::vertexColourError(student_[s].colour[v], known->colour[v], compare::NanPolicy::EqualToNan)
+                      : compare::vertexPositionError(student_[s].clipPosition[v], known->clipPosition[v],
+                                                     compare::NanPolicy::EqualToNan);
+        } else {
+          const auto [o, i] = vertexObject_[v];
+          const scene::Mesh& mesh = scene_.objects[o].mesh;
+          const model::ShadedVertex predicted = shaders[o].shade(mesh.positions[i], mesh.normals[i]);
+          error = output == Output::Colour
+                      ? compare::vertexColourError(student_[s].colour[v], predicted.colour(), compare::NanPolicy::EqualToNan)
+                      : compare::vertexPositionError(student_[s].clipPosition[v], predicted.clipPosition,
+                                                     compare::NanPolicy::EqualToNan);
+        }
         const double tolerance = output == Output::Colour ? tolerances_.colour : tolerances_.position;
         if (!(error <= tolerance) && ++misses > allowedMisses_) {
           // Try this scenario first next time: it tells candidates apart.
@@ -123,6 +135,7 @@ class Matcher {
   const std::vector<VertexOutputs>& student_;
   const model::ReferenceSettings& correct_;
   const Tolerances& tolerances_;
+  const std::vector<VertexOutputs>* reference_;
   std::vector<VertexRef> vertexObject_;
   std::vector<std::size_t> order_;
   std::vector<std::size_t> scenarioOrder_;
@@ -153,7 +166,7 @@ Diagnosis matchFaults(const scene::HarnessScene& scene, const std::vector<Scenar
                       const Tolerances& tolerances, const MatchOptions& options) {
   std::vector<FaultId> colourFaults, positionFaults;
   for (FaultId f : applicableFaults(correct)) (model::affectsPositionOnly(f) ? positionFaults : colourFaults).push_back(f);
-  Matcher matcher(scene, scenarios, student, correct, tolerances);
+  Matcher matcher(scene, scenarios, student, correct, tolerances, options.reference);
   Diagnosis diagnosis;
   diagnosis.colour = matcher.search(colourFaults, Output::Colour, options.maxFaults);
   diagnosis.position = matcher.search(positionFaults, Output::Position, options.maxFaults);

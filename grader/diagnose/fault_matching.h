@@ -44,6 +44,9 @@ struct Diagnosis {
 
 struct MatchOptions {
   std::size_t maxFaults = 2;
+  /// The correct model's outputs per scenario (model::evaluateScenario with `correct`), when the caller has
+  /// them already: the empty fault set is then looked up instead of shaded again. Not owned; may be null.
+  const std::vector<VertexOutputs>* reference = nullptr;
 };
 
 /// The faults worth trying under `settings`: those that change something for this rubric (no specular

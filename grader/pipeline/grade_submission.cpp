@@ -76,14 +76,19 @@ void judgeWith(const GradingSetup& setup, const sandbox::WorkerResult& worker, c
   result.scenarios.clear();
   result.faultLines.clear();
   std::vector<compare::ScenarioComparison> comparisons;
+  std::vector<VertexOutputs> expected;
+  expected.reserve(setup.scenarios.size());
   for (std::size_t s = 0; s < setup.scenarios.size(); ++s) {
-    const VertexOutputs expected = model::evaluateScenario(setup.scene, setup.scenarios[s], reference);
-    comparisons.push_back(compare::compareOutputs(worker.outputs[s], expected, setup.rubric.tolerances));
+    expected.push_back(model::evaluateScenario(setup.scene, setup.scenarios[s], reference));
+    comparisons.push_back(compare::compareOutputs(worker.outputs[s], expected.back(), setup.rubric.tolerances));
     const compare::ScenarioComparison& c = comparisons.back();
     result.scenarios.push_back({setup.scenarios[s].id, c.colour.maxError, c.colour.rmsError, c.colour.shareWithin,
                                 c.position.maxError, c.colour.matches, c.position.matches});
   }
-  result.diagnosis = diagnose::matchFaults(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances);
+  diagnose::MatchOptions matching;
+  matching.reference = &expected;
+  result.diagnosis =
+      diagnose::matchFaults(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances, matching);
   for (const diagnose::OutputDiagnosis* output : {&result.diagnosis->colour, &result.diagnosis->position})
     for (const diagnose::FaultMatch& match : output->matches)
       for (const model::FaultId fault : match.faults.list())
@@ -119,7 +124,6 @@ void judgeOutputs(const GradingSetup& setup, const sandbox::WorkerResult& worker
                                     ""});
     }
   }
-  result.outputs = worker.outputs;
   const bool passed = result.score.passedAll();
   result.verdict = passed ? Verdict::Passed : Verdict::Failed;
   std::size_t failedCriteria = 0;
@@ -214,7 +218,7 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
 
   const sandbox::WorkerRequest request{located->file.string(), located->displayPath, rubric.roles, rubric.uniforms,
                                      setup.scenarios};
-  const sandbox::WorkerRun run = worker.run(request);
+  sandbox::WorkerRun run = worker.run(request);
   result.seconds = run.seconds;
 
   switch (run.exit) {
@@ -240,7 +244,7 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
   }
   if (run.exit != sandbox::WorkerExit::Finished) return result;
 
-  const sandbox::WorkerResult& job = *run.result;
+  sandbox::WorkerResult& job = *run.result;
   result.glDescription = job.glDescription;
   result.workerTimings = job.timings;
   result.workerEnvironment = job.environment;
@@ -249,7 +253,10 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
     result.diagnostics.insert(result.diagnostics.end(), job.binding->notes.begin(), job.binding->notes.end());
   }
   switch (job.status) {
-    case sandbox::WorkerStatus::Ok: judgeOutputs(setup, job, result); break;
+    case sandbox::WorkerStatus::Ok:
+      judgeOutputs(setup, job, result);
+      result.outputs = std::move(job.outputs);  // kept for pictures
+      break;
     case sandbox::WorkerStatus::InvalidSource:
       finishNotRun(result, rubric, Verdict::InvalidShader, firstError(job.diagnostics));
       break;

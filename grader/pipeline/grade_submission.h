@@ -101,8 +101,8 @@ SubmissionResult submissionNotRun(const GradingSetup& setup, const std::string& 
 std::string shaderTextForQuoting(const SubmissionResult& result);
 
 /// The parent's work once a worker ran the shader in every scenario (worker.status Ok): reference,
-/// comparison, score, diagnosis, checks and terms, into `result`. Part of gradeSubmission; public for the
-/// benchmarks.
+/// comparison, score, diagnosis, checks and terms, into `result` (all but `result.outputs`, which the caller
+/// moves in from the worker's). Part of gradeSubmission; public for the benchmarks.
 void judgeOutputs(const GradingSetup& setup, const sandbox::WorkerResult& worker, SubmissionResult& result);
 
 }  // namespace grader::pipeline
