@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/measure.h"
 #include "grader/bind/binding.h"
 #include "grader/glsl/source.h"
 #include "grader/glsl/validate.h"
@@ -35,43 +36,16 @@
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 using namespace grader;
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-double seconds(const std::function<void()>& work) {
-  const Clock::time_point start = Clock::now();
-  work();
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using bench::median;
+using bench::runProcess;
+using bench::seconds;
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-/// Runs `argv` to completion, stdout and stderr discarded; returns its exit code.
-int runProcess(const std::vector<std::string>& argv) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    std::freopen("/dev/null", "w", stdout);
-    std::freopen("/dev/null", "w", stderr);
-    ::execv(args[0], args.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 /// The class: `students` folders made from the samples in turn; returns every student's vertex shader.
@@ -154,13 +128,13 @@ int main(int argc, char** argv) {
       const fs::path out = root / ("out-" + std::to_string(r));
       batch.push_back(seconds([&] {
         runProcess({GRADER_EXE, "grade", classFolder.string(), "--out", out.string(), "-q", "--no-html", "--workers",
-                    std::to_string(workers)});
+                    std::to_string(workers)}, true);
       }));
       manifest = nlohmann::json::parse(readFile(out / "run-manifest.json"));
       const fs::path outHtml = root / ("out-html-" + std::to_string(r));
       batchHtml.push_back(seconds([&] {
         runProcess({GRADER_EXE, "grade", classFolder.string(), "--out", outHtml.string(), "-q", "--workers",
-                    std::to_string(workers)});
+                    std::to_string(workers)}, true);
       }));
     };
     if (r % 2 == 0) {

@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/measure.h"
 #include "grader/sandbox/worker_job.h"
 #include "grader/diagnose/fault_matching.h"
 #include "grader/pipeline/grade_submission.h"
@@ -39,35 +40,10 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using namespace grader;
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-double seconds(const std::function<void()>& work) {
-  const Clock::time_point start = Clock::now();
-  work();
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-/// Runs `argv` to completion, output discarded.
-void runProcess(const std::vector<std::string>& argv) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    std::freopen("/dev/null", "w", stdout);
-    ::execv(args[0], args.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-}
+using bench::median;
+using bench::runProcess;
+using bench::seconds;
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "grader/report/feedback_text.h"
 #include "grader/report/report.h"
 
 namespace grader::report {
@@ -18,17 +19,8 @@ struct Style {
   std::string dim(const std::string& t) const { return paint(t, "2"); }
 };
 
-std::string points(double p) { return fmt::format("{:g}", p); }
-
-/// Line `line` (1-based) of `source`, or "" when out of range.
-std::string sourceLine(const std::string& source, int line) {
-  if (line <= 0) return "";
-  std::istringstream in(source);
-  std::string text;
-  for (int i = 1; std::getline(in, text); ++i)
-    if (i == line) return text;
-  return "";
-}
+using feedback::points;
+using feedback::sourceLine;
 
 /// Longest excerpt of a source line shown under a message.
 constexpr std::size_t kMaxQuotedColumns = 120;
