@@ -42,8 +42,13 @@ TEST(Shard, EveryStudentIsInExactlyOneShardAndTheSharesAreFair) {
   for (std::size_t count : perShard) EXPECT_GT(count, kStudents / kShards / 2);
 }
 
-TEST(Shard, AStudentsShardDependsOnlyOnTheirId) {
-  EXPECT_EQ(inShard({1, 3}, "12345"), inShard({1, 3}, std::string("12345")));
+TEST(Shard, AStudentsShardIsFixedByTheirIdAlone) {
+  // Shards run on different machines and merge later: a student's shard must not change with the machine,
+  // the run or who else handed in. These values pin the hash (XXH3-128 of the id) across versions.
+  EXPECT_TRUE(inShard({4, 4}, "12345"));
+  EXPECT_TRUE(inShard({2, 4}, "alba-phong-skeleton"));
+  EXPECT_TRUE(inShard({3, 4}, "Núria"));
+  EXPECT_FALSE(inShard({1, 4}, "12345"));
   EXPECT_TRUE(inShard({1, 1}, "anyone"));
 }
 
