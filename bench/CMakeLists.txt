@@ -19,3 +19,12 @@ target_link_libraries(class_bench PRIVATE grader_worker_job nlohmann_json::nlohm
 target_compile_definitions(class_bench PRIVATE GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRADER_EXE="$<TARGET_FILE:grader>")
 add_dependencies(class_bench grader grader-worker)
 grader_default_options(class_bench)
+
+# The hostile-input corpus (tests/hostile/corpus.h), each case's time as medians.
+# Run: build/default/bench/hostile_bench [repetitions] [case ...]
+add_executable(hostile_bench hostile_bench.cpp ${PROJECT_SOURCE_DIR}/tests/hostile/corpus.cpp)
+target_include_directories(hostile_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(hostile_bench PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(hostile_bench PRIVATE GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRADER_EXE="$<TARGET_FILE:grader>")
+add_dependencies(hostile_bench grader grader-worker)
+grader_default_options(hostile_bench)

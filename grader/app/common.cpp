@@ -20,7 +20,8 @@ namespace grader::app {
 void addRubricOptions(CLI::App& command, RubricOptions& options) {
   command.add_option("--rubric", options.rubricPath,
                      "rubric TOML file, or builtin:ID (default: builtin:" + std::string(rubric::kDefaultRubricId) + ")");
-  command.add_option("--timeout", options.timeoutSeconds, "seconds before a shader counts as hanging")
+  command.add_option("--timeout", options.timeoutSeconds,
+                     "processor seconds one submission may use before it counts as hanging (default: the rubric's)")
       ->check(CLI::Range(0.5, 600.0));
   command.add_option("--memory-mib", options.memoryMiB, "address-space limit of a worker process, MiB")
       ->check(CLI::Range(256.0, 65536.0));

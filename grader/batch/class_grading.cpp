@@ -28,10 +28,10 @@ struct SharedState {
 };
 
 pipeline::SubmissionResult gradeJob(const pipeline::GradingSetup& setup, const ClassJob& job,
-                                    sandbox::WorkerProcess& worker) {
+                                    sandbox::WorkerProcess& worker, int attempt) {
   if (job.refusal)
     return pipeline::submissionNotRun(setup, job.student.id, pipeline::Verdict::Refused, *job.refusal, job.notes);
-  pipeline::SubmissionResult result = pipeline::gradeSubmission(setup, job.folder, worker);
+  pipeline::SubmissionResult result = pipeline::gradeSubmission(setup, job.folder, worker, attempt);
   result.diagnostics.insert(result.diagnostics.begin(), job.notes.begin(), job.notes.end());
   return result;
 }
@@ -44,9 +44,9 @@ struct GradedJob {
 };
 
 GradedJob gradeAndRecord(const pipeline::GradingSetup& setup, const report::ReportContext& context,
-                         const ClassJob& job, sandbox::WorkerProcess& worker) {
+                         const ClassJob& job, sandbox::WorkerProcess& worker, int attempt) {
   try {
-    pipeline::SubmissionResult result = gradeJob(setup, job, worker);
+    pipeline::SubmissionResult result = gradeJob(setup, job, worker, attempt);
     result.submission = job.student.id;
     report::StudentRecord record = report::studentRecord(result, job.student, job.key, context);
     return {std::move(result), std::move(record)};
@@ -55,6 +55,8 @@ GradedJob gradeAndRecord(const pipeline::GradingSetup& setup, const report::Repo
         setup, job.student.id, pipeline::Verdict::InternalError,
         std::string("the grader failed on this submission (") + e.what() + "): this is a problem of the grader",
         job.notes);
+    result.machineFault = true;
+    result.attempts = attempt;
     report::StudentRecord record = report::studentRecord(result, job.student, job.key, context);
     return {std::move(result), std::move(record)};
   }
@@ -93,6 +95,36 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
                                        std::max<std::size_t>(1, pending.size()));
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> workerStarts{0};
+  // Jobs whose first run timed out or was stopped by the machine: graded again once every other job is done,
+  // one at a time on an idle worker, before anything of theirs is written.
+  std::vector<std::size_t> retries;
+
+  // Writes a graded job's reports, then its journal line; false once a write failed (the batch stops).
+  const auto keep = [&](std::size_t index, pipeline::SubmissionResult& result, report::StudentRecord& graded) {
+    const ClassJob& job = jobs[index];
+    // The reports first, then the journal line: a run killed between the two grades the student again and
+    // writes the same bytes.
+    Result<Done> written =
+        writeStudentReports(studentFolder(options.studentsFolder, job.student.id), setup, result, context, options.html);
+    const std::lock_guard<std::mutex> lock(shared.mutex);
+    if (written) written = journal.append(graded);
+    if (!written) {
+      if (!shared.failure) shared.failure = written.failure();
+      return false;
+    }
+    ++shared.gradedNow;
+    shared.peakWorkerKiB = std::max(shared.peakWorkerKiB, result.workerEnvironment.peakResidentKiB);
+    if (!result.workerEnvironment.glslangVersion.empty()) shared.glslangVersion = result.workerEnvironment.glslangVersion;
+    if (!result.glDescription.empty()) shared.glDescription = result.glDescription;
+    ++shared.progress.done;
+    shared.progress.notGraded += graded.graded ? 0 : 1;
+    shared.progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+    shared.records[index] = std::move(graded);
+    shared.progress.last = &*shared.records[index];
+    if (onProgress) onProgress(shared.progress);
+    shared.progress.last = nullptr;
+    return true;
+  };
 
   const auto gradeLoop = [&] {
     sandbox::WorkerProcess worker(setup.workerExecutable, pipeline::workerLimits(setup), setup.scene.vertexCount());
@@ -103,30 +135,13 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
       }
       const std::size_t n = next.fetch_add(1);
       if (n >= pending.size()) break;
-      const ClassJob& job = jobs[pending[n]];
-      auto [result, record] = gradeAndRecord(setup, context, job, worker);
-
-      // The reports first, then the journal line: a run killed between the two grades the student again and
-      // writes the same bytes.
-      Result<Done> written =
-          writeStudentReports(studentFolder(options.studentsFolder, job.student.id), setup, result, context, options.html);
-      const std::lock_guard<std::mutex> lock(shared.mutex);
-      if (written) written = journal.append(record);
-      if (!written) {
-        if (!shared.failure) shared.failure = written.failure();
-        break;
+      auto [result, graded] = gradeAndRecord(setup, context, jobs[pending[n]], worker, 1);
+      if (pipeline::deservesRetry(result)) {
+        const std::lock_guard<std::mutex> lock(shared.mutex);
+        retries.push_back(pending[n]);
+        continue;
       }
-      ++shared.gradedNow;
-      shared.peakWorkerKiB = std::max(shared.peakWorkerKiB, result.workerEnvironment.peakResidentKiB);
-      if (!result.workerEnvironment.glslangVersion.empty()) shared.glslangVersion = result.workerEnvironment.glslangVersion;
-      if (!result.glDescription.empty()) shared.glDescription = result.glDescription;
-      ++shared.progress.done;
-      shared.progress.notGraded += record.graded ? 0 : 1;
-      shared.progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
-      shared.records[pending[n]] = std::move(record);
-      shared.progress.last = &*shared.records[pending[n]];
-      if (onProgress) onProgress(shared.progress);
-      shared.progress.last = nullptr;
+      if (!keep(pending[n], result, graded)) break;
     }
     worker.stop();
     workerStarts += worker.starts();
@@ -134,6 +149,17 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
   std::vector<std::thread> threads;
   for (std::size_t t = 0; t < workers && !pending.empty(); ++t) threads.emplace_back(gradeLoop);
   for (std::thread& thread : threads) thread.join();
+
+  if (!retries.empty() && !shared.failure) {
+    std::sort(retries.begin(), retries.end());
+    sandbox::WorkerProcess worker(setup.workerExecutable, pipeline::workerLimits(setup), setup.scene.vertexCount());
+    for (const std::size_t index : retries) {
+      auto [result, graded] = gradeAndRecord(setup, context, jobs[index], worker, 2);
+      if (!keep(index, result, graded)) break;
+    }
+    worker.stop();
+    workerStarts += worker.starts();
+  }
 
   if (shared.failure) return *shared.failure;
   ClassRun run;

@@ -61,7 +61,9 @@ struct ClassRun {
   double seconds = 0.0;
 };
 
-/// Grades every job not in `journal` and appends it there. Fails only when a file cannot be written (the
+/// Grades every job not in `journal` and appends it there. A job whose first run timed out or was stopped by
+/// the machine (pipeline::deservesRetry) is graded again once every other job is done, one at a time on an idle
+/// worker; only that second run is recorded. Fails only when a file cannot be written (the
 /// journal, a report): the records appended so far stay, and --resume carries on.
 Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::ReportContext& context,
                             const std::vector<ClassJob>& jobs, Journal& journal, const ClassOptions& options,

@@ -1,6 +1,7 @@
 #include "grader/pipeline/grade_submission.h"
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <fstream>
@@ -188,22 +189,35 @@ std::string shaderTextForQuoting(const SubmissionResult& result) {
 }
 
 sandbox::WorkerLimits workerLimits(const GradingSetup& setup) {
-  return {setup.rubric.limits.timeoutSeconds, setup.rubric.limits.memoryMiB};
+  sandbox::WorkerLimits limits;
+  limits.cpuSeconds = setup.rubric.limits.timeoutSeconds;
+  limits.memoryMiB = setup.rubric.limits.memoryMiB;
+  return limits;
+}
+
+bool deservesRetry(const SubmissionResult& result) {
+  return result.attempts == 1 && (result.verdict == Verdict::TimedOut || result.machineFault);
 }
 
 SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesystem::path& submission) {
   sandbox::WorkerProcess worker(setup.workerExecutable, workerLimits(setup), setup.scene.vertexCount());
   SubmissionResult result = gradeSubmission(setup, submission, worker);
+  if (result.attempts == 1 && result.machineFault) {
+    const double firstSeconds = result.seconds;
+    result = gradeSubmission(setup, submission, worker, 2);
+    result.seconds += firstSeconds;
+  }
   worker.stop();
   return result;
 }
 
 SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesystem::path& submission,
-                                 sandbox::WorkerProcess& worker) {
+                                 sandbox::WorkerProcess& worker, int attempt) {
   const Clock::time_point start = Clock::now();
   const rubric::Rubric& rubric = setup.rubric;
   SubmissionResult result;
   result.submission = submission.string();
+  result.attempts = attempt;
 
   Result<locate::LocatedShader> located = locate::locateVertexShader(submission, rubric.vertexShaderGlobs);
   if (!located) {
@@ -221,12 +235,21 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
   sandbox::WorkerRun run = worker.run(request);
   result.seconds = run.seconds;
 
+  const std::string retried = attempt > 1 ? " (it was run twice, the second time alone on an idle worker)" : "";
   switch (run.exit) {
     case sandbox::WorkerExit::TimedOut:
       finishNotRun(result, rubric, Verdict::TimedOut,
-                   "your shader took longer than " + secondsText(rubric.limits.timeoutSeconds) + " s " +
-                       stageText(run.lastStage) + ": look for loops that run very long, huge local arrays or macros "
-                       "that expand without end");
+                   "your shader used more than " + secondsText(rubric.limits.timeoutSeconds) + " s of processor time " +
+                       stageText(run.lastStage) + retried + ": look for loops that run very long, huge local arrays "
+                       "or macros that expand without end");
+      break;
+    case sandbox::WorkerExit::Starved:
+      result.machineFault = true;
+      finishNotRun(result, rubric, Verdict::InternalError,
+                   "the grading machine was too busy: after " + secondsText(std::round(run.seconds)) +
+                       " s your shader had had only " + secondsText(std::round(run.cpuSeconds * 10.0) / 10.0) +
+                       " s of the " + secondsText(rubric.limits.timeoutSeconds) + " s of processor time it may use" +
+                       retried + ": this is not a problem of your shader, and it will be graded again");
       break;
     case sandbox::WorkerExit::Crashed:
       finishNotRun(result, rubric, Verdict::Crashed,
@@ -236,6 +259,7 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
       break;
     case sandbox::WorkerExit::FailedToStart:
     case sandbox::WorkerExit::BadResponse:
+      result.machineFault = true;
       finishNotRun(result, rubric, Verdict::InternalError,
                    "the grader could not run its worker (" + run.detail + "): this is a problem of the grader, "
                    "not of your shader");
@@ -271,6 +295,7 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
       break;
     case sandbox::WorkerStatus::DrawFailed:
     case sandbox::WorkerStatus::InternalError:
+      result.machineFault = true;
       finishNotRun(result, rubric, Verdict::InternalError,
                    firstError(job.diagnostics));
       break;

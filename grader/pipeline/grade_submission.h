@@ -26,7 +26,7 @@ enum class Verdict {
   CompileError,    ///< the shader does not compile (glslang or the GL compiler)
   InterfaceError,  ///< it compiles but lacks an input/uniform/output the harness needs
   InvalidShader,   ///< the file is not a shader: empty, binary, not UTF-8, too large
-  TimedOut,        ///< the shader took longer than the rubric's limit (to compile or to run)
+  TimedOut,        ///< the shader used more processor time than the rubric's limit (to compile or to run)
   Crashed,         ///< the shader crashed the compiler (glslang or the GL's)
   NoShader,        ///< no shader found at the given path
   Refused,         ///< the submission could not be taken in: a damaged archive, over the size limit
@@ -76,6 +76,11 @@ struct SubmissionResult {
   std::vector<VertexOutputs> outputs;
   std::optional<model::ReferenceSettings> reference;
   std::string glDescription;
+  /// Not graded for a reason of the machine or the grader, never of the student's work (the worker was
+  /// starved by a busy machine, could not start, answered badly): grading it again may succeed.
+  bool machineFault = false;
+  /// Times the worker ran this submission: 2 when a first timed-out or machine-fault run was retried.
+  int attempts = 1;
   // What varies from run to run: never part of a per-student result's content.
   double seconds = 0.0;           ///< wall clock for this submission
   sandbox::WorkerTimings workerTimings;
@@ -86,10 +91,18 @@ struct SubmissionResult {
 sandbox::WorkerLimits workerLimits(const GradingSetup& setup);
 
 /// Grades one submission (a folder, or a shader file) with `worker`, which serves many submissions in turn.
+/// `attempt` is 2 when this is the retry of a first run that timed out or was not the student's fault; its
+/// messages then say so.
 SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesystem::path& submission,
-                                 sandbox::WorkerProcess& worker);
-/// The same with a worker started for this submission alone.
+                                 sandbox::WorkerProcess& worker, int attempt = 1);
+/// The same with a worker started for this submission alone (`grader check`). A run stopped for a reason of
+/// the machine (machineFault) is retried once with a new worker; a timed-out one is not (it ran alone
+/// already, and its budget is processor time, which the machine's load does not use up).
 SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesystem::path& submission);
+
+/// Whether a result should be graded again, alone on an idle worker, before it is written: a first run that
+/// timed out, or that the machine or the grader stopped.
+bool deservesRetry(const SubmissionResult& result);
 
 /// The result of a submission that never reached a worker: `verdict` (Refused by intake, or InternalError),
 /// `reason` as its summary and error, after `notes`.

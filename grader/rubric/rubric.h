@@ -89,7 +89,7 @@ struct Criterion {
 };
 
 struct Limits {
-  double timeoutSeconds = 20.0;  ///< wall clock for one submission's worker
+  double timeoutSeconds = 20.0;  ///< processor time one submission's worker job may use (a wall-clock guard is kept far above)
   double memoryMiB = 2048.0;     ///< address-space limit of the worker
 };
 

@@ -9,9 +9,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <ctime>
+#include <optional>
 #include <vector>
 
 extern char** environ;
@@ -33,6 +36,51 @@ constexpr bool kCanLimitAddressSpace = true;
 /// Largest response accepted from a worker: the outputs of a few hundred scenarios.
 constexpr std::size_t kMaxResponseBytes = 512u * 1024u * 1024u;
 constexpr std::size_t kMaxStderrBytes = 16u * 1024u;
+
+/// How often a running job's processor time is read: the budget is kept to within this much wall clock.
+constexpr int kCpuPollMilliseconds = 20;
+
+/// The wall-clock guard: kWallGuardFactor times the processor-time budget plus kWallGuardSlackSeconds (a new
+/// worker's start-up). A job that runs alone on a core uses processor time at the wall clock's pace, so only a
+/// machine more than kWallGuardFactor times oversubscribed reaches the guard first.
+constexpr double kWallGuardFactor = 4.0;
+constexpr double kWallGuardSlackSeconds = 10.0;
+
+/// The processor time (user + system, all threads) process `pid` has used so far, in seconds; nullopt when it
+/// cannot be read (the process is gone).
+std::optional<double> processCpuSeconds(pid_t pid) {
+  clockid_t clock{};
+  if (::clock_getcpuclockid(pid, &clock) != 0) return std::nullopt;
+  timespec now{};
+  if (::clock_gettime(clock, &now) != 0) return std::nullopt;
+  return static_cast<double>(now.tv_sec) + static_cast<double>(now.tv_nsec) * 1e-9;
+}
+
+/// A job's use of processor time, from its first stage frame on.
+class CpuBudget {
+ public:
+  CpuBudget(pid_t pid, double seconds) : pid_(pid), seconds_(seconds) {}
+  /// Called when the job's first stage frame arrives: the worker is past its start-up.
+  void start() {
+    if (started_) return;
+    started_ = true;
+    begin_ = processCpuSeconds(pid_).value_or(0.0);
+  }
+  /// Reads the worker's clock; true once the job has used its budget.
+  bool spent() {
+    if (!started_) return false;
+    if (const std::optional<double> now = processCpuSeconds(pid_)) used_ = *now - begin_;
+    return used_ >= seconds_;
+  }
+  double used() const { return used_; }
+
+ private:
+  pid_t pid_;
+  double seconds_;
+  bool started_ = false;
+  double begin_ = 0.0;
+  double used_ = 0.0;
+};
 
 /// Owns a file descriptor.
 class Fd {
@@ -103,10 +151,13 @@ ssize_t writeWithoutSigpipe(int fd, const char* data, std::size_t size) {
 
 }  // namespace
 
+double wallGuardSeconds(double cpuSeconds) { return kWallGuardFactor * cpuSeconds + kWallGuardSlackSeconds; }
+
 const char* workerExitName(WorkerExit exit) {
   switch (exit) {
     case WorkerExit::Finished: return "finished";
     case WorkerExit::TimedOut: return "timed-out";
+    case WorkerExit::Starved: return "starved";
     case WorkerExit::Crashed: return "crashed";
     case WorkerExit::FailedToStart: return "failed-to-start";
     case WorkerExit::BadResponse: return "bad-response";
@@ -225,28 +276,39 @@ WorkerRun WorkerProcess::runOnce(const WorkerRequest& request, bool lastJob) {
     run.seconds = std::chrono::duration<double>(Clock::now() - began).count();
     return run;
   };
-  if (pid_ < 0 && !start(run.detail)) return finish();
+  const bool fresh = pid_ < 0;
+  if (fresh && !start(run.detail)) return finish();
 
   const std::string frame = encodeRequestFrame(request);
   std::size_t written = 0;
   std::string response, errors;
   ResponseScan scan;
   bool timedOut = false, tooLarge = false, stdoutEnded = false;
+  const double wallSeconds = limits_.wallSeconds > 0.0 ? limits_.wallSeconds : wallGuardSeconds(limits_.cpuSeconds);
   const Clock::time_point deadline =
-      began + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limits_.timeoutSeconds));
+      began + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wallSeconds));
+  CpuBudget cpu(pid_, limits_.cpuSeconds);
+  if (!fresh) cpu.start();  // an idle worker: what it uses from now on is the job's
+  // Whether the job's budget or the wall-clock guard ended it: the first is the shader's doing, the second
+  // the machine's.
+  const auto outOfTime = [&] {
+    if (!scan.lastStage.empty()) cpu.start();
+    if (cpu.spent()) return true;
+    return Clock::now() >= deadline;
+  };
   char buffer[65536];
   while (scan.state == ResponseScan::State::Incomplete && !stdoutEnded && !tooLarge) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-    if (left <= 0) {
+    if (outOfTime()) {
       timedOut = true;
       break;
     }
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
     pollfd fds[3];
     nfds_t count = 0;
     fds[count++] = {stdout_, POLLIN, 0};
     if (stderr_ >= 0) fds[count++] = {stderr_, POLLIN, 0};
     if (stdin_ >= 0 && written < frame.size()) fds[count++] = {stdin_, POLLOUT, 0};
-    const int ready = ::poll(fds, count, static_cast<int>(std::min<long long>(left, 1000)));
+    const int ready = ::poll(fds, count, static_cast<int>(std::clamp<long long>(left, 0, kCpuPollMilliseconds)));
     if (ready < 0 && errno != EINTR) break;
     for (nfds_t i = 0; i < count && ready > 0; ++i) {
       if (fds[i].revents == 0) continue;
@@ -280,6 +342,9 @@ WorkerRun WorkerProcess::runOnce(const WorkerRequest& request, bool lastJob) {
     }
   }
   run.lastStage = scan.lastStage;
+  if (!scan.lastStage.empty()) cpu.start();
+  cpu.spent();  // the job's processor time so far, for the record
+  run.cpuSeconds = cpu.used();
 
   if (scan.state == ResponseScan::State::Complete) {
     Result<WorkerResult> decoded =
@@ -299,8 +364,10 @@ WorkerRun WorkerProcess::runOnce(const WorkerRequest& request, bool lastJob) {
   }
   int status = 0;
   if (timedOut || tooLarge || scan.state == ResponseScan::State::Malformed) {
+    const bool spent = cpu.spent();
+    run.cpuSeconds = cpu.used();
     killAndReap(status);
-    run.exit = timedOut ? WorkerExit::TimedOut : WorkerExit::BadResponse;
+    run.exit = !timedOut ? WorkerExit::BadResponse : spent ? WorkerExit::TimedOut : WorkerExit::Starved;
     if (tooLarge) run.detail = "the worker sent more than " + std::to_string(kMaxResponseBytes) + " bytes";
     if (scan.state == ResponseScan::State::Malformed) run.detail = "the worker's response holds an unknown frame";
     return finish();
@@ -309,7 +376,8 @@ WorkerRun WorkerProcess::runOnce(const WorkerRequest& request, bool lastJob) {
   // The worker closed its stdout before answering: it is exiting. Wait for it (draining its stderr) until the
   // job's deadline, then kill it.
   bool exited = false;
-  while (!exited && Clock::now() < deadline) {
+  bool spent = false;
+  while (!exited && !(spent = cpu.spent()) && Clock::now() < deadline) {
     const pid_t done = ::waitpid(pid_, &status, WNOHANG);
     if (done == pid_) {
       exited = true;
@@ -328,8 +396,9 @@ WorkerRun WorkerProcess::runOnce(const WorkerRequest& request, bool lastJob) {
     if (errors.size() > kMaxStderrBytes) errors.erase(0, errors.size() - kMaxStderrBytes);
   }
   if (!exited) {
+    run.cpuSeconds = cpu.used();
     killAndReap(status);
-    run.exit = WorkerExit::TimedOut;
+    run.exit = spent ? WorkerExit::TimedOut : WorkerExit::Starved;
     return finish();
   }
   ::kill(-pid_, SIGKILL);  // the worker may leave children (none today); make sure its group is gone

@@ -1,7 +1,12 @@
 #pragma once
-/// Running jobs in a worker process under a wall-clock and a memory limit. The parent never makes a GL call
-/// and never parses GLSL: all of that happens in the worker executable (grader-worker), which serves one job
-/// after another so that its start-up (glslang's tables, the GL context, the scene) is paid once.
+/// Running jobs in a worker process under a processor-time, a wall-clock and a memory limit. The parent never
+/// makes a GL call and never parses GLSL: all of that happens in the worker executable (grader-worker), which
+/// serves one job after another so that its start-up (glslang's tables, the GL context, the scene) is paid once.
+///
+/// A job's budget is processor time, not wall-clock time: what a shader costs is a property of the shader
+/// (and of the machine's speed), while the wall clock also counts every other process the machine runs. A job
+/// that uses up its processor time has hung; a job stopped by the wall-clock guard while it still had processor
+/// time left was starved by the machine, which is never the student's doing.
 
 #include <sys/types.h>
 
@@ -14,13 +19,23 @@
 namespace grader::sandbox {
 
 struct WorkerLimits {
-  double timeoutSeconds = 20.0;  ///< wall clock per job, from sending the request to its last frame
-  double memoryMiB = 2048.0;     ///< RLIMIT_AS of the worker (not applied in AddressSanitizer builds)
+  /// Processor time (user + system, every thread of the worker) one job may use, counted from the job's first
+  /// stage frame: a new worker's own start-up is not the student's.
+  double cpuSeconds = 20.0;
+  double memoryMiB = 2048.0;  ///< RLIMIT_AS of the worker (not applied in AddressSanitizer builds)
+  /// Wall clock one job may take, from sending the request to its last frame (a new worker's start included);
+  /// 0: wallGuardSeconds(cpuSeconds).
+  double wallSeconds = 0.0;
 };
+
+/// The wall-clock guard for a processor-time budget: far above it, so that only a machine too busy to give the
+/// worker a fair share of a core (or a worker blocked outside the CPU) reaches it.
+double wallGuardSeconds(double cpuSeconds);
 
 enum class WorkerExit {
   Finished,       ///< answered with a complete response
-  TimedOut,       ///< killed after timeoutSeconds
+  TimedOut,       ///< killed once the job had used its processor time (the shader hangs or is far too slow)
+  Starved,        ///< killed by the wall-clock guard with processor time left: the machine, not the shader
   Crashed,        ///< died by a signal or exited non-zero (e.g. a stack overflow in the GL compiler)
   FailedToStart,  ///< the worker executable could not be started
   BadResponse,    ///< its response was incomplete or malformed
@@ -35,6 +50,7 @@ struct WorkerRun {
   int exitCode = 0;
   std::string detail;       ///< what went wrong, for FailedToStart / BadResponse / Crashed
   double seconds = 0.0;     ///< wall clock of the job, including a worker start when one was needed
+  double cpuSeconds = 0.0;  ///< processor time the worker used on the job (from its first stage frame)
 };
 
 /// One worker process, started on the first job and replaced after one that timed out, crashed or answered
@@ -46,7 +62,7 @@ class WorkerProcess {
   WorkerProcess(const WorkerProcess&) = delete;
   WorkerProcess& operator=(const WorkerProcess&) = delete;
 
-  /// Runs one job. Never hangs past the job's timeout (plus the time to kill). A worker that died before it
+  /// Runs one job. Never hangs past the job's wall-clock guard (plus the time to kill). A worker that died before it
   /// began the job (no stage frame: it was idle, e.g. killed from outside) is replaced and the job retried
   /// once, so a student is never blamed for it. `lastJob`: the worker's stdin is closed once the request is
   /// sent, and the worker is ended after it answers.

@@ -129,8 +129,8 @@ TEST_F(BadInput, AShaderThatHangsTheCompilerTimesOut) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r["exitCode"], 2);
   EXPECT_EQ(r["verdict"], "timed-out");
-  EXPECT_THAT(r["summary"].get<std::string>(), HasSubstr("your shader took longer than 2 s"));
-  EXPECT_LT(seconds, 5.0);
+  EXPECT_THAT(r["summary"].get<std::string>(), HasSubstr("your shader used more than 2 s of processor time"));
+  EXPECT_LT(seconds, 60.0) << "the grader hung";  // a hang guard: the budget is 2 s of processor time
 }
 
 /// The lab's shader with one enormous expression of `terms` terms (it feeds gl_Position, so it is live).

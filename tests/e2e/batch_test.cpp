@@ -194,7 +194,7 @@ TEST(Batch, HostileShadersInAClassGetTheirVerdictAndTheOthersAreGraded) {
                                shellQuote((dir.path() / "out").string()));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(run.exitCode, 2) << run.err;  // some could not be graded
-  EXPECT_LT(seconds, 30.0);
+  EXPECT_LT(seconds, 240.0) << "the grader hung";  // a hang guard: b-hangs uses its 2 s budget twice
   const std::string gradebook = readFile(dir.path() / "out" / "gradebook.csv");
   EXPECT_THAT(gradebook, HasSubstr("\r\na-correct,a-correct,10,10,"));
   EXPECT_THAT(gradebook, HasSubstr("\r\ne-correct,e-correct,10,10,"));
@@ -202,7 +202,8 @@ TEST(Batch, HostileShadersInAClassGetTheirVerdictAndTheOthersAreGraded) {
   EXPECT_THAT(run.out, HasSubstr("c-crashes-mesa                           crashed"));
   EXPECT_THAT(run.out, HasSubstr("d-empty                                  invalid-shader"));
   EXPECT_THAT(readFile(dir.path() / "out" / "students" / "b-hangs" / "report.txt"),
-              HasSubstr("took longer than 2 s while the GL ran it"));
+              HasSubstr("used more than 2 s of processor time while the GL ran it (it was run twice, the second "
+                        "time alone on an idle worker)"));
   EXPECT_THAT(readFile(dir.path() / "out" / "students" / "c-crashes-mesa" / "report.txt"),
               HasSubstr("the GL compiler crashed on your shader"));
   // Plain progress lines when stderr is not a terminal.

@@ -83,16 +83,6 @@ void PrintTo(const Sample& sample, std::ostream* out) {
   *out << sample.name;
 }
 
-/// The step a hanging shader is caught in (glslang, the GL's compiler, the draw) depends on the machine's
-/// load: a busy machine can take the 2 s before the draw. The goldens hold the draw, seen on an idle machine.
-std::string withTheDrawAsTheStep(std::string text) {
-  for (const char* step : {"while glslang checked it", "while the GL compiled it", "while the GL started"}) {
-    for (std::size_t at = text.find(step); at != std::string::npos; at = text.find(step, at))
-      text.replace(at, std::string(step).size(), "while the GL ran it");
-  }
-  return text;
-}
-
 const std::vector<Sample> kSamples{
     {"alba-phong-skeleton", "submissions-sample/alba-phong-skeleton", "", 0},
     {"gina-l-not-normalised", "submissions-sample/gina-l-not-normalised", "", 1},
@@ -143,14 +133,11 @@ class Formats : public testing::Test {
                       shellQuote("gradescope=" + (out / "results.json").string()) + " --format " +
                       shellQuote("json=" + (out / "result.json").string()) + " --github-summary " +
                       shellQuote((out / "summary.md").string()));
-    const auto normal = [&sample](std::string text) {
-      return sample.exitCode == 2 ? withTheDrawAsTheStep(std::move(text)) : text;
-    };
-    r.annotations = normal(r.run.out);
-    r.summary = normal(readFile(out / "summary.md"));
-    r.junit = normal(readFile(out / "junit.xml"));
-    r.gradescope = normal(readFile(out / "results.json"));
-    r.json = normal(readFile(out / "result.json"));
+    r.annotations = r.run.out;
+    r.summary = readFile(out / "summary.md");
+    r.junit = readFile(out / "junit.xml");
+    r.gradescope = readFile(out / "results.json");
+    r.json = readFile(out / "result.json");
     for (const auto& entry : fs::directory_iterator(out)) {
       const std::string file = entry.path().filename().string();
       if (file != "summary.md" && file != "junit.xml" && file != "results.json" && file != "result.json")
@@ -241,7 +228,7 @@ TEST(FormatsGoldenSanity, TheGoldensSayWhatAStudentMustSee) {
   EXPECT_EQ(json::parse(golden("alba-phong-skeleton.gradescope.json")).at("score"), 10);
   EXPECT_THAT(golden("alba-phong-skeleton.github.txt"), testing::Not(HasSubstr("::error")));
   // A shader that could not be graded: errors, not failures, and no score given as if earned.
-  EXPECT_THAT(golden("timed-out.junit.xml"), HasSubstr("<error message=\"your shader took longer than 2 s"));
+  EXPECT_THAT(golden("timed-out.junit.xml"), HasSubstr("<error message=\"your shader used more than 2 s of processor time"));
   EXPECT_THAT(golden("timed-out.junit.xml"), testing::Not(HasSubstr("<failure")));
   EXPECT_EQ(json::parse(golden("timed-out.gradescope.json")).at("extra_data").at("graded"), false);
   EXPECT_EQ(parseAnnotations(golden("timed-out.github.txt")).back().file, "hang.vert");

@@ -105,7 +105,7 @@ TEST_F(FormatsTest, JunitIsWellFormedWhateverTheStudentWrote) {
 TEST_F(FormatsTest, JunitReportsAShaderThatCouldNotBeGradedAsErrors) {
   pipeline::SubmissionResult r = compileError();
   r.verdict = pipeline::Verdict::TimedOut;
-  r.summary = "your shader took longer than 10 s while the GL ran it";
+  r.summary = "your shader used more than 10 s of processor time while the GL ran it";
   r.diagnostics.clear();
   const std::string xml = junitReport(r, context, "");
   e2e::expectValidJunit(xml, 2);
@@ -113,7 +113,7 @@ TEST_F(FormatsTest, JunitReportsAShaderThatCouldNotBeGradedAsErrors) {
   EXPECT_THAT(
       xml,
       HasSubstr(
-          "<error message=\"your shader took longer than 10 s while the GL ran it\" type=\"timed-out\">"));
+          "<error message=\"your shader used more than 10 s of processor time while the GL ran it\" type=\"timed-out\">"));
 }
 
 TEST_F(FormatsTest, GithubAnnotationsKeepToTheGrammarAndRoundTrip) {
