@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
     Result<bind::Binding> binding =
         bind::bindInterface(validation.interface, rubric.roles, shader.filename().string(), rubric.uniforms);
     if (!binding) continue;  // the worker does no GL work for these either
-    floorJobs.push_back({run::harnessProgram(source->text, *binding), run::harnessDrawBatches(*binding, scene, scenarios)});
+    floorJobs.push_back({run::harnessProgram(source->text, *binding), run::harnessDrawBatches(*binding, scene, scenarios, LightSpace::World)});
   }
 
   std::vector<double> batch, batchHtml, floor;

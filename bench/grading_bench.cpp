@@ -13,6 +13,10 @@
 //                           for a correct shader, a one-fault shader and outputs no fault explains.
 //   cold check              `grader check` of one submission, process start to exit (exec of the worker
 //                           included), against the goal of 1 s.
+//   binding                 the name pass alone (bind::bindInterface) for the sample, whose names settle
+//                           everything, against its whole job; and the whole job of the same shader with every
+//                           uniform renamed to names the rubric does not list (and the ambient light written as
+//                           a literal), whose binding is settled by experiment (probe/), against the named one.
 //
 // Usage: grading_bench [repetitions]   (default 15). Run the release build with MESA_SHADER_CACHE_DISABLE=true.
 
@@ -29,7 +33,11 @@
 #include <string>
 #include <vector>
 
+#include <regex>
+
 #include "bench/measure.h"
+#include "grader/bind/binding.h"
+#include "grader/glsl/source.h"
 #include "grader/sandbox/worker_job.h"
 #include "grader/diagnose/fault_matching.h"
 #include "grader/pipeline/grade_submission.h"
@@ -62,7 +70,8 @@ int main(int argc, char** argv) {
   const pipeline::GradingSetup setup = pipeline::makeGradingSetup(rubric, GRADER_WORKER_EXE);
   const glsl::GlslangProcess glslang;
   sandbox::WorkerContext context{glslang, scene, nullptr};
-  const sandbox::WorkerRequest request{sample, "basicLlumShader.vert", rubric.roles, rubric.uniforms, scenarios};
+  const sandbox::WorkerRequest request{sample, "basicLlumShader.vert", rubric.roles, rubric.uniforms, scenarios,
+                                       setup.probe, setup.probeBase};
 
   // Warm the worker as a batch would be: glslang's tables and the GL context exist before the first job.
   sandbox::WorkerResult warm = sandbox::performJob(context, request, [](const std::string&) {});
@@ -71,7 +80,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   gl::GlBackend& backend = *context.backend;
-  const std::vector<std::vector<gl::DrawBatch>> batches = run::harnessDrawBatches(*warm.binding, scene, scenarios);
+  const std::vector<std::vector<gl::DrawBatch>> batches = run::harnessDrawBatches(*warm.binding, scene, scenarios, LightSpace::World);
   const gl::ProgramSource program = run::harnessProgram(source, *warm.binding);
 
   std::vector<double> job, floor, graderSide, fullGrading, cold;
@@ -86,6 +95,22 @@ int main(int argc, char** argv) {
     for (VertexOutputs& o : unexplained)
       for (std::size_t v = 0; v < o.size(); v += 3) o.colour[v] = glm::dvec3(0.5, 0.1, 0.9);
   }
+  // The same shader under names no rubric lists, its ambient light a literal: bound by experiment.
+  std::string renamedSource = source;
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"proj", "PM"}, {"view", "VM"}, {"TG", "MM"}, {"posFocus", "u_a"}, {"colFocus", "u_b"}}) {
+    renamedSource = std::regex_replace(renamedSource, std::regex("\\b" + from + "\\b"), to);
+  }
+  renamedSource = std::regex_replace(renamedSource, std::regex("uniform vec3 llumAmbient;"), "");
+  renamedSource = std::regex_replace(renamedSource, std::regex("\\bllumAmbient\\b"), "vec3(0.2)");
+  const std::string renamedFile = "/tmp/grading-bench-renamed-" + std::to_string(::getpid()) + ".vert";
+  std::ofstream(renamedFile) << renamedSource;
+  sandbox::WorkerRequest renamedRequest = request;
+  renamedRequest.shaderFile = renamedFile;
+  std::vector<double> renamedJob, namePass;
+  std::size_t experiments = 0;
+  const glsl::Validation validation = glsl::validateShader(glslang, {"basicLlumShader.vert", source}, glsl::ShaderStage::Vertex);
+
   std::size_t candidates[3] = {0, 0, 0};
   for (int i = 0; i < repetitions; ++i) {
     // Alternate the order, so that neither side always runs on a warmer machine.
@@ -114,7 +139,15 @@ int main(int argc, char** argv) {
       if (judged.score.points != rubric.totalPoints) std::fprintf(stderr, "unexpected score %g\n", judged.score.points);
     }));
     fullGrading.push_back(job.back() + graderSide.back());
+    renamedJob.push_back(seconds([&] {
+      const sandbox::WorkerResult renamed = sandbox::performJob(context, renamedRequest, [](const std::string&) {});
+      if (renamed.status != sandbox::WorkerStatus::Ok || !renamed.probe.explained)
+        std::fprintf(stderr, "the renamed shader was not bound by experiment\n");
+      experiments = renamed.probe.experiments;
+    }));
+    namePass.push_back(seconds([&] { (void)bind::bindInterface(validation.interface, rubric.roles, "a.vert", rubric.uniforms); }));
   }
+  std::remove(renamedFile.c_str());
   for (int i = 0; i < repetitions; ++i) {
     const auto search = [&](const std::vector<VertexOutputs>& student, std::vector<double>& times, std::size_t& tried) {
       times.push_back(seconds([&] {
@@ -145,5 +178,9 @@ int main(int argc, char** argv) {
   std::printf("  diagnosis search, unexplained      %6.2f ms = %.3f of the floor (%zu candidates)\n",
               median(searchUnexplained) * 1e3, median(searchUnexplained) / floorMedian, candidates[2]);
   std::printf("  cold grader check        %8.1f ms   (goal < 1000)\n", median(cold) * 1e3);
+  std::printf("  binding by name (the sample)  %8.3f ms = %.4f of its job   (goal <= 0.10)\n", median(namePass) * 1e3,
+              median(namePass) / jobMedian);
+  std::printf("  worker job, renamed shader    %8.1f ms = %.2f x the named job (%zu experiments settle its binding)\n",
+              median(renamedJob) * 1e3, median(renamedJob) / jobMedian, experiments);
   return 0;
 }

@@ -1,5 +1,5 @@
 # One library per pipeline stage (DESIGN.md). Each depends only on core and on stages before it:
-# core -> scene -> model -> rubric -> intake -> locate -> glsl -> bind -> gl -> run -> compare -> diagnose -> score
+# core -> scene -> model -> rubric -> intake -> locate -> glsl -> bind -> gl -> run -> compare -> probe -> diagnose -> score
 #      -> sandbox (worker protocol, worker processes) -> pipeline (one submission) -> report -> batch (a class) -> app
 add_subdirectory(core)
 add_subdirectory(scene)
@@ -12,6 +12,7 @@ add_subdirectory(bind)
 add_subdirectory(gl)
 add_subdirectory(run)
 add_subdirectory(compare)
+add_subdirectory(probe)
 add_subdirectory(diagnose)
 add_subdirectory(score)
 add_subdirectory(sandbox)

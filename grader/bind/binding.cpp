@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <set>
 
 namespace grader::bind {
@@ -9,37 +10,55 @@ namespace {
 
 using rubric::Role;
 
-enum class Place { Input, InputOrUniform, Uniform, UniformOrConstant, Output };
-
-struct RoleRule {
-  Place place;
-  std::vector<GlslType> types;  ///< types the harness can drive for this role
-};
-
-RoleRule ruleFor(Role role) {
-  switch (role) {
-    case Role::Position:
-    case Role::Normal: return {Place::Input, {GlslType::Vec3, GlslType::Vec4}};
-    case Role::MaterialAmbient:
-    case Role::MaterialDiffuse:
-    case Role::MaterialSpecular: return {Place::InputOrUniform, {GlslType::Vec3, GlslType::Vec4}};
-    case Role::MaterialShininess: return {Place::InputOrUniform, {GlslType::Float}};
-    case Role::CameraPosition: return {Place::Uniform, {GlslType::Vec3, GlslType::Vec4}};
-    case Role::Projection:
-    case Role::View:
-    case Role::Model: return {Place::Uniform, {GlslType::Mat4}};
-    case Role::LightPosition: return {Place::UniformOrConstant, {GlslType::Vec3, GlslType::Vec4}};
-    case Role::LightColour:
-    case Role::AmbientLight: return {Place::UniformOrConstant, {GlslType::Vec3}};
-    case Role::OutputColour: return {Place::Output, {GlslType::Vec3, GlslType::Vec4}};
-  }
-  return {Place::Input, {}};
-}
-
 bool equalsIgnoringCase(const std::string& a, const std::string& b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
            return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
          });
+}
+
+std::string lower(const std::string& text) {
+  std::string out = text;
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+bool fits(Role role, GlslType type) {
+  const std::vector<GlslType>& types = typesFor(role);
+  return std::find(types.begin(), types.end(), type) != types.end();
+}
+
+/// Finds the first variable with an accepted name that is free and of a type the role takes: exact match over
+/// all names first, then ignoring case.
+const InterfaceVariable* findByNames(const std::vector<InterfaceVariable>& candidates,
+                                     const std::vector<std::string>& names, Role role,
+                                     const std::set<std::string>& taken) {
+  for (const bool exact : {true, false})
+    for (const std::string& name : names)
+      for (const InterfaceVariable& c : candidates) {
+        if (taken.count(c.name) > 0 || !fits(role, c.type)) continue;
+        if (exact ? c.name == name : equalsIgnoringCase(c.name, name)) return &c;
+      }
+  return nullptr;
+}
+
+const ConstantGlobal* findConstantByNames(const std::vector<ConstantGlobal>& constants,
+                                          const std::vector<std::string>& names, Role role) {
+  for (const bool exact : {true, false})
+    for (const std::string& name : names)
+      for (const ConstantGlobal& c : constants) {
+        if (c.value.empty() || !fits(role, c.type)) continue;
+        if (exact ? c.name == name : equalsIgnoringCase(c.name, name)) return &c;
+      }
+  return nullptr;
+}
+
+/// A named variable of the wrong type: what the student meant, which the harness cannot drive.
+const InterfaceVariable* wronglyTyped(const std::vector<InterfaceVariable>& candidates,
+                                      const std::vector<std::string>& names, Role role) {
+  for (const std::string& name : names)
+    for (const InterfaceVariable& c : candidates)
+      if (c.name == name && !fits(role, c.type)) return &c;
+  return nullptr;
 }
 
 std::string typesText(const std::vector<GlslType>& types) {
@@ -51,36 +70,47 @@ std::string typesText(const std::vector<GlslType>& types) {
   return out;
 }
 
-std::string namesText(const std::vector<std::string>& names) {
+/// "in vec3 vertex, in vec3 normal" or "none": what the shader declares of a kind, for messages.
+std::string declared(const std::vector<InterfaceVariable>& variables, const char* qualifier) {
   std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (i > 0) out += i + 1 == names.size() ? " or " : ", ";
-    out += "'" + names[i] + "'";
+  for (const InterfaceVariable& v : variables) {
+    if (!out.empty()) out += ", ";
+    out += std::string(qualifier) + " " + v.typeName + " " + v.name + (v.live ? "" : " (never used)");
   }
-  return out;
+  return out.empty() ? std::string("none") : out;
 }
 
-const char* placeText(Place place) {
-  switch (place) {
-    case Place::Input: return "an input (in)";
-    case Place::InputOrUniform: return "an input (in) or a uniform";
-    case Place::Uniform: return "a uniform";
-    case Place::UniformOrConstant: return "a uniform or a global constant";
-    case Place::Output: return "an output (out)";
-  }
-  return "";
+std::string numberText(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
 }
 
-/// Finds the first accepted name among `candidates`: exact match over all names first, then ignoring case.
-template <class T>
-const T* findByNames(const std::vector<T>& candidates, const std::vector<std::string>& names) {
-  for (const std::string& name : names)
-    for (const T& c : candidates)
-      if (c.name == name) return &c;
-  for (const std::string& name : names)
-    for (const T& c : candidates)
-      if (equalsIgnoringCase(c.name, name)) return &c;
-  return nullptr;
+/// What a scenario changes that the harness cannot change in a constant role.
+const char* scenariosOf(Role role) {
+  switch (role) {
+    case Role::LightPosition: return "move the light";
+    case Role::LightColour: return "change the light's colour";
+    case Role::AmbientLight: return "change the ambient light";
+    default: return "change it";
+  }
+}
+
+bool containsAny(const std::string& text, std::initializer_list<const char*> words) {
+  return std::any_of(words.begin(), words.end(), [&](const char* w) { return text.find(w) != std::string::npos; });
+}
+
+bool isOneOf(const std::string& text, std::initializer_list<const char*> words) {
+  return std::any_of(words.begin(), words.end(), [&](const char* w) { return text == w; });
+}
+
+bool lightWord(const std::string& n) {
+  return containsAny(n, {"focus", "foco", "focu", "light", "llum", "luz", "lamp", "font"}) ||
+         isOneOf(n, {"l", "lp", "lpos", "lightpos"});
+}
+
+bool eyeSpaceWord(const std::string& n) {
+  return containsAny(n, {"sco", "eye", "obs", "view", "cam", "vista"});
 }
 
 }  // namespace
@@ -96,130 +126,387 @@ const char* bindingKindName(BindingKind kind) {
   return "absent";
 }
 
+std::string constantText(GlslType type, const std::vector<double>& value) {
+  if (value.empty()) return "?";
+  const bool same = std::all_of(value.begin(), value.end(), [&](double v) { return v == value[0]; });
+  if (type == GlslType::Float) return numberText(value[0]);
+  std::string out = std::string(glslTypeName(type)) + "(";
+  for (std::size_t i = 0; i < (same ? 1 : value.size()); ++i) out += (i > 0 ? ", " : "") + numberText(value[i]);
+  return out + ")";
+}
+
+const char* evidenceName(Evidence evidence) {
+  switch (evidence) {
+    case Evidence::None: return "none";
+    case Evidence::Name: return "name";
+    case Evidence::Experiment: return "experiment";
+    case Evidence::Hint: return "hint";
+  }
+  return "none";
+}
+
+const std::vector<GlslType>& typesFor(Role role) {
+  static const std::vector<GlslType> vec34{GlslType::Vec3, GlslType::Vec4};
+  static const std::vector<GlslType> scalar{GlslType::Float};
+  static const std::vector<GlslType> mat4{GlslType::Mat4};
+  static const std::vector<GlslType> mat34{GlslType::Mat3, GlslType::Mat4};
+  static const std::vector<GlslType> vec3{GlslType::Vec3, GlslType::Vec4};
+  switch (role) {
+    case Role::MaterialShininess: return scalar;
+    case Role::Projection:
+    case Role::View:
+    case Role::Model:
+    case Role::ModelView:
+    case Role::ModelViewProjection: return mat4;
+    case Role::NormalMatrix: return mat34;
+    case Role::LightColour:
+    case Role::AmbientLight: return vec3;
+    default: return vec34;
+  }
+}
+
+bool isAttributeRole(Role role) {
+  switch (role) {
+    case Role::Position:
+    case Role::Normal:
+    case Role::MaterialAmbient:
+    case Role::MaterialDiffuse:
+    case Role::MaterialSpecular:
+    case Role::MaterialShininess: return true;
+    default: return false;
+  }
+}
+
+bool mayBeUniform(Role role) {
+  return role != Role::Position && role != Role::Normal && role != Role::OutputColour;
+}
+
+bool mayBeConstant(Role role) {
+  return role == Role::LightPosition || role == Role::LightColour || role == Role::AmbientLight;
+}
+
+double nameHint(Role role, const std::string& name) {
+  const std::string n = lower(name);
+  switch (role) {
+    case Role::Position:
+      if (isOneOf(n, {"vertex", "vertice", "vertex_", "apos", "vpos", "inpos", "pos", "position", "p", "v"})) return 1.0;
+      return !lightWord(n) && containsAny(n, {"vert", "pos", "vtx"}) ? 0.7 : 0.0;
+    case Role::Normal:
+      if (isOneOf(n, {"normal", "n", "norm", "anormal", "vnormal", "innormal", "nor"})) return 1.0;
+      return containsAny(n, {"norm"}) && !containsAny(n, {"mat"}) ? 0.7 : 0.0;
+    case Role::MaterialAmbient:
+      if (isOneOf(n, {"ka", "matamb", "mat_amb", "ambientmaterial"})) return 1.0;
+      return containsAny(n, {"amb"}) && containsAny(n, {"mat", "k"}) ? 0.7 : 0.0;
+    case Role::MaterialDiffuse:
+      if (isOneOf(n, {"kd", "matdiff", "matdif", "mat_diff"})) return 1.0;
+      return containsAny(n, {"dif"}) ? 0.7 : 0.0;
+    case Role::MaterialSpecular:
+      if (isOneOf(n, {"ks", "matspec", "matesp", "mat_spec"})) return 1.0;
+      return containsAny(n, {"spec", "esp"}) && !lightWord(n) ? 0.7 : 0.0;
+    case Role::MaterialShininess:
+      if (isOneOf(n, {"n", "matshin", "shininess", "shin", "brillo", "brillantor", "exponent"})) return 1.0;
+      return containsAny(n, {"shin", "brill", "exp"}) ? 0.7 : 0.0;
+    case Role::Projection:
+      if (isOneOf(n, {"proj", "p", "pm", "projection", "projmatrix", "projectionmatrix", "matproj"})) return 1.0;
+      return containsAny(n, {"proj", "persp"}) ? 0.7 : 0.0;
+    case Role::View:
+      if (isOneOf(n, {"view", "v", "vm", "viewmatrix", "matview", "camera", "lookat"})) return 1.0;
+      return containsAny(n, {"view", "cam", "look"}) && !containsAny(n, {"pos", "proj"}) ? 0.6 : 0.0;
+    case Role::Model:
+      if (isOneOf(n, {"tg", "m", "mm", "model", "modelmatrix", "world", "transform", "matmodel"})) return 1.0;
+      return containsAny(n, {"model", "tg", "transf", "world"}) && !containsAny(n, {"view", "normal"}) ? 0.6 : 0.0;
+    case Role::LightPosition:
+      if (isOneOf(n, {"posfocus", "posfoco", "lightpos", "lightposition", "lpos"})) return 1.0;
+      return lightWord(n) && containsAny(n, {"pos"}) && !eyeSpaceWord(n) ? 0.8 : lightWord(n) ? 0.3 : 0.0;
+    case Role::LightPositionEye:
+      return lightWord(n) && containsAny(n, {"pos", "focus", "foco"}) && eyeSpaceWord(n) ? 0.9 : 0.0;
+    case Role::LightColour:
+      if (isOneOf(n, {"if", "id", "colfocus", "colorfocus", "lightcolor", "lightcolour", "colfoco", "colorfoco"}))
+        return 1.0;
+      return lightWord(n) && containsAny(n, {"col", "int", "color"}) ? 0.8 : 0.0;
+    case Role::AmbientLight:
+      if (isOneOf(n, {"ia", "llumambient", "ambientlight", "luzambiente", "ambient", "amb"})) return 1.0;
+      return containsAny(n, {"amb"}) && !containsAny(n, {"mat"}) ? 0.7 : 0.0;
+    case Role::CameraPosition:
+      if (isOneOf(n, {"viewpos", "campos", "eyepos", "cameraposition", "posobs", "obs", "posobservador"})) return 1.0;
+      return containsAny(n, {"cam", "eye", "obs", "view"}) && containsAny(n, {"pos"}) ? 0.7 : 0.0;
+    case Role::NormalMatrix:
+      if (isOneOf(n, {"nm", "normalmatrix", "matnormal"})) return 1.0;
+      return containsAny(n, {"normal", "norm"}) && containsAny(n, {"mat", "nm"}) ? 0.8 : 0.0;
+    case Role::ModelView:
+      if (isOneOf(n, {"mv", "modelview", "modelviewmatrix", "viewmodel"})) return 1.0;
+      return containsAny(n, {"modelview", "viewmodel"}) ? 0.8 : 0.0;
+    case Role::ModelViewProjection:
+      if (isOneOf(n, {"mvp", "pvm", "modelviewprojection"})) return 1.0;
+      return containsAny(n, {"mvp", "pvm"}) ? 0.8 : 0.0;
+    case Role::OutputColour:
+      if (isOneOf(n, {"fcolor", "color", "colour", "vcolor", "vcolour", "outcolor", "fragcolor", "col"})) return 1.0;
+      return containsAny(n, {"col"}) ? 0.6 : 0.0;
+  }
+  return 0.0;
+}
+
 model::LightConstants Binding::lightConstants() const {
-  model::LightConstants constants;
+  model::LightConstants held;
   const auto read = [this](Role role) -> std::optional<glm::dvec3> {
     const RoleBinding& b = of(role);
-    if (b.kind != BindingKind::Constant || b.constant.size() < 3) return std::nullopt;
+    if (b.kind != BindingKind::Constant || b.constant.empty()) return std::nullopt;
+    if (b.constant.size() == 1) return glm::dvec3(b.constant[0]);
     return glm::dvec3(b.constant[0], b.constant[1], b.constant[2]);
   };
-  constants.position = read(Role::LightPosition);
-  constants.colour = read(Role::LightColour);
-  constants.ambient = read(Role::AmbientLight);
-  return constants;
+  held.position = read(Role::LightPosition);
+  held.colour = read(Role::LightColour);
+  held.ambient = read(Role::AmbientLight);
+  return held;
 }
+
+bool Binding::lightFromUniforms() const {
+  const bool position = of(Role::LightPosition).kind == BindingKind::Uniform ||
+                        of(Role::LightPositionEye).kind == BindingKind::Uniform;
+  return position && of(Role::LightColour).kind == BindingKind::Uniform;
+}
+
+namespace {
+
+void bindFrom(RoleBinding& b, const InterfaceVariable& v, BindingKind kind, Evidence evidence) {
+  b.kind = kind;
+  b.name = v.name;
+  b.type = v.type;
+  b.live = v.live;
+  b.line = v.line;
+  b.constant.clear();
+  b.evidence = evidence;
+}
+
+template <class T>
+void eraseValue(std::vector<T>& values, const T& value) {
+  values.erase(std::remove(values.begin(), values.end(), value), values.end());
+}
+
+}  // namespace
 
 Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<rubric::RoleSpec>& roles,
                               const std::string& file, const std::vector<rubric::UniformSetting>& uniforms) {
   Binding binding;
   Diagnostics errors;
-  std::set<std::string> boundUniforms;
-  std::set<std::string> boundInputs;
+  std::set<std::string> taken;  // variables bound to a role
 
-  for (const rubric::RoleSpec& spec : roles) {
-    const RoleRule rule = ruleFor(spec.role);
+  for (const Role role : rubric::allRoles()) {
     RoleBinding b;
-    b.role = spec.role;
-    const InterfaceVariable* variable = nullptr;
-    const ConstantGlobal* constant = nullptr;
-    bool isUniform = rule.place == Place::Uniform || rule.place == Place::UniformOrConstant;
-    switch (rule.place) {
-      case Place::Input: variable = findByNames(shader.inputs, spec.names); break;
-      case Place::InputOrUniform:
-        variable = findByNames(shader.inputs, spec.names);
-        if (variable == nullptr) {
-          variable = findByNames(shader.uniforms, spec.names);
-          if (variable != nullptr) isUniform = true;
-        }
-        break;
-      case Place::Output: variable = findByNames(shader.outputs, spec.names); break;
-      case Place::Uniform: variable = findByNames(shader.uniforms, spec.names); break;
-      case Place::UniformOrConstant:
-        variable = findByNames(shader.uniforms, spec.names);
-        if (variable == nullptr) constant = findByNames(shader.constants, spec.names);
-        break;
-    }
-    const std::string what = std::string("the ") + rubric::roleDescription(spec.role);
-    if (variable != nullptr) {
-      b.kind = rule.place == Place::Output ? BindingKind::Output
-               : isUniform                 ? BindingKind::Uniform
-                                           : BindingKind::Attribute;
-      b.name = variable->name;
-      b.type = variable->type;
-      b.live = variable->live;
-      b.line = variable->line;
-      (b.kind == BindingKind::Uniform ? boundUniforms : boundInputs).insert(variable->name);
-    } else if (constant != nullptr) {
-      b.kind = BindingKind::Constant;
-      b.name = constant->name;
-      b.type = constant->type;
-      b.constant = constant->value;
-      b.line = constant->line;
-      binding.notes.push_back({Severity::Note, {file, constant->line, 0},
-                               what + " is the constant '" + constant->name +
-                                   "' in your shader: the harness cannot change it, so it is graded with your value",
-                               ""});
-    }
+    b.role = role;
+    binding.roles.push_back(b);
+  }
+  const auto specOf = [&](Role role) -> const rubric::RoleSpec* {
+    for (const rubric::RoleSpec& spec : roles)
+      if (spec.role == role) return &spec;
+    return nullptr;
+  };
 
-    if (b.kind == BindingKind::Absent) {
-      if (spec.required && spec.names.empty()) {
-        // Only a rubric built in code can ask for this: the loader makes a role without names optional.
-        errors.push_back({Severity::Error, {},
-                          "the rubric requires the " + std::string(rubric::roleDescription(spec.role)) +
-                              " but accepts no name for it",
-                          "list its names under [interface] in the rubric, or make it optional"});
-      } else if (spec.required) {
-        errors.push_back({Severity::Error, {file, 0, 0},
-                          "your shader has no " + std::string(rubric::roleDescription(spec.role)) +
-                              ": the harness looks for " + placeText(rule.place) + " named " +
-                              namesText(spec.names),
-                          "declare it with the lab's name, e.g. " +
-                              std::string(rule.place == Place::Input || rule.place == Place::InputOrUniform ? "in "
-                                          : rule.place == Place::Output                                   ? "out "
-                                                                                                          : "uniform ") +
-                              glslTypeName(rule.types.front()) + " " + spec.names.front() + ";"});
+  for (const Role role : rubric::allRoles()) {
+    const rubric::RoleSpec* spec = specOf(role);
+    if (spec == nullptr || spec->names.empty()) continue;
+    RoleBinding& b = binding.of(role);
+    if (role == Role::OutputColour) {
+      if (const InterfaceVariable* v = findByNames(shader.outputs, spec->names, role, taken)) {
+        bindFrom(b, *v, BindingKind::Output, Evidence::Name);
+        taken.insert(v->name);
       }
-    } else if (std::find(rule.types.begin(), rule.types.end(), b.type) == rule.types.end()) {
-      errors.push_back({Severity::Error, {file, b.line, 0},
-                        "'" + b.name + "' (" + what + ") is a " + glslTypeName(b.type) +
-                            ", but the harness needs a " + typesText(rule.types),
-                        "declare '" + b.name + "' as " + glslTypeName(rule.types.front())});
-    } else if (!b.live && b.kind != BindingKind::Constant) {
-      binding.notes.push_back({Severity::Warning, {file, b.line, 0},
-                               "'" + b.name + "' (" + what + ") is declared but never used", ""});
+      continue;
     }
-    binding.roles.push_back(std::move(b));
+    const InterfaceVariable* v = isAttributeRole(role) ? findByNames(shader.inputs, spec->names, role, taken) : nullptr;
+    if (v != nullptr) {
+      bindFrom(b, *v, BindingKind::Attribute, Evidence::Name);
+    } else if (mayBeUniform(role) && (v = findByNames(shader.uniforms, spec->names, role, taken)) != nullptr) {
+      bindFrom(b, *v, BindingKind::Uniform, Evidence::Name);
+    } else if (mayBeConstant(role)) {
+      if (const ConstantGlobal* c = findConstantByNames(shader.constants, spec->names, role)) {
+        b.kind = BindingKind::Constant;
+        b.name = c->name;
+        b.type = c->type;
+        b.constant = c->value;
+        b.line = c->line;
+        b.evidence = Evidence::Name;
+      }
+    }
+    if (v != nullptr) taken.insert(v->name);
   }
 
+  // A named variable the harness cannot drive (`uniform vec3 TG`): say so; it is graded as what it is.
+  for (const Role role : rubric::allRoles()) {
+    const rubric::RoleSpec* spec = specOf(role);
+    if (spec == nullptr || binding.of(role).kind != BindingKind::Absent) continue;
+    const InterfaceVariable* wrong = wronglyTyped(isAttributeRole(role) ? shader.inputs : shader.uniforms, spec->names, role);
+    if (wrong == nullptr || taken.count(wrong->name) > 0) continue;
+    binding.notes.push_back({Severity::Warning, {file, wrong->line, 0},
+                             "'" + wrong->name + "' is a " + wrong->typeName + ", so the harness cannot give it the " +
+                                 rubric::roleDescription(role) + " (a " + typesText(typesFor(role)) + ")",
+                             "declare '" + wrong->name + "' as " + glslTypeName(typesFor(role).front())});
+  }
+
+  // Uniforms no name binds: the rubric's value, or zero; the live ones (but toggles) are open questions.
   for (const InterfaceVariable& u : shader.uniforms) {
-    if (boundUniforms.count(u.name) > 0) continue;
+    if (taken.count(u.name) > 0) continue;
     const auto setting = std::find_if(uniforms.begin(), uniforms.end(),
                                       [&](const rubric::UniformSetting& s) { return s.name == u.name; });
-    if (setting == uniforms.end()) {
-      binding.extraUniforms.push_back({u.name, u.type, u.line, {}});
-      binding.notes.push_back({Severity::Note, {file, u.line, 0},
-                               "uniform '" + u.name + "' is not part of the lab's interface: the harness sets it to 0",
-                               ""});
-      continue;
+    ExtraUniform extra{u.name, u.type, u.line, {}, u.live};
+    if (setting != uniforms.end()) {
+      const int needed = u.type == GlslType::Bool || u.type == GlslType::Int ? 1 : componentCount(u.type);
+      if (needed != static_cast<int>(setting->value.size())) {
+        errors.push_back({Severity::Error, {file, u.line, 0},
+                          "uniform '" + u.name + "' is a " + u.typeName + ", but the rubric gives it " +
+                              std::to_string(setting->value.size()) + " number(s)",
+                          "the rubric's [interface.uniforms] must match the shader's declaration"});
+        continue;
+      }
+      extra.value = setting->value;
     }
-    const int needed = u.type == GlslType::Bool || u.type == GlslType::Int ? 1 : componentCount(u.type);
-    if (needed != static_cast<int>(setting->value.size())) {
-      errors.push_back({Severity::Error, {file, u.line, 0},
-                        "uniform '" + u.name + "' is a " + glslTypeName(u.type) + ", but the rubric gives it " +
-                            std::to_string(setting->value.size()) + " number(s)",
-                        "the rubric's [interface.uniforms] must match the shader's declaration"});
-      continue;
-    }
-    binding.extraUniforms.push_back({u.name, u.type, u.line, setting->value});
+    const bool toggle = u.type == GlslType::Bool || u.type == GlslType::Int;
+    if (u.live && !toggle && setting == uniforms.end() && u.type != GlslType::Other) binding.open.uniforms.push_back(u.name);
+    binding.extraUniforms.push_back(std::move(extra));
   }
-  for (const InterfaceVariable& in : shader.inputs) {
-    if (boundInputs.count(in.name) > 0) continue;
-    binding.notes.push_back({Severity::Note, {file, in.line, 0},
-                             "input '" + in.name + "' is not part of the lab's interface: it reads as 0", ""});
+  for (const InterfaceVariable& in : shader.inputs)
+    if (taken.count(in.name) == 0 && in.live && in.type != GlslType::Other) binding.open.inputs.push_back(in.name);
+
+  for (const InterfaceVariable& out : shader.outputs)
+    if (out.type == GlslType::Vec3 || out.type == GlslType::Vec4) binding.outputs.push_back(out);
+  if (binding.of(Role::OutputColour).kind == BindingKind::Absent) {
+    for (const InterfaceVariable& out : binding.outputs)
+      if (out.live) binding.open.outputs.push_back(out.name);
+  }
+  binding.constants = shader.codeConstants;
+  for (const ConstantGlobal& c : shader.constants) {
+    if (c.value.empty() || (c.type != GlslType::Vec3 && c.type != GlslType::Vec4 && c.type != GlslType::Float)) continue;
+    const bool known = std::any_of(binding.constants.begin(), binding.constants.end(),
+                                   [&](const CodeConstant& k) { return k.type == c.type && k.value == c.value; });
+    if (!known) binding.constants.push_back({c.type, c.value, c.line});
+  }
+  // The roles no name binds that something left could play: an open input, an open uniform, or (for a light
+  // role) a value the shader holds.
+  for (const Role role : rubric::allRoles()) {
+    if (rubric::isDerivedRole(role) || role == Role::OutputColour || binding.of(role).kind != BindingKind::Absent) continue;
+    const bool answerable = (isAttributeRole(role) && !binding.open.inputs.empty()) ||
+                            (mayBeUniform(role) && !binding.open.uniforms.empty()) ||
+                            (mayBeConstant(role) && !binding.constants.empty());
+    if (answerable) binding.open.roles.push_back(role);
   }
 
+  // What the task needs that nothing of the shader can play.
+  const auto required = [&](Role role) {
+    const rubric::RoleSpec* spec = specOf(role);
+    return spec != nullptr && spec->required;
+  };
+  std::size_t freeVectors = 0;  // live vec3/vec4 inputs no name binds: what the position and normal may be
+  for (const InterfaceVariable& in : shader.inputs)
+    freeVectors += in.live && taken.count(in.name) == 0 && (in.type == GlslType::Vec3 || in.type == GlslType::Vec4);
+  const bool positionBound = binding.of(Role::Position).kind != BindingKind::Absent;
+  const bool normalBound = binding.of(Role::Normal).kind != BindingKind::Absent;
+  if (required(Role::Position) && !positionBound && freeVectors == 0) {
+    errors.push_back({Severity::Error, {file, 0, 0},
+                      "your shader reads no vertex position: the harness looks for an `in vec3` (or vec4) that "
+                      "feeds gl_Position, and the shader's inputs are: " + declared(shader.inputs, "in"),
+                      "read the vertex position as the lab's skeleton does: in vec3 vertex; and use it in "
+                      "gl_Position = proj * view * TG * vec4(vertex, 1.0);"});
+  }
+  const RoleBinding& normal = binding.of(Role::Normal);
+  const bool normalUnused = normalBound && !normal.live;
+  if (required(Role::Normal) && (normalUnused || (!normalBound && freeVectors <= (positionBound ? 0u : 1u)))) {
+    errors.push_back({Severity::Error, {file, normalUnused ? normal.line : 0, 0},
+                      normalUnused ? "your shader declares the vertex normal '" + normal.name +
+                                         "' but never reads it: lighting needs the normal at every vertex"
+                                   : "your shader reads no vertex normal: the harness looks for a second `in vec3` "
+                                     "(or vec4) besides the position, and the shader's inputs are: " +
+                                         declared(shader.inputs, "in"),
+                      "bring the normal to eye space and use it for N: N = normalize(NormalMatrix * " +
+                          (normalBound ? normal.name : std::string("normal")) + ");"});
+  }
+  if (required(Role::OutputColour) && binding.of(Role::OutputColour).kind == BindingKind::Absent &&
+      binding.open.outputs.empty()) {
+    errors.push_back({Severity::Error, {file, 0, 0},
+                      "your shader writes no output colour: the harness looks for an `out vec3` (or vec4) that main() "
+                      "sets, and the shader's outputs are: " + declared(shader.outputs, "out"),
+                      "declare the lit colour as the lab's skeleton does, out vec3 fcolor; and set it in main()"});
+  }
   if (!errors.empty()) return Failure{std::move(errors)};
   return binding;
+}
+
+void bindVariable(Binding& binding, const ShaderInterface& shader, Role role, const std::string& name,
+                  Evidence evidence) {
+  RoleBinding& b = binding.of(role);
+  if (role == Role::OutputColour) {
+    for (const InterfaceVariable& out : shader.outputs)
+      if (out.name == name) bindFrom(b, out, BindingKind::Output, evidence);
+    binding.open.outputs.clear();
+  }
+  for (const InterfaceVariable& in : shader.inputs)
+    if (in.name == name) bindFrom(b, in, BindingKind::Attribute, evidence);
+  for (const InterfaceVariable& u : shader.uniforms)
+    if (u.name == name) bindFrom(b, u, BindingKind::Uniform, evidence);
+  eraseValue(binding.open.inputs, name);
+  eraseValue(binding.open.uniforms, name);
+  eraseValue(binding.open.roles, role);
+  std::erase_if(binding.extraUniforms, [&](const ExtraUniform& e) { return e.name == name; });
+}
+
+void bindConstant(Binding& binding, Role role, const CodeConstant& constant, Evidence evidence) {
+  RoleBinding& b = binding.of(role);
+  b.kind = BindingKind::Constant;
+  b.name.clear();
+  b.type = constant.type;
+  b.constant = constant.value;
+  b.line = constant.line;
+  b.live = true;
+  b.evidence = evidence;
+  eraseValue(binding.open.roles, role);
+}
+
+void addBindingNotes(Binding& binding, const std::string& file, const NoteSettings& settings) {
+  for (const RoleBinding& b : binding.roles) {
+    const std::string what = std::string("the ") + rubric::roleDescription(b.role);
+    if (b.kind == BindingKind::Constant) {
+      const std::string held = b.name.empty() ? "the value " + constantText(b.type, b.constant)
+                                              : "'" + b.name + "' = " + constantText(b.type, b.constant);
+      const bool fixed = (b.role == Role::LightPosition && settings.fixedPosition) ||
+                         (b.role == Role::LightColour && settings.fixedColour) ||
+                         (b.role == Role::AmbientLight && settings.fixedAmbient);
+      binding.notes.push_back(
+          {Severity::Note, {file, b.line, 0},
+           fixed ? what + " is " + held + " in your shader: the exercise fixes it, so your shader is graded against "
+                          "the exercise's value"
+                 : what + " is " + held + " in your shader, not a uniform the program sets: the harness cannot change "
+                          "it, so the scenarios that " + scenariosOf(b.role) + " were graded with your value",
+           ""});
+    } else if (b.kind != BindingKind::Absent && !b.live) {
+      binding.notes.push_back({Severity::Warning, {file, b.line, 0}, "'" + b.name + "' (" + what + ") is declared but never used", ""});
+    } else if (b.evidence == Evidence::Hint) {
+      binding.notes.push_back({Severity::Note, {file, b.line, 0},
+                               "'" + b.name + "' was taken for " + what + " by its name: no assignment the harness "
+                                   "tried made your shader match the reference, so this is a guess",
+                               ""});
+    }
+  }
+  if (binding.of(rubric::Role::LightPositionEye).kind == BindingKind::Uniform && settings.lightSpace == LightSpace::World) {
+    const RoleBinding& b = binding.of(rubric::Role::LightPositionEye);
+    binding.notes.push_back({Severity::Note, {file, b.line, 0},
+                             "your shader uses '" + b.name + "' as a light position already in eye space (SCO), "
+                                 "without view: it was graded as if your program sends view * posFocus, as the lab "
+                                 "allows. If your MyGLWidget sends it in world space (SCA), multiply it by view in "
+                                 "the shader.",
+                             ""});
+  }
+  for (const std::string& input : binding.open.inputs)
+    binding.notes.push_back({Severity::Note, {file, 0, 0},
+                             "input '" + input + "' plays no role the harness knows (it tried): it reads as 0", ""});
+  binding.open = {};
+  for (const ExtraUniform& e : binding.extraUniforms) {
+    if (!e.live || !e.value.empty()) continue;  // the rubric says what a uniform it gives a value is
+    const bool toggle = e.type == GlslType::Bool || e.type == GlslType::Int;
+    binding.notes.push_back({Severity::Note, {file, e.line, 0},
+                             toggle ? "uniform '" + e.name + "' is no role of the lab's interface: the harness sets it to 0"
+                                    : "uniform '" + e.name + "' plays no role the harness could find (it tried each "
+                                          "role a " + glslTypeName(e.type) + " can play): it was set to 0",
+                             ""});
+  }
 }
 
 }  // namespace grader::bind

@@ -37,6 +37,13 @@ struct Light {
   glm::dvec3 ambient{0.0};   ///< the lab's llumAmbient
 };
 
+/// A value the harness gives one of the shader's own uniforms in a scenario, by its name (an exam's toggle, such
+/// as `llumGroga = true`): numbers as the rubric writes them (true = 1).
+struct UniformOverride {
+  std::string name;
+  std::vector<double> value;
+};
+
 struct Scenario {
   std::string id;           ///< stable, kebab-case: "camera-orbit-60"
   std::string description;  ///< one line for reports: "camera orbited 60 degrees around the scene"
@@ -48,6 +55,8 @@ struct Scenario {
   /// When set: index of a scenario whose ambient+diffuse colours must equal this one's at every vertex
   /// (only the camera differs and the light is a scene light). Used by the "light follows the scene" check.
   std::optional<std::size_t> cameraInvariantTo;
+  /// Values of the shader's own uniforms in this scenario, over the rubric's [interface.uniforms].
+  std::vector<UniformOverride> uniforms;
 
   bool hasTag(const std::string& tag) const;
 };

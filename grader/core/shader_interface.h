@@ -27,11 +27,24 @@ struct ConstantGlobal {
   bool isConst = false;  ///< declared with the `const` qualifier
 };
 
+/// A constant the code that runs holds, after glslang's folding: a literal (`vec3(0.2)`), a `#define`, a
+/// `const`, a constant expression, or what a local or a global is set to (`float amb = 0.2;`). Only float,
+/// vec3 and vec4 values: the types a light value can have. Where the harness finds no uniform for a light
+/// role, these are what the shader may hold instead.
+struct CodeConstant {
+  GlslType type = GlslType::Other;  ///< Float, Vec3 or Vec4
+  std::vector<double> value;        ///< componentCount(type) numbers
+  int line = 0;                     ///< the first line that holds it
+};
+
 struct ShaderInterface {
   std::vector<InterfaceVariable> inputs;    ///< vertex attributes (`in`)
-  std::vector<InterfaceVariable> uniforms;  ///< default-block uniforms
+  /// Default-block uniforms; a uniform struct is listed member by member ("light.position"), as the GL
+  /// names them for glGetUniformLocation.
+  std::vector<InterfaceVariable> uniforms;
   std::vector<InterfaceVariable> outputs;   ///< user outputs (`out`), built-ins excluded
   std::vector<ConstantGlobal> constants;
+  std::vector<CodeConstant> codeConstants;  ///< distinct values, in the order the code first holds them
 };
 
 }  // namespace grader

@@ -87,14 +87,17 @@ std::string variableOf(const std::string& reflectedName) {
 
 struct LiveNames {
   NameSet uniforms;
+  NameSet uniformMembers;  ///< as reflected: "light.position"
   NameSet inputs;
   NameSet outputs;
 };
 
 LiveNames liveNamesOf(const glslang::TProgram& program) {
   LiveNames live;
-  for (int i = 0; i < program.getNumUniformVariables(); ++i)
+  for (int i = 0; i < program.getNumUniformVariables(); ++i) {
     live.uniforms.insert(variableOf(program.getUniform(i).name));
+    live.uniformMembers.insert(program.getUniform(i).name);
+  }
   for (int i = 0; i < program.getNumPipeInputs(); ++i)
     live.inputs.insert(variableOf(program.getPipeInput(i).name));
   for (int i = 0; i < program.getNumPipeOutputs(); ++i)
@@ -152,6 +155,33 @@ class GlobalInitialiserFinder : public glslang::TIntermTraverser {
   }
 };
 
+/// Collects the float, vec3 and vec4 constants of the code that runs (function bodies; glslang has already
+/// folded constant expressions, `const` globals and macros into them), each value once, with its first line.
+class CodeConstantFinder : public glslang::TIntermTraverser {
+ public:
+  std::vector<CodeConstant> constants;
+
+  bool visitAggregate(glslang::TVisit, glslang::TIntermAggregate* node) override {
+    return node->getOp() != glslang::EOpLinkerObjects;
+  }
+
+  void visitConstantUnion(glslang::TIntermConstantUnion* node) override {
+    const glslang::TType& type = node->getType();
+    const glslang::TBasicType basic = type.getBasicType();
+    if ((basic != glslang::EbtFloat && basic != glslang::EbtDouble) || type.isArray() || type.isMatrix() ||
+        type.isStruct())
+      return;
+    const int size = type.isVector() ? type.getVectorSize() : 1;
+    if (size != 1 && size != 3 && size != 4) return;
+    const GlslType grader = size == 1 ? GlslType::Float : size == 3 ? GlslType::Vec3 : GlslType::Vec4;
+    std::vector<double> value = valuesOf(node->getConstArray());
+    if (static_cast<int>(value.size()) != size) return;
+    for (const CodeConstant& c : constants)
+      if (c.type == grader && c.value == value) return;
+    constants.push_back({grader, std::move(value), node->getLoc().line});
+  }
+};
+
 class GlPositionFinder : public glslang::TIntermTraverser {
  public:
   GlPositionUse use;
@@ -175,6 +205,21 @@ class GlPositionFinder : public glslang::TIntermTraverser {
     if (node.getType().getQualifier().builtIn == glslang::EbvPosition) use.used = true;
   }
 };
+
+/// A uniform struct as the GL sees it: one uniform per member, "light.position" (nested structs recursed).
+void addStructMembers(const std::string& prefix, const glslang::TType& type, int line, const NameSet& liveMembers,
+                      std::vector<InterfaceVariable>& into) {
+  for (const glslang::TTypeLoc& member : *type.getStruct()) {
+    const glslang::TType& memberType = *member.type;
+    const std::string name = prefix + "." + memberType.getFieldName().c_str();
+    if (memberType.isStruct() && !memberType.isArray()) {
+      addStructMembers(name, memberType, line, liveMembers, into);
+      continue;
+    }
+    const std::string spelling = glslSpelling(memberType);
+    into.push_back({name, graderType(memberType, spelling), spelling, line, liveMembers.contains(name)});
+  }
+}
 
 glslang::TIntermAggregate* linkerObjectsOf(const glslang::TIntermediate& ast) {
   glslang::TIntermAggregate* root = ast.getTreeRoot() ? ast.getTreeRoot()->getAsAggregate() : nullptr;
@@ -228,7 +273,12 @@ ShaderInterface readShaderInterface(const glslang::TIntermediate& ast, const gls
         interface.outputs.push_back(variable(live.outputs));
         break;
       case glslang::EvqUniform:
-        if (type.getBasicType() != glslang::EbtBlock) interface.uniforms.push_back(variable(live.uniforms));
+        if (type.getBasicType() == glslang::EbtBlock) break;
+        if (type.isStruct() && !type.isArray()) {
+          addStructMembers(name, type, lineOf(name, 0), live.uniformMembers, interface.uniforms);
+        } else {
+          interface.uniforms.push_back(variable(live.uniforms));
+        }
         break;
       case glslang::EvqConst:
         if (symbol->getConstArray().size() > 0) {
@@ -245,6 +295,9 @@ ShaderInterface readShaderInterface(const glslang::TIntermediate& ast, const gls
         break;
     }
   }
+  CodeConstantFinder constantFinder;
+  ast.getTreeRoot()->traverse(&constantFinder);
+  interface.codeConstants = std::move(constantFinder.constants);
   return interface;
 }
 

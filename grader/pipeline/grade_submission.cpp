@@ -98,8 +98,7 @@ void judgeWith(const GradingSetup& setup, const sandbox::WorkerResult& worker, c
   result.checks =
       diagnose::metamorphicChecks(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances);
   result.terms = diagnose::splitTerms(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances);
-  const bool lightFromUniforms = worker.binding->of(rubric::Role::LightPosition).kind == bind::BindingKind::Uniform &&
-                                 worker.binding->of(rubric::Role::LightColour).kind == bind::BindingKind::Uniform;
+  const bool lightFromUniforms = worker.binding->lightFromUniforms();
   result.reference = reference;
   result.score = score::scoreRun(setup.rubric, setup.scene,
                                  {setup.scenarios, worker.outputs, comparisons, &*result.diagnosis, &result.terms,
@@ -162,8 +161,19 @@ bool isGraded(Verdict verdict) {
 }
 
 GradingSetup makeGradingSetup(rubric::Rubric rubric, std::string workerExecutable) {
-  GradingSetup setup{std::move(rubric), scene::makeHarnessScene(), {}, std::move(workerExecutable)};
+  GradingSetup setup{std::move(rubric), scene::makeHarnessScene(), {}, std::move(workerExecutable), {}, {}};
   setup.scenarios = rubric::rubricScenarios(setup.rubric, setup.scene);
+  const rubric::Rubric& r = setup.rubric;
+  setup.probe.models = {r.lightingModel};
+  setup.probe.models.insert(setup.probe.models.end(), r.acceptedModels.begin(), r.acceptedModels.end());
+  setup.probe.lightSpace = r.lightSpace;
+  setup.probe.fixedPosition = r.fixedLight.position;
+  setup.probe.fixedColour = r.fixedLight.colour;
+  setup.probe.fixedAmbient = r.fixedLight.ambient;
+  setup.probe.rubricLight = r.light;
+  setup.probe.lightMayBeSentInEyeSpace = r.lightMayBeSentInEyeSpace;
+  setup.probe.tolerances = r.tolerances;
+  setup.probeBase = scene::defaultScenarios(setup.scene, r.light, r.lightSpace).front();
   return setup;
 }
 
@@ -231,7 +241,7 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
   result.diagnostics = located->notes;
 
   const sandbox::WorkerRequest request{located->file.string(), located->displayPath, rubric.roles, rubric.uniforms,
-                                     setup.scenarios};
+                                       setup.scenarios, setup.probe, setup.probeBase};
   sandbox::WorkerRun run = worker.run(request);
   result.seconds = run.seconds;
 
@@ -275,7 +285,9 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
   result.diagnostics.insert(result.diagnostics.end(), job.diagnostics.begin(), job.diagnostics.end());
   if (job.binding) {
     result.diagnostics.insert(result.diagnostics.end(), job.binding->notes.begin(), job.binding->notes.end());
+    result.binding = job.binding;
   }
+  result.probe = job.probe;
   switch (job.status) {
     case sandbox::WorkerStatus::Ok:
       judgeOutputs(setup, job, result);

@@ -13,6 +13,7 @@
 #include "grader/diagnose/fault_matching.h"
 #include "grader/diagnose/metamorphic.h"
 #include "grader/diagnose/terms.h"
+#include "grader/probe/settings.h"
 #include "grader/rubric/rubric.h"
 #include "grader/scene/harness_scene.h"
 #include "grader/score/score.h"
@@ -42,6 +43,10 @@ struct GradingSetup {
   scene::HarnessScene scene;
   std::vector<Scenario> scenarios;
   std::string workerExecutable;
+  /// What the binding's experiments need (probe/): the rubric's reference, and the scene they start from (the
+  /// default set's base scenario under the rubric's light).
+  probe::ProbeSettings probe;
+  Scenario probeBase;
 };
 
 GradingSetup makeGradingSetup(rubric::Rubric rubric, std::string workerExecutable);
@@ -69,6 +74,10 @@ struct SubmissionResult {
   std::optional<diagnose::Diagnosis> diagnosis;  ///< when the shader ran: the named faults that explain it
   /// For every fault in the diagnosis, the line of the shader to look at (absent when the AST gives none).
   std::map<model::FaultId, int> faultLines;
+  /// When the shader bound: which of its variables (or values) plays each role, and how that was found; and
+  /// what the binding's experiments did.
+  std::optional<bind::Binding> binding;
+  probe::ProbeReport probe;
   std::vector<diagnose::MetamorphicCheck> checks;  ///< when the shader ran
   std::vector<diagnose::TermCheck> terms;          ///< when the shader ran: ambient, diffuse, specular
   /// When the shader ran: its outputs per scenario (setup.scenarios order) and the reference it was graded

@@ -101,6 +101,18 @@ json resultJson(const pipeline::SubmissionResult& r, const ReportContext& contex
   json terms = json::object();
   for (const diagnose::TermCheck& t : r.terms)
     terms[t.term] = {{"verdict", diagnose::termVerdictName(t.verdict)}, {"shareWithin", t.shareWithin}};
+  // What plays each role, and how it was found ("name", "experiment", "hint"); null when the shader never bound.
+  json binding = nullptr;
+  if (r.binding) {
+    binding = json::array();
+    for (const bind::RoleBinding& b : r.binding->roles) {
+      if (b.kind == bind::BindingKind::Absent) continue;
+      json role{{"role", rubric::roleKey(b.role)}, {"kind", bind::bindingKindName(b.kind)}, {"name", b.name},
+                {"type", glslTypeName(b.type)}, {"line", b.line}, {"foundBy", bind::evidenceName(b.evidence)}};
+      if (b.kind == bind::BindingKind::Constant) role["value"] = b.constant;
+      binding.push_back(std::move(role));
+    }
+  }
   return {{"submission", r.submission},
           {"shader", r.shaderPath},
           {"verdict", pipeline::verdictName(r.verdict)},
@@ -113,6 +125,7 @@ json resultJson(const pipeline::SubmissionResult& r, const ReportContext& contex
           {"diagnosis", diagnosis},
           {"terms", terms},
           {"checks", checks},
+          {"binding", binding},
           {"scenarios", scenarios}};
 }
 

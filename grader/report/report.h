@@ -32,6 +32,10 @@ std::string textReport(const pipeline::SubmissionResult& result, const ReportCon
 /// (no timings, no host or GL version): the same submission and rubric give the same bytes.
 std::string jsonReport(const pipeline::SubmissionResult& result, const ReportContext& context);
 
+/// What plays each role of the shader and how it was found (`check -v`): "light_position  uniform 'lp' (vec3),
+/// line 12: what it does (experiment)".
+std::string bindingTable(const bind::Binding& binding, const probe::ProbeReport& probe);
+
 /// "NormalMatrix without the inverse transpose + gl_Position without the projection", or "" for none.
 std::string faultTitles(const model::FaultSet& faults, const ReportContext& context);
 

@@ -79,6 +79,28 @@ std::string diagnosisSection(const diagnose::OutputDiagnosis& output, const char
 
 }  // namespace
 
+std::string bindingTable(const bind::Binding& binding, const probe::ProbeReport& probe) {
+  std::string out = "binding (role: what plays it, how it was found):\n";
+  for (const bind::RoleBinding& r : binding.roles) {
+    if (r.kind == bind::BindingKind::Absent) continue;
+    std::string what = r.kind == bind::BindingKind::Constant
+                           ? (r.name.empty() ? std::string("a value") : "'" + r.name + "' =") + " " + bind::constantText(r.type, r.constant)
+                           : std::string(bind::bindingKindName(r.kind)) + " '" + r.name + "' (" + glslTypeName(r.type) + ")";
+    if (r.line > 0) what += ", line " + std::to_string(r.line);
+    const char* how = r.evidence == bind::Evidence::Name         ? "its name"
+                      : r.evidence == bind::Evidence::Experiment ? "what it does (experiment)"
+                      : r.evidence == bind::Evidence::Hint       ? "its name alone (a guess: no experiment explained the outputs)"
+                                                                 : "";
+    out += fmt::format("  {:<22} {}: {}\n", rubric::roleKey(r.role), what, how);
+  }
+  if (probe.ran) {
+    out += fmt::format("  ({} experiment{} in the harness; {})\n", probe.experiments, probe.experiments == 1 ? "" : "s",
+                       probe.explained ? "under this binding every probe matched the reference"
+                                       : "no assignment made every probe match: the shader differs from the reference");
+  }
+  return out;
+}
+
 std::string faultTitles(const model::FaultSet& faults, const ReportContext& context) {
   std::string out;
   for (const model::FaultId fault : faults.list())
@@ -147,6 +169,8 @@ std::string textReport(const pipeline::SubmissionResult& result, const ReportCon
     out += formatDiagnostic(d) + "\n";
     out += quote(source, d.where.line, d.where.column);
   }
+
+  if (options.verbose && result.binding) out += "\n" + bindingTable(*result.binding, result.probe);
 
   if (options.verbose && !result.scenarios.empty()) {
     out += "\n  scenario                       colour max   rms      within  position\n";

@@ -218,6 +218,47 @@ void readFiles(Reader& r, const toml::table& root, Rubric& rubric) {
   rubric.vertexShaderGlobs = r.strings(*t, "files", "vertex", true).value_or(std::vector<std::string>{});
 }
 
+/// A table of uniform name = value (a number, true/false, or 3 or 4 numbers), as [interface.uniforms] and
+/// [[scenarios.extra]] uniforms hold.
+std::vector<UniformSetting> readUniformSettings(Reader& r, const toml::node& node, const std::string& path) {
+  std::vector<UniformSetting> settings;
+  const toml::table* table = node.as_table();
+  if (table == nullptr) {
+    r.error(&node, "'" + path + "' must be a table of name = value", "e.g. uniforms = { stripes = 4 }");
+    return settings;
+  }
+  for (const auto& [key, value] : *table) {
+    UniformSetting setting{std::string(key.str()), {}};
+    if (const std::optional<bool> flag = value.value_exact<bool>()) {
+      setting.value = {*flag ? 1.0 : 0.0};
+    } else if (value.is_number()) {
+      setting.value = {value.value<double>().value_or(0.0)};
+    } else if (const toml::array* array = value.as_array(); array != nullptr && (array->size() == 3 || array->size() == 4)) {
+      for (const toml::node& item : *array) setting.value.push_back(item.value<double>().value_or(std::nan("")));
+    }
+    if (setting.value.empty() || std::any_of(setting.value.begin(), setting.value.end(),
+                                             [](double v) { return !std::isfinite(v); })) {
+      r.error(&value, "'" + path + "." + setting.name + "' must be a number, true/false, or 3 or 4 numbers");
+      continue;
+    }
+    settings.push_back(std::move(setting));
+  }
+  return settings;
+}
+
+/// The names the uniforms a program derives usually go by, when a rubric lists none.
+std::vector<std::string> defaultRoleNames(Role role) {
+  switch (role) {
+    case Role::NormalMatrix: return {"NormalMatrix", "normalMatrix", "NM", "matNormal", "normalMat", "MatriuNormal"};
+    case Role::ModelView: return {"modelView", "ModelView", "MV", "modelViewMatrix", "viewModel"};
+    case Role::ModelViewProjection: return {"MVP", "mvp", "modelViewProjection", "PVM", "pvm"};
+    case Role::LightPositionEye:
+      return {"posFocusSCO", "focusSCO", "posFocusObs", "posFocoSCO", "posicioFocusSCO", "lightPosEye",
+              "lightPosView", "posFocusEye"};
+    default: return {};
+  }
+}
+
 void readInterface(Reader& r, const toml::table& root, Rubric& rubric) {
   rubric.roles.clear();
   for (Role role : allRoles()) rubric.roles.push_back({role, {}, true});
@@ -226,37 +267,17 @@ void readInterface(Reader& r, const toml::table& root, Rubric& rubric) {
   r.onlyKeys(*t, "interface",
              {"position", "normal", "material_ambient", "material_diffuse", "material_specular",
               "material_shininess", "projection", "view", "model", "light_position", "light_colour",
-              "ambient_light", "output_colour", "camera_position", "optional", "uniforms"});
+              "ambient_light", "output_colour", "camera_position", "normal_matrix", "model_view",
+              "model_view_projection", "light_position_eye", "optional", "uniforms"});
   for (Role role : allRoles()) {
     RoleSpec& spec = rubric.roles[static_cast<std::size_t>(role)];
-    // The camera position is for shaders that light in world space: a rubric names it only then.
-    const bool needed = role != Role::CameraPosition;
-    spec.names = r.strings(*t, "interface", roleKey(role), needed).value_or(std::vector<std::string>{});
-    if (spec.names.empty()) spec.required = false;
+    // The camera position is for shaders that light in world space, and the uniforms the program derives are
+    // found by what they do: a rubric names them only to add names (the defaults are defaultRoleNames()).
+    const bool needed = role != Role::CameraPosition && !isDerivedRole(role);
+    spec.names = r.strings(*t, "interface", roleKey(role), needed).value_or(defaultRoleNames(role));
+    if (spec.names.empty() || isDerivedRole(role)) spec.required = false;
   }
-  if (const toml::node* uniforms = t->get("uniforms")) {
-    const toml::table* table = uniforms->as_table();
-    if (table == nullptr) {
-      r.error(uniforms, "'interface.uniforms' must be a table of name = value", "e.g. uniforms = { stripes = 4 }");
-    } else {
-      for (const auto& [key, value] : *table) {
-        UniformSetting setting{std::string(key.str()), {}};
-        if (const std::optional<bool> flag = value.value_exact<bool>()) {
-          setting.value = {*flag ? 1.0 : 0.0};
-        } else if (value.is_number()) {
-          setting.value = {value.value<double>().value_or(0.0)};
-        } else if (const toml::array* array = value.as_array(); array != nullptr && (array->size() == 3 || array->size() == 4)) {
-          for (const toml::node& item : *array) setting.value.push_back(item.value<double>().value_or(std::nan("")));
-        }
-        if (setting.value.empty() || std::any_of(setting.value.begin(), setting.value.end(),
-                                                 [](double v) { return !std::isfinite(v); })) {
-          r.error(&value, "'interface.uniforms." + setting.name + "' must be a number, true/false, or 3 or 4 numbers");
-          continue;
-        }
-        rubric.uniforms.push_back(std::move(setting));
-      }
-    }
-  }
+  if (const toml::node* uniforms = t->get("uniforms")) rubric.uniforms = readUniformSettings(r, *uniforms, "interface.uniforms");
   if (std::optional<std::vector<std::string>> optional = r.strings(*t, "interface", "optional", false)) {
     for (const std::string& key : *optional) {
       if (std::optional<Role> role = parseRoleKey(key)) {
@@ -272,16 +293,31 @@ void readInterface(Reader& r, const toml::table& root, Rubric& rubric) {
 void readLight(Reader& r, const toml::table& root, Rubric& rubric) {
   const toml::table* t = r.table(root, "", "light", true);
   if (t == nullptr) return;
-  r.onlyKeys(*t, "light", {"space", "position", "colour", "ambient", "from"});
+  r.onlyKeys(*t, "light", {"space", "position", "colour", "ambient", "from", "fixed", "sent_in_eye_space"});
+  if (const toml::node* flag = t->get("sent_in_eye_space")) {
+    if (!flag->is_boolean()) r.error(flag, "'light.sent_in_eye_space' must be true or false");
+    rubric.lightMayBeSentInEyeSpace = flag->value_or(true);
+  }
   if (std::optional<std::string> from = r.string(*t, "light", "from", false)) {
-    if (*from == "harness") {
-      rubric.lightFrom = Rubric::LightFrom::Harness;
-    } else if (*from == "rubric") {
-      rubric.lightFrom = Rubric::LightFrom::Rubric;
-    } else {
+    if (*from == "rubric") {
+      rubric.fixedLight = {true, true, true};
+    } else if (*from != "harness") {
       r.error(t->get("from"), "'light.from' is \"" + *from + "\"",
               "use \"harness\" (the harness moves and colours the light) or \"rubric\" (the light is fixed at the "
               "rubric's values, which the shader must hold)");
+    }
+  }
+  if (std::optional<std::vector<std::string>> fixed = r.strings(*t, "light", "fixed", false)) {
+    for (const std::string& value : *fixed) {
+      if (value == "position") {
+        rubric.fixedLight.position = true;
+      } else if (value == "colour") {
+        rubric.fixedLight.colour = true;
+      } else if (value == "ambient") {
+        rubric.fixedLight.ambient = true;
+      } else {
+        r.error(t->get("fixed"), "'light.fixed' names '" + value + "'", "use \"position\", \"colour\" or \"ambient\"");
+      }
     }
   }
   if (std::optional<std::string> space = r.string(*t, "light", "space", true)) {
@@ -315,7 +351,7 @@ void readScenarios(Reader& r, const toml::table& root, Rubric& rubric) {
         const toml::table& e = *item.as_table();
         const std::string path = "scenarios.extra";
         r.onlyKeys(e, path, {"id", "description", "from", "tags", "camera", "light_position", "light_colour", "ambient",
-                             "scale", "shininess", "no_specular"});
+                             "scale", "shininess", "no_specular", "uniforms"});
         scene::ScenarioChange change;
         change.id = r.string(e, path, "id", true).value_or("");
         if (std::find(ids.begin(), ids.end(), change.id) != ids.end()) {
@@ -346,6 +382,10 @@ void readScenarios(Reader& r, const toml::table& root, Rubric& rubric) {
         if (const toml::node* flag = e.get("no_specular")) {
           if (!flag->is_boolean()) r.error(flag, "'scenarios.extra.no_specular' must be true or false");
           change.noSpecular = flag->value_or(false);
+        }
+        if (const toml::node* uniforms = e.get("uniforms")) {
+          for (UniformSetting& u : readUniformSettings(r, *uniforms, path + ".uniforms"))
+            change.uniforms.push_back({std::move(u.name), std::move(u.value)});
         }
         rubric.extraScenarios.push_back(std::move(change));
       }

@@ -28,12 +28,21 @@ constexpr std::array<RoleInfo, kRoleCount> kRoles{{
     {Role::AmbientLight, "ambient_light", "ambient light colour"},
     {Role::OutputColour, "output_colour", "output colour"},
     {Role::CameraPosition, "camera_position", "camera position uniform"},
+    {Role::NormalMatrix, "normal_matrix", "normal matrix uniform (NormalMatrix)"},
+    {Role::ModelView, "model_view", "model-view matrix uniform (view * TG)"},
+    {Role::ModelViewProjection, "model_view_projection", "model-view-projection matrix uniform (proj * view * TG)"},
+    {Role::LightPositionEye, "light_position_eye", "light position in eye space"},
 }};
 
 }  // namespace
 
 const char* roleKey(Role role) { return kRoles[static_cast<std::size_t>(role)].key; }
 const char* roleDescription(Role role) { return kRoles[static_cast<std::size_t>(role)].description; }
+
+bool isDerivedRole(Role role) {
+  return role == Role::NormalMatrix || role == Role::ModelView || role == Role::ModelViewProjection ||
+         role == Role::LightPositionEye;
+}
 
 std::optional<Role> parseRoleKey(std::string_view key) {
   for (const RoleInfo& info : kRoles)
@@ -65,7 +74,7 @@ std::vector<Scenario> rubricScenarios(const Rubric& rubric, const scene::Harness
   const auto named = [](const Scenario& s, const std::vector<std::string>& names) {
     return std::any_of(names.begin(), names.end(), [&](const std::string& n) { return n == s.id || s.hasTag(n); });
   };
-  const bool fixedLight = rubric.lightFrom == Rubric::LightFrom::Rubric;
+  const Rubric::FixedLight& fixed = rubric.fixedLight;
   std::vector<Scenario> all = scene::defaultScenarios(scene, rubric.light, rubric.lightSpace);
   for (const scene::ScenarioChange& change : rubric.extraScenarios) {
     // The loader checked that `from` names a scenario of the set.
@@ -73,7 +82,9 @@ std::vector<Scenario> rubricScenarios(const Rubric& rubric, const scene::Harness
     all.push_back(scene::changedScenario(all[from.value_or(0)], change));
   }
   return scene::selectScenarios(all, [&](const Scenario& s) {
-    if (fixedLight && (s.hasTag("light-position") || s.hasTag("light-colour") || s.hasTag("ambient"))) return false;
+    if ((fixed.position && s.hasTag("light-position")) || (fixed.colour && s.hasTag("light-colour")) ||
+        (fixed.ambient && s.hasTag("ambient")))
+      return false;
     if (!rubric.scenariosOnly.empty() && !named(s, rubric.scenariosOnly)) return false;
     return !named(s, rubric.scenariosExclude);
   });
@@ -83,7 +94,10 @@ model::ReferenceSettings referenceSettings(const Rubric& rubric, const model::Li
   model::ReferenceSettings settings;
   settings.model = rubric.lightingModel;
   settings.lightSpace = rubric.lightSpace;
-  if (rubric.lightFrom == Rubric::LightFrom::Harness) settings.constants = constants;
+  settings.constants = constants;
+  if (rubric.fixedLight.position) settings.constants.position.reset();
+  if (rubric.fixedLight.colour) settings.constants.colour.reset();
+  if (rubric.fixedLight.ambient) settings.constants.ambient.reset();
   settings.rubricLight = rubric.light;
   return settings;
 }

@@ -31,8 +31,20 @@ enum class Role {
   AmbientLight,       ///< uniform vec3, or a constant: llumAmbient
   OutputColour,       ///< out vec3/vec4: fcolor
   CameraPosition,     ///< uniform vec3: the camera in world space, for shaders that light in world space
+  // Uniforms the student's C++ program derives from the others and sends (the harness computes them per
+  // object and scenario when the shader has them):
+  NormalMatrix,         ///< uniform mat3 inverse(transpose(mat3(view * TG))), or the mat4 inverse(transpose(view * TG))
+  ModelView,            ///< uniform mat4 view * TG
+  ModelViewProjection,  ///< uniform mat4 proj * view * TG
+  /// uniform vec3/vec4: the light position sent already in eye space (view * posFocus for a scene light), which
+  /// the lab allows once the light is a uniform; for a camera light the rubric's own eye-space position
+  LightPositionEye,
 };
-inline constexpr std::size_t kRoleCount = 14;
+inline constexpr std::size_t kRoleCount = 18;
+
+/// Whether the harness computes `role`'s value from the others (NormalMatrix, ModelView, ...): the student's
+/// program would.
+bool isDerivedRole(Role role);
 
 /// The rubric key of a role ("light_position") and a phrase for students ("the light position").
 const char* roleKey(Role role);
@@ -42,8 +54,12 @@ std::array<Role, kRoleCount> allRoles();
 
 struct RoleSpec {
   Role role = Role::Position;
-  std::vector<std::string> names;  ///< accepted names, preferred first
-  bool required = true;            ///< a required role the shader lacks is an interface error
+  /// Names that bind a variable to the role at once, preferred first. Names are hints, never requirements:
+  /// a variable under another name is bound by what it does (bind/ and probe/).
+  std::vector<std::string> names;
+  /// A required role the shader truly lacks (the position and normal inputs, the output colour: nothing of
+  /// the shader plays it) is an interface error; every other missing role is graded, as the mistake it is.
+  bool required = true;
 };
 
 /// The value the harness gives a uniform that is no role (exam variants add a toggle, a stripe count...).
@@ -110,11 +126,25 @@ struct Rubric {
   std::vector<UniformSetting> uniforms;        ///< values for extra uniforms; others are set to 0
   LightSpace lightSpace = LightSpace::World;
   Light light;                                 ///< the base scenario's light
-  /// Where the light values come from. Harness: the harness drives the shader's light uniforms through the
-  /// scenarios (light values the shader holds as constants are graded with the shader's own values).
-  /// Rubric: the light is fixed at `light` for every scenario and the reference uses it whatever the shader
-  /// holds (an exercise that asks for a given light, e.g. at (1, 0, 1) in world space, as constants).
-  enum class LightFrom { Harness, Rubric } lightFrom = LightFrom::Harness;
+  /// Whether the program may send the light position already in eye space (view * posFocus), as the lab allows
+  /// once the light is a uniform ("podríem passar el uniform de posició directament ja en SCO"): a light
+  /// uniform under a name the rubric gives for light_position_eye, or under a name it does not know that the
+  /// shader uses as an eye-space position, is then driven with the eye-space value. A uniform under a
+  /// light_position name (the skeleton's `posFocus`) is always driven in the rubric's light space, as the
+  /// skeleton's program sends it. For a world-space light only.
+  bool lightMayBeSentInEyeSpace = true;
+  /// Which light values the exercise fixes at `light`'s (light.fixed; light.from = "rubric" fixes all three). The
+  /// harness then keeps that value in every scenario (the scenarios that change it are left out) and the
+  /// reference uses it whatever the shader holds: an exercise that asks for a given light (at (1, 0, 1) in world
+  /// space as constants; a camera light at the eye), so that a constant placed elsewhere is the mistake it is.
+  /// The values not fixed come from the harness: the scenarios move and colour the light through the shader's
+  /// uniforms, and a value the shader holds as a constant is graded with the shader's own value.
+  struct FixedLight {
+    bool position = false;
+    bool colour = false;
+    bool ambient = false;
+    bool any() const { return position || colour || ambient; }
+  } fixedLight;
   std::string scenarioSet = "default";
   std::vector<std::string> scenariosOnly;     ///< keep only scenarios with one of these ids or tags (empty: all)
   std::vector<std::string> scenariosExclude;  ///< drop scenarios with one of these ids or tags

@@ -2,6 +2,8 @@
 
 #include "grader/glsl/info_log.h"
 
+#include <algorithm>
+
 namespace grader::run {
 namespace {
 
@@ -39,9 +41,15 @@ std::optional<gl::UniformValue> extraValue(GlslType type, const std::vector<doub
   }
 }
 
+/// A uniform's value from numbers as the rubric writes them, for the uniform's declared type.
+std::optional<gl::UniformValue> overrideValue(GlslType type, const std::vector<double>& value) {
+  return extraValue(type, value);
+}
+
 class BatchBuilder {
  public:
-  BatchBuilder(const bind::Binding& binding, const scene::HarnessScene& scene) : binding_(binding), scene_(scene) {
+  BatchBuilder(const bind::Binding& binding, const scene::HarnessScene& scene, LightSpace lightSpace)
+      : binding_(binding), scene_(scene), lightSpace_(lightSpace) {
     for (const scene::HarnessObject& object : scene.objects) {
       geometry_.push_back({flatten(object.mesh.positions), flatten(object.mesh.normals)});
     }
@@ -76,10 +84,27 @@ class BatchBuilder {
     addUniform(batch, Role::Model, glm::mat4(pose.model));
     addUniform(batch, Role::LightPosition,
                vectorValue(scenario.light.position, binding_.of(Role::LightPosition).type));
-    addUniform(batch, Role::LightColour, glm::vec3(scenario.light.colour));
-    addUniform(batch, Role::AmbientLight, glm::vec3(scenario.light.ambient));
+    addUniform(batch, Role::LightColour, vectorValue(scenario.light.colour, binding_.of(Role::LightColour).type));
+    addUniform(batch, Role::AmbientLight, vectorValue(scenario.light.ambient, binding_.of(Role::AmbientLight).type));
+
+    // What the student's program would derive and send.
+    const glm::dmat4 modelView = scenario.view * pose.model;
+    const glm::dmat4 normalMatrix4 = glm::inverse(glm::transpose(modelView));
+    addUniform(batch, Role::NormalMatrix, binding_.of(Role::NormalMatrix).type == GlslType::Mat3
+                                              ? gl::UniformValue(glm::mat3(glm::inverse(glm::transpose(glm::dmat3(modelView)))))
+                                              : gl::UniformValue(glm::mat4(normalMatrix4)));
+    addUniform(batch, Role::ModelView, glm::mat4(modelView));
+    addUniform(batch, Role::ModelViewProjection, glm::mat4(scenario.projection * modelView));
+    const glm::dvec3 lightEye = lightSpace_ == LightSpace::Eye
+                                    ? scenario.light.position
+                                    : glm::dvec3(scenario.view * glm::dvec4(scenario.light.position, 1.0));
+    addUniform(batch, Role::LightPositionEye, vectorValue(lightEye, binding_.of(Role::LightPositionEye).type));
+
     for (const bind::ExtraUniform& extra : binding_.extraUniforms) {
-      if (std::optional<gl::UniformValue> v = extraValue(extra.type, extra.value)) batch.uniforms.push_back({extra.name, *v});
+      const auto scenarioValue = std::find_if(scenario.uniforms.begin(), scenario.uniforms.end(),
+                                              [&](const UniformOverride& u) { return u.name == extra.name; });
+      const std::vector<double>& value = scenarioValue != scenario.uniforms.end() ? scenarioValue->value : extra.value;
+      if (std::optional<gl::UniformValue> v = overrideValue(extra.type, value)) batch.uniforms.push_back({extra.name, *v});
     }
     return batch;
   }
@@ -110,6 +135,7 @@ class BatchBuilder {
 
   const bind::Binding& binding_;
   const scene::HarnessScene& scene_;
+  LightSpace lightSpace_;
   std::vector<Geometry> geometry_;
 };
 
@@ -145,16 +171,29 @@ std::string harnessFragmentShader(const std::string& name, GlslType type) {
          "}\n";
 }
 
-gl::ProgramSource harnessProgram(const std::string& vertexSource, const bind::Binding& binding) {
+std::vector<InterfaceVariable> capturedOutputs(const bind::Binding& binding) {
   const bind::RoleBinding& output = binding.of(Role::OutputColour);
-  return {withVersionDirective(vertexSource), harnessFragmentShader(output.name, output.type),
-          {output.name, "gl_Position"}};
+  if (output.kind == bind::BindingKind::Output) return {{output.name, output.type, glslTypeName(output.type), output.line, output.live}};
+  std::vector<InterfaceVariable> outputs;
+  for (const InterfaceVariable& out : binding.outputs)
+    if (out.live) outputs.push_back(out);
+  return outputs;
+}
+
+gl::ProgramSource harnessProgram(const std::string& vertexSource, const bind::Binding& binding) {
+  const std::vector<InterfaceVariable> outputs = capturedOutputs(binding);
+  gl::ProgramSource source{withVersionDirective(vertexSource), "", {}};
+  if (!outputs.empty()) source.fragment = harnessFragmentShader(outputs.front().name, outputs.front().type);
+  for (const InterfaceVariable& out : outputs) source.capturedVaryings.push_back(out.name);
+  source.capturedVaryings.push_back("gl_Position");
+  return source;
 }
 
 std::vector<std::vector<gl::DrawBatch>> harnessDrawBatches(const bind::Binding& binding,
                                                            const scene::HarnessScene& scene,
-                                                           const std::vector<Scenario>& scenarios) {
-  const BatchBuilder builder(binding, scene);
+                                                           const std::vector<Scenario>& scenarios,
+                                                           LightSpace lightSpace) {
+  const BatchBuilder builder(binding, scene, lightSpace);
   std::vector<std::vector<gl::DrawBatch>> batches(scenarios.size());
   for (std::size_t s = 0; s < scenarios.size(); ++s)
     for (std::size_t o = 0; o < scene.objects.size(); ++o) batches[s].push_back(builder.build(scenarios[s], o));
@@ -180,49 +219,95 @@ void explainMissingCapture(Diagnostic& d) {
 
 }  // namespace
 
-HarnessRun runScenarios(gl::GlBackend& backend, const std::string& vertexSource, const std::string& file,
-                        const bind::Binding& binding, const scene::HarnessScene& scene,
-                        const std::vector<Scenario>& scenarios, const RunStageListener& onStage) {
-  HarnessRun run;
-  onStage("gl-compile");
-  const gl::ProgramBuild build = backend.buildProgram(harnessProgram(vertexSource, binding));
-  if (!build.program) {
-    run.status = RunStatus::GlRejected;
-    run.diagnostics = glsl::parseMesaLog(build.vertexLog, file);
-    Diagnostics link = glsl::parseMesaLog(build.linkLog, file);
-    for (Diagnostic& d : link) explainMissingCapture(d);
-    run.diagnostics.insert(run.diagnostics.end(), link.begin(), link.end());
-    if (run.diagnostics.empty())
-      run.diagnostics.push_back({Severity::Error, {file, 0, 0}, "the GL compiler rejected the shader", ""});
-    return run;
+ProgramBuildOutcome buildHarnessProgram(gl::GlBackend& backend, const std::string& vertexSource,
+                                        const std::string& file, const bind::Binding& binding) {
+  ProgramBuildOutcome outcome;
+  const gl::ProgramSource source = harnessProgram(vertexSource, binding);
+  const gl::ProgramBuild build = backend.buildProgram(source);
+  if (build.program) {
+    outcome.program = BuiltProgram{*build.program, capturedOutputs(binding)};
+    return outcome;
   }
+  outcome.diagnostics = glsl::parseMesaLog(build.vertexLog, file);
+  Diagnostics link = glsl::parseMesaLog(build.linkLog, file);
+  for (Diagnostic& d : link) explainMissingCapture(d);
+  outcome.diagnostics.insert(outcome.diagnostics.end(), link.begin(), link.end());
+  if (outcome.diagnostics.empty())
+    outcome.diagnostics.push_back({Severity::Error, {file, 0, 0}, "the GL compiler rejected the shader", ""});
+  return outcome;
+}
 
-  onStage("gl-draw");
-  const std::vector<std::vector<gl::DrawBatch>> batches = harnessDrawBatches(binding, scene, scenarios);
+Result<std::vector<CapturedScenario>> captureScenarios(gl::GlBackend& backend, const BuiltProgram& program,
+                                                       const bind::Binding& binding, const scene::HarnessScene& scene,
+                                                       const std::vector<Scenario>& scenarios, LightSpace lightSpace) {
+  std::vector<CapturedScenario> captured;
+  captured.reserve(scenarios.size());
+  const std::vector<std::vector<gl::DrawBatch>> batches = harnessDrawBatches(binding, scene, scenarios, lightSpace);
   for (const std::vector<gl::DrawBatch>& scenarioBatches : batches) {
-    VertexOutputs outputs;
-    outputs.colour.reserve(scene.vertexCount());
-    outputs.clipPosition.reserve(scene.vertexCount());
+    CapturedScenario scenario;
+    scenario.colours.resize(program.outputs.size());
+    for (std::vector<glm::dvec3>& c : scenario.colours) c.reserve(scene.vertexCount());
+    scenario.clipPositions.reserve(scene.vertexCount());
     for (const gl::DrawBatch& batch : scenarioBatches) {
-      Result<gl::Capture> capture = backend.capture(*build.program, batch);
-      if (!capture) {
-        run.status = RunStatus::DrawFailed;
-        run.diagnostics = capture.diagnostics();
-        backend.releaseProgram(*build.program);
-        return run;
+      Result<gl::Capture> capture = backend.capture(program.id, batch);
+      if (!capture) return capture.failure();
+      for (std::size_t o = 0; o < program.outputs.size(); ++o) {
+        const gl::CapturedVarying& colour = capture->varyings[o];
+        for (int v = 0; v < capture->vertexCount; ++v) {
+          const float* c = &colour.values[static_cast<std::size_t>(v * colour.components)];
+          scenario.colours[o].emplace_back(c[0], colour.components > 1 ? c[1] : 0.0f, colour.components > 2 ? c[2] : 0.0f);
+        }
       }
-      const gl::CapturedVarying& colour = capture->varyings[0];
-      const gl::CapturedVarying& position = capture->varyings[1];
+      const gl::CapturedVarying& position = capture->varyings.back();
       for (int v = 0; v < capture->vertexCount; ++v) {
-        const float* c = &colour.values[static_cast<std::size_t>(v * colour.components)];
         const float* p = &position.values[static_cast<std::size_t>(v * position.components)];
-        outputs.colour.emplace_back(c[0], colour.components > 1 ? c[1] : 0.0f, colour.components > 2 ? c[2] : 0.0f);
-        outputs.clipPosition.emplace_back(p[0], p[1], p[2], p[3]);
+        scenario.clipPositions.emplace_back(p[0], p[1], p[2], p[3]);
       }
     }
-    run.outputs.push_back(std::move(outputs));
+    captured.push_back(std::move(scenario));
   }
-  backend.releaseProgram(*build.program);
+  return captured;
+}
+
+VertexOutputs outputsOf(const CapturedScenario& captured, std::size_t output) {
+  VertexOutputs outputs;
+  outputs.colour = captured.colours[output];
+  outputs.clipPosition = captured.clipPositions;
+  return outputs;
+}
+
+HarnessRun runScenarios(gl::GlBackend& backend, const BuiltProgram& program, const bind::Binding& binding,
+                        const scene::HarnessScene& scene, const std::vector<Scenario>& scenarios, LightSpace lightSpace) {
+  HarnessRun run;
+  std::size_t output = 0;
+  const bind::RoleBinding& bound = binding.of(Role::OutputColour);
+  for (std::size_t o = 0; o < program.outputs.size(); ++o)
+    if (program.outputs[o].name == bound.name) output = o;
+  Result<std::vector<CapturedScenario>> captured = captureScenarios(backend, program, binding, scene, scenarios, lightSpace);
+  if (!captured) {
+    run.status = RunStatus::DrawFailed;
+    run.diagnostics = captured.diagnostics();
+    return run;
+  }
+  for (const CapturedScenario& c : *captured) run.outputs.push_back(outputsOf(c, output));
+  return run;
+}
+
+HarnessRun runScenarios(gl::GlBackend& backend, const std::string& vertexSource, const std::string& file,
+                        const bind::Binding& binding, const scene::HarnessScene& scene,
+                        const std::vector<Scenario>& scenarios, LightSpace lightSpace,
+                        const RunStageListener& onStage) {
+  onStage("gl-compile");
+  const ProgramBuildOutcome build = buildHarnessProgram(backend, vertexSource, file, binding);
+  if (!build.program) {
+    HarnessRun run;
+    run.status = RunStatus::GlRejected;
+    run.diagnostics = build.diagnostics;
+    return run;
+  }
+  onStage("gl-draw");
+  HarnessRun run = runScenarios(backend, *build.program, binding, scene, scenarios, lightSpace);
+  backend.releaseProgram(build.program->id);
   return run;
 }
 

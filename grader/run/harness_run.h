@@ -4,6 +4,7 @@
 /// Runs only in the worker process.
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,22 +38,66 @@ struct HarnessRun {
   std::vector<VertexOutputs> outputs;  ///< one per scenario when Ok
 };
 
+/// The output colours the harness captures: the bound one, or (when the name settles none) every `out`
+/// vec3/vec4 the shader writes, so that the probes can tell which is the colour.
+std::vector<InterfaceVariable> capturedOutputs(const bind::Binding& binding);
+
 /// The program the harness builds for a vertex-lit submission: its vertex shader (with a #version), the
-/// harness fragment shader, and the captured varyings {output colour, gl_Position}.
+/// harness fragment shader (showing the first captured output), and the captured varyings: every captured
+/// output colour, then gl_Position.
 gl::ProgramSource harnessProgram(const std::string& vertexSource, const bind::Binding& binding);
 
 /// The draws of every scenario, one per harness object (in scene order), with the binding's names:
-/// attributes (positions, normals, per-vertex materials) and uniforms (matrices, light, extra uniforms = 0).
+/// attributes (positions, normals, per-vertex materials) and uniforms (matrices, light, the uniforms the program
+/// would derive (NormalMatrix, view * TG, the light in eye space), extra uniforms at the rubric's value, the
+/// scenario's own values, else 0). `lightSpace` is the space the scenarios' light positions are given in.
 std::vector<std::vector<gl::DrawBatch>> harnessDrawBatches(const bind::Binding& binding,
                                                            const scene::HarnessScene& scene,
-                                                           const std::vector<Scenario>& scenarios);
+                                                           const std::vector<Scenario>& scenarios,
+                                                           LightSpace lightSpace);
+
+/// A student's program, built once, run with any binding (the probes try several; the scenarios use the one
+/// they settle on).
+struct BuiltProgram {
+  gl::ProgramId id = 0;
+  std::vector<InterfaceVariable> outputs;  ///< the captured output colours, in capture order
+};
+
+struct ProgramBuildOutcome {
+  std::optional<BuiltProgram> program;
+  Diagnostics diagnostics;  ///< the GL's errors, in the student's terms, when it rejected the shader
+};
+
+/// Compiles `vertexSource` (from `file`) with the harness fragment shader, capturing what `binding` says.
+ProgramBuildOutcome buildHarnessProgram(gl::GlBackend& backend, const std::string& vertexSource,
+                                        const std::string& file, const bind::Binding& binding);
+
+/// One scenario's captures: each captured output colour's values (BuiltProgram::outputs order) and gl_Position.
+struct CapturedScenario {
+  std::vector<std::vector<glm::dvec3>> colours;
+  std::vector<glm::dvec4> clipPositions;
+};
+
+/// Draws every scenario with `binding` and captures it. Fails with the GL's error.
+Result<std::vector<CapturedScenario>> captureScenarios(gl::GlBackend& backend, const BuiltProgram& program,
+                                                       const bind::Binding& binding, const scene::HarnessScene& scene,
+                                                       const std::vector<Scenario>& scenarios, LightSpace lightSpace);
+
+/// The outputs of one captured scenario as the grader compares them: the colour `output` (an index of
+/// BuiltProgram::outputs) and gl_Position.
+VertexOutputs outputsOf(const CapturedScenario& captured, std::size_t output);
 
 /// Told "gl-compile" before the GL compiles the shader and "gl-draw" before the first draw.
 using RunStageListener = std::function<void(const std::string& stage)>;
 
+/// Runs every scenario with `binding` on a program built by buildHarnessProgram (and releases nothing).
+HarnessRun runScenarios(gl::GlBackend& backend, const BuiltProgram& program, const bind::Binding& binding,
+                        const scene::HarnessScene& scene, const std::vector<Scenario>& scenarios, LightSpace lightSpace);
+
 /// Compiles `vertexSource` (from `file`) with the harness fragment shader and runs every scenario.
 HarnessRun runScenarios(gl::GlBackend& backend, const std::string& vertexSource, const std::string& file,
                         const bind::Binding& binding, const scene::HarnessScene& scene,
-                        const std::vector<Scenario>& scenarios, const RunStageListener& onStage);
+                        const std::vector<Scenario>& scenarios, LightSpace lightSpace,
+                        const RunStageListener& onStage);
 
 }  // namespace grader::run

@@ -73,18 +73,24 @@ json interfaceJson(const ShaderInterface& s) {
   for (const ConstantGlobal& c : s.constants)
     constants.push_back({{"name", c.name}, {"type", glslTypeName(c.type)}, {"value", c.value}, {"line", c.line},
                          {"const", c.isConst}});
+  json codeConstants = json::array();
+  for (const CodeConstant& c : s.codeConstants)
+    codeConstants.push_back({{"type", glslTypeName(c.type)}, {"value", c.value}, {"line", c.line}});
   return {{"inputs", variablesJson(s.inputs)},
           {"uniforms", variablesJson(s.uniforms)},
           {"outputs", variablesJson(s.outputs)},
-          {"constants", constants}};
+          {"constants", constants},
+          {"codeConstants", codeConstants}};
 }
 
 ShaderInterface interfaceFrom(const json& j) {
-  ShaderInterface s{variablesFrom(j.at("inputs")), variablesFrom(j.at("uniforms")), variablesFrom(j.at("outputs")), {}};
+  ShaderInterface s{variablesFrom(j.at("inputs")), variablesFrom(j.at("uniforms")), variablesFrom(j.at("outputs")), {}, {}};
   for (const json& c : j.at("constants"))
     s.constants.push_back({c.at("name").get<std::string>(), typeFrom(c.at("type")),
                            c.at("value").get<std::vector<double>>(), c.at("line").get<int>(),
                            c.at("const").get<bool>()});
+  for (const json& c : j.at("codeConstants"))
+    s.codeConstants.push_back({typeFrom(c.at("type")), c.at("value").get<std::vector<double>>(), c.at("line").get<int>()});
   return s;
 }
 
@@ -118,10 +124,12 @@ json bindingJson(const bind::Binding& b) {
   json roles = json::array();
   for (const bind::RoleBinding& r : b.roles)
     roles.push_back({{"role", rubric::roleKey(r.role)}, {"kind", bind::bindingKindName(r.kind)}, {"name", r.name},
-                     {"type", glslTypeName(r.type)}, {"live", r.live}, {"constant", r.constant}, {"line", r.line}});
+                     {"type", glslTypeName(r.type)}, {"live", r.live}, {"constant", r.constant}, {"line", r.line},
+                     {"evidence", bind::evidenceName(r.evidence)}});
   json extras = json::array();
   for (const bind::ExtraUniform& e : b.extraUniforms)
-    extras.push_back({{"name", e.name}, {"type", glslTypeName(e.type)}, {"line", e.line}, {"value", e.value}});
+    extras.push_back({{"name", e.name}, {"type", glslTypeName(e.type)}, {"line", e.line}, {"value", e.value},
+                      {"live", e.live}});
   return {{"roles", roles}, {"extraUniforms", extras}, {"notes", diagnosticsJson(b.notes)}};
 }
 
@@ -139,12 +147,15 @@ bind::Binding bindingFrom(const json& j) {
     rb.live = r.at("live").get<bool>();
     rb.constant = r.at("constant").get<std::vector<double>>();
     rb.line = r.at("line").get<int>();
+    const std::string evidence = r.at("evidence").get<std::string>();
+    for (bind::Evidence e : {bind::Evidence::None, bind::Evidence::Name, bind::Evidence::Experiment, bind::Evidence::Hint})
+      if (evidence == bind::evidenceName(e)) rb.evidence = e;
     b.roles.push_back(std::move(rb));
   }
   if (b.roles.size() != rubric::kRoleCount) throw std::runtime_error("binding does not list every role");
   for (const json& e : j.at("extraUniforms"))
     b.extraUniforms.push_back({e.at("name").get<std::string>(), typeFrom(e.at("type")), e.at("line").get<int>(),
-                               e.at("value").get<std::vector<double>>()});
+                               e.at("value").get<std::vector<double>>(), e.at("live").get<bool>()});
   b.notes = diagnosticsFrom(j.at("notes"));
   return b;
 }
@@ -170,34 +181,96 @@ const char* workerStatusName(WorkerStatus status) {
   return "internal-error";
 }
 
+namespace {
+
+json lightJson(const Light& l) {
+  return {{"position", vec3Json(l.position)}, {"colour", vec3Json(l.colour)}, {"ambient", vec3Json(l.ambient)}};
+}
+Light lightFrom(const json& j) { return {vec3From(j.at("position")), vec3From(j.at("colour")), vec3From(j.at("ambient"))}; }
+
+json scenarioJson(const Scenario& s) {
+  json objects = json::array();
+  for (const ObjectPose& o : s.objects)
+    objects.push_back({{"model", matrixJson(o.model)},
+                       {"ambient", vec3Json(o.material.ambient)},
+                       {"diffuse", vec3Json(o.material.diffuse)},
+                       {"specular", vec3Json(o.material.specular)},
+                       {"shininess", o.material.shininess}});
+  json uniforms = json::array();
+  for (const UniformOverride& u : s.uniforms) uniforms.push_back({{"name", u.name}, {"value", u.value}});
+  return {{"id", s.id},
+          {"view", matrixJson(s.view)},
+          {"projection", matrixJson(s.projection)},
+          {"light", lightJson(s.light)},
+          {"objects", objects},
+          {"uniforms", uniforms}};
+}
+
+Scenario scenarioFrom(const json& js) {
+  Scenario s;
+  s.id = js.at("id").get<std::string>();
+  s.view = matrixFrom(js.at("view"));
+  s.projection = matrixFrom(js.at("projection"));
+  s.light = lightFrom(js.at("light"));
+  for (const json& o : js.at("objects"))
+    s.objects.push_back({matrixFrom(o.at("model")),
+                         {vec3From(o.at("ambient")), vec3From(o.at("diffuse")), vec3From(o.at("specular")),
+                          o.at("shininess").get<double>()}});
+  for (const json& u : js.at("uniforms"))
+    s.uniforms.push_back({u.at("name").get<std::string>(), u.at("value").get<std::vector<double>>()});
+  return s;
+}
+
+json probeSettingsJson(const probe::ProbeSettings& p) {
+  json models = json::array();
+  for (const model::LightingModel m : p.models) models.push_back(model::lightingModelName(m));
+  return {{"models", models},
+          {"lightSpace", lightSpaceName(p.lightSpace)},
+          {"fixed", {p.fixedPosition, p.fixedColour, p.fixedAmbient}},
+          {"rubricLight", lightJson(p.rubricLight)},
+          {"lightMayBeSentInEyeSpace", p.lightMayBeSentInEyeSpace},
+          {"tolerances", {p.tolerances.colour, p.tolerances.position, p.tolerances.vertexShare}}};
+}
+
+probe::ProbeSettings probeSettingsFrom(const json& j) {
+  probe::ProbeSettings p;
+  p.models.clear();
+  for (const json& m : j.at("models")) {
+    const std::string name = m.get<std::string>();
+    for (const model::LightingModel known :
+         {model::LightingModel::Lambert, model::LightingModel::Phong, model::LightingModel::BlinnPhong})
+      if (name == model::lightingModelName(known)) p.models.push_back(known);
+  }
+  if (p.models.empty()) throw std::runtime_error("probe settings name no lighting model");
+  p.lightSpace = j.at("lightSpace").get<std::string>() == lightSpaceName(LightSpace::Eye) ? LightSpace::Eye : LightSpace::World;
+  const json& fixed = j.at("fixed");
+  p.fixedPosition = fixed.at(0).get<bool>();
+  p.fixedColour = fixed.at(1).get<bool>();
+  p.fixedAmbient = fixed.at(2).get<bool>();
+  p.rubricLight = lightFrom(j.at("rubricLight"));
+  p.lightMayBeSentInEyeSpace = j.at("lightMayBeSentInEyeSpace").get<bool>();
+  const json& t = j.at("tolerances");
+  p.tolerances = {t.at(0).get<double>(), t.at(1).get<double>(), t.at(2).get<double>()};
+  return p;
+}
+
+}  // namespace
+
 std::string encodeRequest(const WorkerRequest& request) {
   json roles = json::array();
   for (const rubric::RoleSpec& r : request.roles)
     roles.push_back({{"role", rubric::roleKey(r.role)}, {"names", r.names}, {"required", r.required}});
   json scenarios = json::array();
-  for (const Scenario& s : request.scenarios) {
-    json objects = json::array();
-    for (const ObjectPose& o : s.objects)
-      objects.push_back({{"model", matrixJson(o.model)},
-                         {"ambient", vec3Json(o.material.ambient)},
-                         {"diffuse", vec3Json(o.material.diffuse)},
-                         {"specular", vec3Json(o.material.specular)},
-                         {"shininess", o.material.shininess}});
-    scenarios.push_back({{"id", s.id},
-                         {"view", matrixJson(s.view)},
-                         {"projection", matrixJson(s.projection)},
-                         {"light", {{"position", vec3Json(s.light.position)},
-                                    {"colour", vec3Json(s.light.colour)},
-                                    {"ambient", vec3Json(s.light.ambient)}}},
-                         {"objects", objects}});
-  }
+  for (const Scenario& s : request.scenarios) scenarios.push_back(scenarioJson(s));
   json uniforms = json::array();
   for (const rubric::UniformSetting& u : request.uniforms) uniforms.push_back({{"name", u.name}, {"value", u.value}});
   return json{{"shaderFile", request.shaderFile},
               {"displayPath", request.displayPath},
               {"roles", roles},
               {"uniforms", uniforms},
-              {"scenarios", scenarios}}
+              {"scenarios", scenarios},
+              {"probe", probeSettingsJson(request.probe)},
+              {"probeBase", scenarioJson(request.probeBase)}}
       .dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
@@ -214,19 +287,9 @@ Result<WorkerRequest> decodeRequest(std::string_view text) {
     }
     for (const json& u : j.at("uniforms"))
       request.uniforms.push_back({u.at("name").get<std::string>(), u.at("value").get<std::vector<double>>()});
-    for (const json& js : j.at("scenarios")) {
-      Scenario s;
-      s.id = js.at("id").get<std::string>();
-      s.view = matrixFrom(js.at("view"));
-      s.projection = matrixFrom(js.at("projection"));
-      const json& light = js.at("light");
-      s.light = {vec3From(light.at("position")), vec3From(light.at("colour")), vec3From(light.at("ambient"))};
-      for (const json& o : js.at("objects"))
-        s.objects.push_back({matrixFrom(o.at("model")),
-                             {vec3From(o.at("ambient")), vec3From(o.at("diffuse")), vec3From(o.at("specular")),
-                              o.at("shininess").get<double>()}});
-      request.scenarios.push_back(std::move(s));
-    }
+    for (const json& js : j.at("scenarios")) request.scenarios.push_back(scenarioFrom(js));
+    request.probe = probeSettingsFrom(j.at("probe"));
+    request.probeBase = scenarioFrom(j.at("probeBase"));
     return request;
   } catch (const std::exception& e) {
     return fail(std::string("malformed worker request: ") + e.what());
@@ -239,6 +302,8 @@ std::string encodeResult(const WorkerResult& result) {
          {"interface", interfaceJson(result.interface)},
          {"facts", factsJson(result.facts)},
          {"gl", result.glDescription},
+         {"probe", {{"ran", result.probe.ran}, {"explained", result.probe.explained},
+                    {"experiments", result.probe.experiments}}},
          {"timings", {{"validate", result.timings.validateSeconds}, {"run", result.timings.runSeconds}}},
          {"environment",
           {{"glslang", result.environment.glslangVersion}, {"peakResidentKiB", result.environment.peakResidentKiB}}}};
@@ -339,6 +404,9 @@ Result<WorkerResult> decodeResponse(std::string_view stream, std::size_t scenari
         r.interface = interfaceFrom(j.at("interface"));
         r.facts = factsFrom(j.at("facts"));
         r.glDescription = j.at("gl").get<std::string>();
+        const json& probe = j.at("probe");
+        r.probe = {probe.at("experiments").get<std::size_t>(), probe.at("explained").get<bool>(),
+                   probe.at("ran").get<bool>()};
         r.timings = {j.at("timings").at("validate").get<double>(), j.at("timings").at("run").get<double>()};
         r.environment = {j.at("environment").at("glslang").get<std::string>(),
                          j.at("environment").at("peakResidentKiB").get<std::uint64_t>()};

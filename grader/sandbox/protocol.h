@@ -23,6 +23,7 @@
 #include "grader/core/shader_interface.h"
 #include "grader/core/source_facts.h"
 #include "grader/core/vertex_outputs.h"
+#include "grader/probe/settings.h"
 #include "grader/rubric/rubric.h"
 
 namespace grader::sandbox {
@@ -33,6 +34,10 @@ struct WorkerRequest {
   std::vector<rubric::RoleSpec> roles;
   std::vector<rubric::UniformSetting> uniforms;  ///< the rubric's values for extra uniforms
   std::vector<Scenario> scenarios;
+  /// What the binding's experiments need: the reference (rubric's model and light) and the scene they start
+  /// from (the default set's base scenario under the rubric's light).
+  probe::ProbeSettings probe;
+  Scenario probeBase;
 };
 
 enum class WorkerStatus {
@@ -63,6 +68,7 @@ struct WorkerResult {
   ShaderInterface interface;
   SourceFacts facts;  ///< uses, calls and assignments of the code, for source pointers
   std::optional<bind::Binding> binding;
+  probe::ProbeReport probe;  ///< what the binding's experiments did
   std::string glDescription;
   WorkerTimings timings;
   WorkerEnvironment environment;

@@ -7,6 +7,7 @@
 
 #include "grader/bind/binding.h"
 #include "grader/glsl/source.h"
+#include "grader/probe/probe.h"
 #include "grader/run/harness_run.h"
 
 namespace grader::sandbox {
@@ -56,17 +57,17 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
   }
 
   onStage("bind");
-  Result<bind::Binding> binding =
+  Result<bind::Binding> named =
       bind::bindInterface(validation.interface, request.roles, request.displayPath, request.uniforms);
-  if (!binding) {
+  if (!named) {
     result.status = WorkerStatus::InterfaceError;
-    result.diagnostics.insert(result.diagnostics.end(), binding.diagnostics().begin(), binding.diagnostics().end());
+    result.diagnostics.insert(result.diagnostics.end(), named.diagnostics().begin(), named.diagnostics().end());
     return result;
   }
-  result.binding = *binding;
+  bind::Binding binding = std::move(named).value();
   // An output colour declared but never written: the GL would drop it and say only that the harness's
   // capture has nothing to capture. Say what the student did instead.
-  const bind::RoleBinding& output = binding->of(rubric::Role::OutputColour);
+  const bind::RoleBinding& output = binding.of(rubric::Role::OutputColour);
   const bool outputTouched = std::any_of(validation.facts.begin(), validation.facts.end(),
                                          [&](const SourceFact& f) { return f.name == output.name; });
   if (output.kind == bind::BindingKind::Output && !outputTouched) {
@@ -90,10 +91,37 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
     context.backend = std::move(backend).value();
   }
   result.glDescription = context.backend->description();
+  gl::GlBackend& gl = *context.backend;
 
   const Clock::time_point runStart = Clock::now();
-  run::HarnessRun harness = run::runScenarios(*context.backend, text, request.displayPath, *result.binding,
-                                              context.scene, request.scenarios, onStage);
+  onStage("gl-compile");
+  const run::ProgramBuildOutcome build = run::buildHarnessProgram(gl, text, request.displayPath, binding);
+  if (!build.program) {
+    result.status = WorkerStatus::GlRejected;
+    result.diagnostics.insert(result.diagnostics.end(), build.diagnostics.begin(), build.diagnostics.end());
+    return result;
+  }
+  onStage("gl-draw");
+  const LightSpace lightSpace = request.probe.lightSpace;
+  probe::HarnessRunner runner(gl, *build.program, context.scene, lightSpace);
+  // What the names leave open is settled by experiment on the program just built.
+  Result<bind::Binding> settled = probe::settleBinding(std::move(binding), validation.interface, runner, context.scene,
+                                                       request.probeBase, request.probe, &result.probe);
+  Result<Diagnostics> toggles = settled ? probe::toggleNotes(*settled, runner, request.probeBase, request.scenarios,
+                                                             request.displayPath)
+                                        : Result<Diagnostics>(settled.failure());
+  run::HarnessRun harness;
+  if (!settled || !toggles) {
+    harness.status = run::RunStatus::DrawFailed;
+    harness.diagnostics = settled ? toggles.diagnostics() : settled.diagnostics();
+  } else {
+    bind::addBindingNotes(*settled, request.displayPath,
+                          {lightSpace, request.probe.fixedPosition, request.probe.fixedColour, request.probe.fixedAmbient});
+    settled->notes.insert(settled->notes.end(), toggles->begin(), toggles->end());
+    result.binding = std::move(settled).value();
+    harness = run::runScenarios(gl, *build.program, *result.binding, context.scene, request.scenarios, lightSpace);
+  }
+  gl.releaseProgram(build.program->id);
   result.timings.runSeconds = secondsSince(runStart);
   result.diagnostics.insert(result.diagnostics.end(), harness.diagnostics.begin(), harness.diagnostics.end());
   switch (harness.status) {

@@ -40,11 +40,14 @@ constexpr std::size_t kMaxStderrBytes = 16u * 1024u;
 /// How often a running job's processor time is read: the budget is kept to within this much wall clock.
 constexpr int kCpuPollMilliseconds = 20;
 
-/// The wall-clock guard: kWallGuardFactor times the processor-time budget plus kWallGuardSlackSeconds (a new
-/// worker's start-up). A job that runs alone on a core uses processor time at the wall clock's pace, so only a
-/// machine more than kWallGuardFactor times oversubscribed reaches the guard first.
-constexpr double kWallGuardFactor = 4.0;
-constexpr double kWallGuardSlackSeconds = 10.0;
+/// The wall-clock guards. A job ends as starved (the machine's doing, never the student's) when its worker has
+/// used no processor time for kStallSeconds (it is blocked, or the machine does not run it at all), or after
+/// kWallGuardFactor times its processor-time budget plus kWallGuardSlackSeconds in all: a machine that gives the
+/// worker less than a tenth of a core. A job that runs alone on a core uses processor time at the wall
+/// clock's pace, so on a machine that is only busy, not stopped, the budget is what ends a hanging shader.
+constexpr double kStallSeconds = 15.0;
+constexpr double kWallGuardFactor = 10.0;
+constexpr double kWallGuardSlackSeconds = 30.0;
 
 /// The processor time (user + system, all threads) process `pid` has used so far, in seconds; nullopt when it
 /// cannot be read (the process is gone).
@@ -56,32 +59,48 @@ std::optional<double> processCpuSeconds(pid_t pid) {
   return static_cast<double>(now.tv_sec) + static_cast<double>(now.tv_nsec) * 1e-9;
 }
 
-/// A job's use of processor time, from its first stage frame on.
+/// A job's use of processor time: its budget counts from its first stage frame on (a new worker's start-up is
+/// not the student's); whether the worker makes any progress at all counts from the request.
 class CpuBudget {
  public:
-  CpuBudget(pid_t pid, double seconds) : pid_(pid), seconds_(seconds) {}
+  CpuBudget(pid_t pid, double seconds)
+      : pid_(pid), seconds_(seconds), lastProgress_(Clock::now()), lastReading_(processCpuSeconds(pid).value_or(0.0)) {}
   /// Called when the job's first stage frame arrives: the worker is past its start-up.
   void start() {
     if (started_) return;
     started_ = true;
-    begin_ = processCpuSeconds(pid_).value_or(0.0);
+    begin_ = read();
   }
   /// Reads the worker's clock; true once the job has used its budget.
   bool spent() {
+    const double now = read();
     if (!started_) return false;
-    if (const std::optional<double> now = processCpuSeconds(pid_)) used_ = *now - begin_;
+    used_ = now - begin_;
     return used_ >= seconds_;
+  }
+  /// True when the worker has used no processor time for kStallSeconds.
+  bool stalled() const {
+    return std::chrono::duration<double>(Clock::now() - lastProgress_).count() >= kStallSeconds;
   }
   double used() const { return used_; }
 
  private:
+  double read() {
+    if (const std::optional<double> now = processCpuSeconds(pid_); now && *now > lastReading_) {
+      lastReading_ = *now;
+      lastProgress_ = Clock::now();
+    }
+    return lastReading_;
+  }
+
   pid_t pid_;
   double seconds_;
   bool started_ = false;
   double begin_ = 0.0;
   double used_ = 0.0;
+  Clock::time_point lastProgress_;
+  double lastReading_ = 0.0;
 };
-
 /// Owns a file descriptor.
 class Fd {
  public:
@@ -294,7 +313,7 @@ WorkerRun WorkerProcess::runOnce(const WorkerRequest& request, bool lastJob) {
   const auto outOfTime = [&] {
     if (!scan.lastStage.empty()) cpu.start();
     if (cpu.spent()) return true;
-    return Clock::now() >= deadline;
+    return cpu.stalled() || Clock::now() >= deadline;
   };
   char buffer[65536];
   while (scan.state == ResponseScan::State::Incomplete && !stdoutEnded && !tooLarge) {
@@ -377,7 +396,7 @@ WorkerRun WorkerProcess::runOnce(const WorkerRequest& request, bool lastJob) {
   // job's deadline, then kill it.
   bool exited = false;
   bool spent = false;
-  while (!exited && !(spent = cpu.spent()) && Clock::now() < deadline) {
+  while (!exited && !(spent = cpu.spent()) && !cpu.stalled() && Clock::now() < deadline) {
     const pid_t done = ::waitpid(pid_, &status, WNOHANG);
     if (done == pid_) {
       exited = true;

@@ -28,14 +28,15 @@ struct WorkerLimits {
   double wallSeconds = 0.0;
 };
 
-/// The wall-clock guard for a processor-time budget: far above it, so that only a machine too busy to give the
-/// worker a fair share of a core (or a worker blocked outside the CPU) reaches it.
+/// The wall-clock guard for a processor-time budget: far above it, so that only a machine that gives the worker
+/// almost no share of a core reaches it. A worker that uses no processor time at all for 15 s (blocked, or
+/// stopped) is starved sooner.
 double wallGuardSeconds(double cpuSeconds);
 
 enum class WorkerExit {
   Finished,       ///< answered with a complete response
   TimedOut,       ///< killed once the job had used its processor time (the shader hangs or is far too slow)
-  Starved,        ///< killed by the wall-clock guard with processor time left: the machine, not the shader
+  Starved,        ///< killed by a wall-clock guard with processor time left: the machine, not the shader
   Crashed,        ///< died by a signal or exited non-zero (e.g. a stack overflow in the GL compiler)
   FailedToStart,  ///< the worker executable could not be started
   BadResponse,    ///< its response was incomplete or malformed

@@ -178,6 +178,11 @@ Scenario changedScenario(const Scenario& from, const ScenarioChange& change) {
     if (change.shininess) object.material.shininess = *change.shininess;
     if (change.noSpecular) object.material.specular = glm::dvec3(0.0);
   }
+  for (const UniformOverride& u : change.uniforms) {
+    const auto same = [&](const UniformOverride& o) { return o.name == u.name; };
+    std::erase_if(s.uniforms, same);
+    s.uniforms.push_back(u);
+  }
   return s;
 }
 

@@ -49,6 +49,7 @@ struct ScenarioChange {
   std::optional<glm::dvec3> scale;  ///< every object scaled about its own centre
   std::optional<double> shininess;  ///< every material's shininess
   bool noSpecular = false;          ///< every material's matspec = 0
+  std::vector<UniformOverride> uniforms;  ///< the shader's own uniforms set in this scenario (toggles)
 };
 
 /// The scenario `change` describes, from `from`. The camera orbits the harness scene's target.

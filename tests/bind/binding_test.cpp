@@ -73,45 +73,112 @@ TEST(Binding, ReadsLightConstantsFromTheShader) {
   Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
   ASSERT_TRUE(b.ok()) << formatDiagnostic(b.diagnostics().front());
   EXPECT_EQ(b->of(Role::AmbientLight).kind, BindingKind::Constant);
+  EXPECT_EQ(b->of(Role::AmbientLight).evidence, Evidence::Name);
   const model::LightConstants c = b->lightConstants();
   ASSERT_TRUE(c.position && c.colour && c.ambient);
   EXPECT_EQ(*c.position, glm::dvec3(1, 0, 1));
   EXPECT_EQ(*c.ambient, glm::dvec3(0.2));
+  EXPECT_FALSE(b->lightFromUniforms());
+  addBindingNotes(*b, "a.vert", {});
   ASSERT_EQ(b->notes.size(), 3u);  // in role order: position, colour, ambient
   EXPECT_EQ(b->notes[1].message,
-            "the light colour is the constant 'colFocus' in your shader: the harness cannot change it, so it is "
-            "graded with your value");
+            "the light colour is 'colFocus' = vec3(0.8) in your shader, not a uniform the program sets: the harness "
+            "cannot change it, so the scenarios that change the light's colour were graded with your value");
   EXPECT_EQ(b->notes[1].where.line, 16);
 }
 
-TEST(Binding, AMissingRoleIsAnErrorNamingItAndTheAcceptedNames) {
+TEST(Binding, ANameOutsideTheListsIsLeftOpenForTheExperiment) {
   ShaderInterface s = labInterface();
-  s.inputs.erase(s.inputs.begin() + 1);  // no normal
+  s.inputs[1].name = "nor";        // the normal
+  s.uniforms[0].name = "PM";       // proj
+  s.uniforms[5].name = "amb_light";  // llumAmbient
+  Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
+  ASSERT_TRUE(b.ok()) << formatDiagnostic(b.diagnostics().front());
+  EXPECT_EQ(b->of(Role::Normal).kind, BindingKind::Absent);
+  EXPECT_THAT(b->open.inputs, testing::ElementsAre("nor"));
+  EXPECT_THAT(b->open.uniforms, testing::UnorderedElementsAre("PM", "amb_light"));
+  EXPECT_THAT(b->open.roles, testing::IsSupersetOf({Role::Normal, Role::Projection, Role::AmbientLight}));
+  EXPECT_TRUE(b->open.outputs.empty());  // fcolor is named
+}
+
+TEST(Binding, TheShadersConstantsAreCandidatesForTheLightRoles) {
+  ShaderInterface s = labInterface();
+  s.uniforms.resize(5);  // no llumAmbient: the shader writes vec3(0.2) * matamb
+  s.codeConstants = {{GlslType::Vec3, {0.2, 0.2, 0.2}, 40}, {GlslType::Float, {1.0}, 41}};
+  Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
+  ASSERT_TRUE(b.ok()) << formatDiagnostic(b.diagnostics().front());
+  EXPECT_THAT(b->open.roles, testing::Contains(Role::AmbientLight));
+  ASSERT_EQ(b->constants.size(), 2u);
+  EXPECT_EQ(b->constants[0].line, 40);
+  bindConstant(*b, Role::AmbientLight, b->constants[0], Evidence::Experiment);
+  EXPECT_EQ(*b->lightConstants().ambient, glm::dvec3(0.2));
+  EXPECT_THAT(b->open.roles, testing::Not(testing::Contains(Role::AmbientLight)));
+}
+
+TEST(Binding, ANormalNothingCanPlayIsAnErrorSayingWhatTheShaderHas) {
+  ShaderInterface s = labInterface();
+  s.inputs.erase(s.inputs.begin() + 1);  // no normal at all
   Result<Binding> b = bindInterface(s, labRoles(), "shaders/basicLlumShader.vert");
   ASSERT_FALSE(b.ok());
   ASSERT_EQ(b.diagnostics().size(), 1u);
   EXPECT_EQ(b.diagnostics()[0].message,
-            "your shader has no vertex normal input: the harness looks for an input (in) named 'normal' or 'N'");
-  EXPECT_EQ(b.diagnostics()[0].hint, "declare it with the lab's name, e.g. in vec3 normal;");
+            "your shader reads no vertex normal: the harness looks for a second `in vec3` (or vec4) besides the "
+            "position, and the shader's inputs are: in vec3 vertex, in vec3 matamb, in vec3 matdiff, in vec3 matspec, "
+            "in float matshin");
   EXPECT_EQ(b.diagnostics()[0].where.file, "shaders/basicLlumShader.vert");
+  // The hint sends the student to code that works with their own program: nothing to declare that the C++
+  // would not set.
+  EXPECT_THAT(b.diagnostics()[0].hint, HasSubstr("N = normalize(NormalMatrix * normal)"));
 }
 
-TEST(Binding, AnOptionalRoleMayBeMissing) {
+TEST(Binding, ANormalDeclaredButNeverReadIsAnError) {
   ShaderInterface s = labInterface();
-  s.inputs.resize(4);  // no matspec, matshin: optional in the Phong rubric
+  s.inputs[1].live = false;
+  Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
+  ASSERT_FALSE(b.ok());
+  EXPECT_EQ(b.diagnostics()[0].message,
+            "your shader declares the vertex normal 'normal' but never reads it: lighting needs the normal at every "
+            "vertex");
+  EXPECT_EQ(b.diagnostics()[0].where.line, 4);
+}
+
+TEST(Binding, NoOutputColourIsAnErrorSayingWhatTheShaderHas) {
+  ShaderInterface s = labInterface();
+  s.outputs = {var("brightness", GlslType::Float, 19)};
+  Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
+  ASSERT_FALSE(b.ok());
+  EXPECT_EQ(b.diagnostics()[0].message,
+            "your shader writes no output colour: the harness looks for an `out vec3` (or vec4) that main() sets, and "
+            "the shader's outputs are: out float brightness");
+}
+
+TEST(Binding, AnOutputUnderAnotherNameIsACandidate) {
+  ShaderInterface s = labInterface();
+  s.outputs = {var("vColor", GlslType::Vec4, 19), var("unused", GlslType::Vec3, 20, false)};
+  Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
+  ASSERT_TRUE(b.ok());
+  EXPECT_THAT(b->open.outputs, testing::ElementsAre("vColor"));
+}
+
+TEST(Binding, AMissingMaterialIsNoInterfaceError) {
+  ShaderInterface s = labInterface();
+  s.inputs.resize(4);  // no matspec, matshin
   Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
   ASSERT_TRUE(b.ok());
   EXPECT_EQ(b->of(Role::MaterialSpecular).kind, BindingKind::Absent);
 }
 
-TEST(Binding, AWrongTypeIsAnError) {
+TEST(Binding, ANamedVariableOfAWrongTypeIsSaidAndLeftOpen) {
   ShaderInterface s = labInterface();
   s.uniforms[3] = var("posFocus", GlslType::Float, 15);
   Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
-  ASSERT_FALSE(b.ok());
-  EXPECT_EQ(b.diagnostics()[0].message,
-            "'posFocus' (the light position) is a float, but the harness needs a vec3 or vec4");
-  EXPECT_EQ(b.diagnostics()[0].where.line, 15);
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(b->of(Role::LightPosition).kind, BindingKind::Absent);
+  ASSERT_FALSE(b->notes.empty());
+  EXPECT_EQ(b->notes[0].message,
+            "'posFocus' is a float, so the harness cannot give it the light position (a vec3 or vec4)");
+  EXPECT_EQ(b->notes[0].where.line, 15);
+  EXPECT_THAT(b->open.uniforms, testing::Contains("posFocus"));
 }
 
 TEST(Binding, ExtraUniformsAndUnusedRolesAreReported) {
@@ -122,10 +189,25 @@ TEST(Binding, ExtraUniformsAndUnusedRolesAreReported) {
   ASSERT_TRUE(b.ok());
   ASSERT_EQ(b->extraUniforms.size(), 1u);
   EXPECT_EQ(b->extraUniforms[0].name, "stripes");
+  EXPECT_TRUE(b->open.uniforms.empty());  // a toggle is not a role
+  addBindingNotes(*b, "a.vert", {});
   std::vector<std::string> messages;
   for (const Diagnostic& d : b->notes) messages.push_back(d.message);
   EXPECT_THAT(messages, testing::Contains("'colFocus' (the light colour) is declared but never used"));
-  EXPECT_THAT(messages, testing::Contains(HasSubstr("uniform 'stripes' is not part of the lab's interface")));
+  EXPECT_THAT(messages,
+              testing::Contains("uniform 'stripes' is no role of the lab's interface: the harness sets it to 0"));
+}
+
+TEST(NameHint, KnowsTheWordsOfThisCourseAndOthers) {
+  EXPECT_GT(nameHint(Role::LightPosition, "lightPos"), 0.7);
+  EXPECT_GT(nameHint(Role::LightPosition, "posicioFocusLlum"), 0.7);
+  EXPECT_GT(nameHint(Role::LightPositionEye, "posFocusSCO"), 0.7);
+  EXPECT_EQ(nameHint(Role::LightPosition, "posFocusSCO"), 0.3);  // a light, but the name says eye space
+  EXPECT_GT(nameHint(Role::AmbientLight, "Ia"), 0.7);
+  EXPECT_EQ(nameHint(Role::AmbientLight, "matamb"), 0.0);
+  EXPECT_GT(nameHint(Role::Projection, "PM"), 0.7);
+  EXPECT_GT(nameHint(Role::NormalMatrix, "normalMatrix"), 0.7);
+  EXPECT_EQ(nameHint(Role::View, "viewPos"), 0.0);
 }
 
 TEST(Binding, BindsAnotherCoursesNamesWithMaterialsAsUniformsAndTheCamera) {
@@ -162,6 +244,7 @@ TEST(Binding, ExtraUniformsTakeTheRubricsValues) {
   ASSERT_TRUE(b.ok());
   ASSERT_EQ(b->extraUniforms.size(), 2u);
   EXPECT_EQ(b->extraUniforms[0].value, std::vector<double>{4});
+  addBindingNotes(*b, "a.vert", {});
   EXPECT_TRUE(b->notes.empty());  // no "set to 0" note: the rubric says what they are
   Result<Binding> wrong = bindInterface(s, labRoles(), "a.vert", {{"tint", {1, 0}}});
   ASSERT_FALSE(wrong.ok());

@@ -130,7 +130,7 @@ TEST_F(BadInput, AShaderThatHangsTheCompilerTimesOut) {
   EXPECT_EQ(r["exitCode"], 2);
   EXPECT_EQ(r["verdict"], "timed-out");
   EXPECT_THAT(r["summary"].get<std::string>(), HasSubstr("your shader used more than 2 s of processor time"));
-  EXPECT_LT(seconds, 60.0) << "the grader hung";  // a hang guard: the budget is 2 s of processor time
+  EXPECT_LT(seconds, 180.0) << "the grader hung";  // a hang guard: far above the grader's own for a 2 s budget
 }
 
 /// The lab's shader with one enormous expression of `terms` terms (it feeds gl_Position, so it is live).

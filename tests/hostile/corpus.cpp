@@ -89,12 +89,13 @@ void PrintTo(const HostileCase& hostileCase, std::ostream* out) { *out << hostil
 
 std::vector<HostileCase> hostileCases() {
   const std::string passed = "every criterion passed";
-  const auto missing = [](const std::string& role, const std::string& file) {
+  // A role under a name outside the rubric's lists: found by what it does, graded as the correct shader it is.
+  const auto renamed = [&passed](const std::string& file) {
     return HostileCase{.name = file.substr(0, file.size() - 5),
                        .make = committed(file),
-                       .verdict = "interface-error",
-                       .exitCode = 1,
-                       .message = "your shader has no " + role};
+                       .verdict = "passed",
+                       .exitCode = 0,
+                       .message = passed};
   };
   std::vector<HostileCase> cases = {
       // Loops and sizes that hang or crash a compiler.
@@ -298,27 +299,43 @@ std::vector<HostileCase> hostileCases() {
        .mustNotSee = "line-directive-huge.vert:2000000008:"},
 
       // The interface the harness needs (default rubric).
-      missing("vertex position input", "missing-vertex.vert"),
-      missing("vertex normal input", "missing-normal.vert"),
-      missing("ambient material colour input", "missing-matamb.vert"),
-      missing("diffuse material colour input", "missing-matdiff.vert"),
-      missing("projection matrix uniform", "missing-proj.vert"),
-      missing("view matrix uniform", "missing-view.vert"),
-      missing("model transform (TG) uniform", "missing-tg.vert"),
-      missing("light position", "missing-posfocus.vert"),
-      missing("light colour", "missing-colfocus.vert"),
-      missing("ambient light colour", "missing-llumambient.vert"),
-      missing("output colour", "missing-fcolor.vert"),
+      renamed("renamed-vertex.vert"),
+      renamed("renamed-normal.vert"),
+      renamed("renamed-matamb.vert"),
+      renamed("renamed-matdiff.vert"),
+      renamed("renamed-proj.vert"),
+      renamed("renamed-view.vert"),
+      renamed("renamed-tg.vert"),
+      renamed("renamed-posfocus.vert"),
+      renamed("renamed-colfocus.vert"),
+      renamed("renamed-llumambient.vert"),
+      renamed("renamed-fcolor.vert"),
+      // What the task needs and nothing of the shader can play: the message says what the shader has instead,
+      // and suggests nothing the student's own program would not set.
+      {.name = "no-normal-input",
+       .make = committed("no-normal-input.vert"),
+       .verdict = "interface-error",
+       .exitCode = 1,
+       .message = "your shader reads no vertex normal: the harness looks for a second `in vec3` (or vec4) besides the "
+                  "position, and the shader's inputs are: in vec3 vertex, in vec3 matamb",
+       .mustNotSee = "declare it"},
+      {.name = "no-output-colour",
+       .make = committed("no-output-colour.vert"),
+       .verdict = "interface-error",
+       .exitCode = 1,
+       .message = "your shader writes no output colour: the harness looks for an `out vec3` (or vec4) that main() "
+                  "sets, and the shader's outputs are: out float brightness"},
       {.name = "light-as-constant",  // const vec3 posFocus: graded with the student's value, as documented
        .make = committed("light-as-constant.vert"),
        .verdict = "passed",
        .exitCode = 0,
-       .message = "the light position is the constant 'posFocus' in your shader"},
+       .message = "the light position is 'posFocus' = vec3(3, 6, 6) in your shader, not a uniform the program sets"},
+      // `uniform vec3 TG` used as a scale: no model transform at all, graded as the mistake it is.
       {.name = "wrong-type-tg",
        .make = committed("wrong-type-tg.vert"),
-       .verdict = "interface-error",
+       .verdict = "failed",
        .exitCode = 1,
-       .message = "'TG' (the model transform (TG) uniform) is a vec3, but the harness needs a mat4"},
+       .message = "'TG' is a vec3, so the harness cannot give it the model transform (TG) uniform (a mat4)"},
 
       // Outputs that are not numbers, or not written.
       {.name = "nan-colour",  // fcolor = vec3(0.0 / 0.0)

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "grader/sandbox/worker_process.h"
 #include "tests/e2e/cli_runner.h"
 #include "tests/hostile/corpus.h"
 
@@ -38,12 +39,12 @@ constexpr double kSanitizerSlowdown = 3.0;
 constexpr double kSanitizerSlowdown = 1.0;
 #endif
 
-/// A hang guard for `seconds` of budget: kGuardFactor times it, plus the start-up and report of a worker (a
-/// fraction of a second on the build machine), times the sanitizer slowdown.
-constexpr double kGuardFactor = 5.0;
-constexpr double kStartAllowanceSeconds = 10.0;
+/// A hang guard for a run under `budgetSeconds` of processor time: above the grader's own wall-clock guard for
+/// that budget (which a starved machine may reach: the job is then the machine's fault, not a hang), plus the
+/// start-up and report of a worker, times the sanitizer slowdown.
+constexpr double kStartAllowanceSeconds = 30.0;
 double hangGuardSeconds(double budgetSeconds) {
-  return kSanitizerSlowdown * (kGuardFactor * budgetSeconds + kStartAllowanceSeconds);
+  return kSanitizerSlowdown * (sandbox::wallGuardSeconds(budgetSeconds) + kStartAllowanceSeconds);
 }
 
 std::string budgetOption(int seconds) { return " --timeout " + std::to_string(seconds); }
@@ -187,7 +188,7 @@ TEST(HostileClass, EveryHostileStudentGetsItsVerdictAndTheCorrectOnesFullMarks) 
   const fs::path out = dir.path() / "out";
 
   // What the run may legitimately take: every student that can time out uses its budget twice (the retry), the
-  // others well under a second each.
+  // others well under a second each; the guard is the grader's own for that much processor time.
   double budgets = 0.0;
   for (const HostileCase& c : cases)
     budgets += c.verdict == "timed-out" || c.cappedLoop ? 2.0 * kClassTimeoutSeconds : 1.0;

@@ -46,14 +46,14 @@ TEST_F(PicturesTest, DrawnOutputsMatchWhatOsMesaRendersForTheSameShader) {
   Result<std::unique_ptr<gl::GlBackend>> backend = gl::createOsMesaBackend();
   ASSERT_TRUE(backend.ok());
   const std::vector<Scenario> only{scenarios[base]};
-  const run::HarnessRun run = run::runScenarios(**backend, source, "phong.vert", *binding, scene, only, [](const std::string&) {});
+  const run::HarnessRun run = run::runScenarios(**backend, source, "phong.vert", *binding, scene, only, LightSpace::World, [](const std::string&) {});
   ASSERT_EQ(run.status, run::RunStatus::Ok);
 
   constexpr int kSize = 256;
   const Picture drawn = drawOutputs(scene, run.outputs[0], kSize, kSize);
   const gl::ProgramBuild build = (*backend)->buildProgram(run::harnessProgram(source, *binding));
   ASSERT_TRUE(build.program.has_value());
-  const std::vector<gl::DrawBatch> batches = run::harnessDrawBatches(*binding, scene, only)[0];
+  const std::vector<gl::DrawBatch> batches = run::harnessDrawBatches(*binding, scene, only, LightSpace::World)[0];
   const glm::vec4 clear{kPictureBackground[0], kPictureBackground[1], kPictureBackground[2], 1.0f};
   Result<gl::Image> rendered = (*backend)->render(*build.program, batches, {kSize, kSize, clear});
   ASSERT_TRUE(rendered.ok());

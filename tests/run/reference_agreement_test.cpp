@@ -50,7 +50,7 @@ class ReferenceAgreement : public testing::Test {
     EXPECT_TRUE(bound.ok());
     if (!bound.ok()) return {};
     binding = *bound;
-    HarnessRun run = runScenarios(*backend_, source, shaderPath, binding, scene, toRun, [](const std::string&) {});
+    HarnessRun run = runScenarios(*backend_, source, shaderPath, binding, scene, toRun, LightSpace::World, [](const std::string&) {});
     EXPECT_EQ(run.status, RunStatus::Ok) << (run.diagnostics.empty() ? "" : run.diagnostics.front().message);
     return run.outputs;
   }
@@ -123,7 +123,7 @@ TEST_F(ReferenceAgreement, AShaderWithoutVersionRunsAsGlsl330AndKeepsItsLineNumb
   const glsl::Validation validation = glsl::validateShader(*glslang_, {path, source}, glsl::ShaderStage::Vertex);
   ASSERT_TRUE(validation.compiled);
   binding = *bind::bindInterface(validation.interface, rubric.roles, path);
-  const HarnessRun run = runScenarios(*backend_, source, path, binding, scene, {scenarios[0]}, [](const std::string&) {});
+  const HarnessRun run = runScenarios(*backend_, source, path, binding, scene, {scenarios[0]}, LightSpace::World, [](const std::string&) {});
   EXPECT_EQ(run.status, RunStatus::Ok) << (run.diagnostics.empty() ? "" : run.diagnostics.front().message);
 }
 

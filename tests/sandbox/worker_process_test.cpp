@@ -35,7 +35,7 @@ class WorkerProcessTest : public testing::Test {
   }
 
   fs::path dir;
-  WorkerRequest request{"/dev/null", "a.vert", {}, {}, {}};
+  WorkerRequest request{"/dev/null", "a.vert", {}, {}, {}, {}, {}};
 };
 
 TEST_F(WorkerProcessTest, AWorkerThatSpendsItsProcessorTimeHasTimedOut) {
@@ -61,7 +61,7 @@ TEST_F(WorkerProcessTest, AWorkerThatWaitsWithoutWorkingIsStarvedNotTimedOut) {
 }
 
 TEST(WallGuard, IsFarAboveTheProcessorTimeBudget) {
-  for (const double budget : {0.5, 2.0, 20.0, 600.0}) EXPECT_GE(wallGuardSeconds(budget), 4.0 * budget);
+  for (const double budget : {0.5, 2.0, 20.0, 600.0}) EXPECT_GE(wallGuardSeconds(budget), 10.0 * budget);
 }
 
 TEST_F(WorkerProcessTest, AWorkerKilledByASignalHasCrashed) {

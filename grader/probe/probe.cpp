@@ -1,0 +1,577 @@
+#include "grader/probe/probe.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "grader/compare/compare.h"
+#include "grader/scene/scenarios.h"
+
+namespace grader::probe {
+namespace {
+
+using bind::Binding;
+using bind::BindingKind;
+using bind::Evidence;
+using rubric::Role;
+
+/// Most program runs one step may try before it leaves its questions to the names.
+constexpr std::size_t kMaxRunsPerStep = 48;
+/// Most candidate assignments one step weighs (constants cost no program run, only the reference's).
+constexpr std::size_t kMaxCombinationsPerStep = 4096;
+/// Most assignments of the open inputs to the attribute roles tried (4 open inputs: 4! = 24).
+constexpr std::size_t kMaxAttributeAssignments = 24;
+/// The prior of a slot candidate: above every constant's (a uniform the program sets is what the lab asks
+/// for), plus what its name suggests.
+constexpr double kSlotPrior = 0.5;
+constexpr double kNamedConstantPrior = 0.4;  ///< a constant the shader holds in a named variable
+constexpr double kLiteralPrior = 0.3;        ///< a literal, a macro
+/// How strongly a name must suggest a role for it to be bound by its name alone when no experiment explains
+/// the outputs.
+constexpr double kHintToBind = 0.7;
+
+/// One candidate answer to a question: bind a slot (an open variable) to a role, a role to a constant the
+/// shader holds, or nothing.
+struct Choice {
+  enum class Kind { Slot, Constant, None } kind = Kind::None;
+  Role role = Role::Position;  ///< the role bound (a light position slot may be bound as LightPositionEye)
+  std::string slot;
+  CodeConstant constant;
+  double prior = 0.0;
+};
+
+/// Which source plays `role`: one of `choices`.
+struct Question {
+  Role role = Role::Position;
+  std::vector<Choice> choices;
+};
+
+/// A step: questions settled together on the same probes.
+struct Step {
+  const char* name = "";
+  std::vector<Question> questions;
+  const std::vector<Scenario>* probes = nullptr;
+  bool geometry = false;  ///< compares gl_Position (else the output colour)
+};
+
+const InterfaceVariable* variableNamed(const ShaderInterface& shader, const std::string& name) {
+  for (const std::vector<InterfaceVariable>* list : {&shader.inputs, &shader.uniforms})
+    for (const InterfaceVariable& v : *list)
+      if (v.name == name) return &v;
+  return nullptr;
+}
+
+bool isOpen(const std::vector<Role>& roles, Role role) {
+  return std::find(roles.begin(), roles.end(), role) != roles.end();
+}
+
+bool fits(Role role, GlslType type) {
+  const std::vector<GlslType>& types = bind::typesFor(role);
+  return std::find(types.begin(), types.end(), type) != types.end();
+}
+
+/// The open slots (inputs when `inputs`, else uniforms) that can play `role`, as choices.
+std::vector<Choice> slotChoices(const Binding& binding, const ShaderInterface& shader, Role role, bool inputs,
+                                Role boundAs) {
+  std::vector<Choice> choices;
+  for (const std::string& name : inputs ? binding.open.inputs : binding.open.uniforms) {
+    const InterfaceVariable* v = variableNamed(shader, name);
+    if (v == nullptr || !fits(boundAs, v->type)) continue;
+    Choice c;
+    c.kind = Choice::Kind::Slot;
+    c.role = boundAs;
+    c.slot = name;
+    c.prior = kSlotPrior + bind::nameHint(boundAs, name) + (boundAs == role ? 0.0 : -0.01);
+    choices.push_back(std::move(c));
+  }
+  return choices;
+}
+
+/// The shader's constants that can hold `role`: vec3 values, vec4 ones (a point with w = 1 for the light
+/// position; any for a colour) and, for a colour, a float as vec3(x).
+std::vector<Choice> constantChoices(const Binding& binding, const ShaderInterface& shader, Role role) {
+  std::vector<Choice> choices;
+  for (const CodeConstant& k : binding.constants) {
+    CodeConstant value = k;
+    if (k.type == GlslType::Vec4) {
+      if (role == Role::LightPosition && k.value[3] != 1.0) continue;
+      value.type = GlslType::Vec3;
+      value.value.resize(3);
+    } else if (k.type == GlslType::Float) {
+      if (role == Role::LightPosition) continue;
+      value.type = GlslType::Vec3;
+      value.value = {k.value[0], k.value[0], k.value[0]};
+    }
+    if (role != Role::LightPosition &&
+        std::any_of(value.value.begin(), value.value.end(), [](double v) { return v < 0.0 || v > 1.0; }))
+      continue;  // not a colour
+    if (std::all_of(value.value.begin(), value.value.end(), [](double v) { return v == 0.0; })) continue;
+    Choice c;
+    c.kind = Choice::Kind::Constant;
+    c.role = role;
+    c.constant = std::move(value);
+    c.prior = kLiteralPrior;
+    for (const ConstantGlobal& g : shader.constants)
+      if (g.value == k.value) c.prior = kNamedConstantPrior + 0.05 * bind::nameHint(role, g.name);
+    // Dedupe: a vec4 and a vec3 of the same xyz, a float and its vec3.
+    const bool seen = std::any_of(choices.begin(), choices.end(),
+                                  [&](const Choice& other) { return other.constant.value == c.constant.value; });
+    if (!seen) choices.push_back(std::move(c));
+  }
+  return choices;
+}
+
+Choice noneChoice(Role role) {
+  Choice c;
+  c.role = role;
+  return c;
+}
+
+/// The candidate binding a combination gives.
+Binding applied(const Binding& from, const ShaderInterface& shader, const std::vector<const Choice*>& combination,
+                const std::vector<Question>& questions, Evidence evidence) {
+  Binding b = from;
+  for (std::size_t q = 0; q < questions.size(); ++q) {
+    const Choice& c = *combination[q];
+    switch (c.kind) {
+      case Choice::Kind::Slot: bind::bindVariable(b, shader, c.role, c.slot, evidence); break;
+      case Choice::Kind::Constant: bind::bindConstant(b, c.role, c.constant, evidence); break;
+      case Choice::Kind::None: break;
+    }
+  }
+  return b;
+}
+
+/// What a candidate binding feeds the program: which slot plays which role (constants change only the
+/// reference, so candidates that differ only in them share one program run).
+std::string runKey(const Binding& b) {
+  std::string key;
+  for (const bind::RoleBinding& r : b.roles)
+    if (r.kind == BindingKind::Attribute || r.kind == BindingKind::Uniform || r.kind == BindingKind::Output)
+      key += std::string(rubric::roleKey(r.role)) + "=" + r.name + ";";
+  return key;
+}
+
+model::ReferenceSettings referenceFor(const Binding& b, const ProbeSettings& settings, model::LightingModel m) {
+  model::ReferenceSettings reference;
+  reference.model = m;
+  reference.lightSpace = settings.lightSpace;
+  reference.constants = b.lightConstants();
+  if (settings.fixedPosition) reference.constants.position.reset();
+  if (settings.fixedColour) reference.constants.colour.reset();
+  if (settings.fixedAmbient) reference.constants.ambient.reset();
+  reference.rubricLight = settings.rubricLight;
+  return reference;
+}
+
+std::size_t outputIndex(const Binding& b, const ProgramRunner& runner) {
+  const std::string& name = b.of(Role::OutputColour).name;
+  for (std::size_t o = 0; o < runner.outputs().size(); ++o)
+    if (runner.outputs()[o].name == name) return o;
+  return 0;
+}
+
+/// How well a candidate explains one step's probes.
+struct Fit {
+  std::size_t matched = 0;   ///< probes that match
+  double error = 0.0;        ///< summed RMS error over the probes (colour, or position)
+  bool all(std::size_t probes) const { return matched == probes; }
+};
+
+void enumerate(const std::vector<Question>& questions, std::size_t at, std::vector<const Choice*>& chosen,
+               std::set<std::string>& usedSlots, std::size_t limit, std::vector<std::vector<const Choice*>>& out) {
+  if (out.size() >= limit) return;
+  if (at == questions.size()) {
+    out.push_back(chosen);
+    return;
+  }
+  for (const Choice& c : questions[at].choices) {
+    const bool slot = c.kind == Choice::Kind::Slot;
+    if (slot && !usedSlots.insert(c.slot).second) continue;
+    chosen.push_back(&c);
+    enumerate(questions, at + 1, chosen, usedSlots, limit, out);
+    chosen.pop_back();
+    if (slot) usedSlots.erase(c.slot);
+  }
+}
+
+/// Every combination of one choice per question (no slot used twice), at most `limit`, the most likely first
+/// (the highest summed prior).
+std::vector<std::vector<const Choice*>> combinationsByPrior(const std::vector<Question>& questions, std::size_t limit) {
+  std::vector<std::vector<const Choice*>> out;
+  std::vector<const Choice*> chosen;
+  std::set<std::string> used;
+  enumerate(questions, 0, chosen, used, limit, out);
+  const auto priorOf = [](const std::vector<const Choice*>& combination) {
+    double sum = 0.0;
+    for (const Choice* c : combination) sum += c->prior;
+    return sum;
+  };
+  std::stable_sort(out.begin(), out.end(), [&](const auto& a, const auto& b) { return priorOf(a) > priorOf(b); });
+  return out;
+}
+
+class Search {
+ public:
+  Search(const ShaderInterface& shader, ProgramRunner& runner, const scene::HarnessScene& scene,
+         const ProbeSettings& settings, ProbeReport& report)
+      : shader_(shader), runner_(runner), scene_(scene), settings_(settings), report_(report) {}
+
+  /// The step's settled binding: the first candidate (by prior) that explains every probe of the step
+  /// (evidence Experiment), else the questions left to what the names suggest (byNames). Fails only with the
+  /// GL's error.
+  Result<Binding> settle(const Binding& from, const Step& step, bool* explained) {
+    *explained = step.questions.empty();
+    if (step.questions.empty()) return from;
+    const std::vector<std::vector<const Choice*>> combinations =
+        combinationsByPrior(step.questions, kMaxCombinationsPerStep);
+
+    std::size_t runs = 0;
+    for (const std::vector<const Choice*>& combination : combinations) {
+      Binding candidate = applied(from, shader_, combination, step.questions, Evidence::Experiment);
+      const std::string key = runKey(candidate);
+      if (captures_.count(key + step.name) == 0) {
+        if (runs >= kMaxRunsPerStep) continue;
+        ++runs;
+        ++report_.experiments;
+        Result<std::vector<run::CapturedScenario>> captured = runner_.run(candidate, *step.probes);
+        if (!captured) return captured.failure();
+        captures_[key + step.name] = std::move(captured).value();
+      }
+      const Fit fit = judge(candidate, captures_.at(key + step.name), step);
+      if (fit.all(step.probes->size())) {
+        *explained = true;
+        return candidate;
+      }
+    }
+    return byNames(from, step);
+  }
+
+  /// The binding `b` explains every probe of `probes` (colour), for the final check.
+  Result<bool> explains(const Binding& b, const std::vector<Scenario>& probes) {
+    ++report_.experiments;
+    Result<std::vector<run::CapturedScenario>> captured = runner_.run(b, probes);
+    if (!captured) return captured.failure();
+    Step step;
+    step.probes = &probes;
+    return judge(b, *captured, step).all(probes.size());
+  }
+
+  /// Of the slots `settled` bound in this step, those the step's output does not depend on (setting them to
+  /// 0 changes nothing) are left open again: the step only proves what it exercises.
+  Result<Binding> keepOnlyWhatMatters(const Binding& before, Binding settled, const Step& step) {
+    Result<std::vector<run::CapturedScenario>> reference = runner_.run(settled, *step.probes);
+    if (!reference) return reference.failure();
+    ++report_.experiments;
+    for (const Role role : rubric::allRoles()) {
+      const bind::RoleBinding& now = settled.of(role);
+      if (now.kind != BindingKind::Uniform || before.of(role).kind == now.kind) continue;
+      Binding without = settled;
+      bind::RoleBinding& r = without.of(role);
+      const std::string name = r.name;
+      const GlslType type = r.type;
+      r = bind::RoleBinding{};
+      r.role = role;
+      without.extraUniforms.push_back({name, type, 0, {}, true});
+      Result<std::vector<run::CapturedScenario>> captured = runner_.run(without, *step.probes);
+      if (!captured) return captured.failure();
+      ++report_.experiments;
+      if (samePositions(*captured, *reference)) {
+        settled = std::move(without);
+        settled.open.uniforms.push_back(name);
+        settled.open.roles.push_back(role);
+      }
+    }
+    return settled;
+  }
+
+ private:
+  static bool samePositions(const std::vector<run::CapturedScenario>& a, const std::vector<run::CapturedScenario>& b) {
+    for (std::size_t s = 0; s < a.size(); ++s)
+      if (a[s].clipPositions != b[s].clipPositions) return false;
+    return true;
+  }
+
+  /// Leaves the step's questions to the names: each role takes its strongest-hinted slot (evidence Hint),
+  /// when one is strong enough.
+  Binding byNames(const Binding& from, const Step& step) {
+    Binding b = from;
+    for (const Question& q : step.questions) {
+      const Choice* best = nullptr;
+      for (const Choice& c : q.choices)
+        if (c.kind == Choice::Kind::Slot && c.prior >= kSlotPrior + kHintToBind && (best == nullptr || c.prior > best->prior))
+          best = &c;
+      if (best == nullptr || b.of(best->role).kind != BindingKind::Absent) continue;
+      const bool stillOpen = std::find(b.open.inputs.begin(), b.open.inputs.end(), best->slot) != b.open.inputs.end() ||
+                             std::find(b.open.uniforms.begin(), b.open.uniforms.end(), best->slot) != b.open.uniforms.end();
+      if (stillOpen) bind::bindVariable(b, shader_, best->role, best->slot, Evidence::Hint);
+    }
+    return b;
+  }
+
+  Fit judge(const Binding& candidate, const std::vector<run::CapturedScenario>& captured, const Step& step) const {
+    Fit fit;
+    const std::size_t output = outputIndex(candidate, runner_);
+    for (std::size_t p = 0; p < step.probes->size(); ++p) {
+      const Scenario& probe = (*step.probes)[p];
+      const VertexOutputs actual = run::outputsOf(captured[p], output);
+      double best = std::numeric_limits<double>::infinity();
+      bool matched = false;
+      for (const model::LightingModel m : settings_.models) {
+        const VertexOutputs expected = model::evaluateScenario(scene_, probe, referenceFor(candidate, settings_, m));
+        if (step.geometry) {
+          const compare::PositionComparison c = compare::comparePositions(actual.clipPosition, expected.clipPosition,
+                                                                          settings_.tolerances);
+          matched = matched || c.matches;
+          best = std::min(best, std::isfinite(c.maxError) ? c.maxError : 1e30);
+        } else {
+          const compare::ColourComparison c = compare::compareColours(actual.colour, expected.colour, settings_.tolerances);
+          matched = matched || c.matches;
+          best = std::min(best, c.rmsError);
+        }
+        if (matched) break;
+      }
+      fit.matched += matched ? 1 : 0;
+      fit.error += best;
+    }
+    return fit;
+  }
+
+  const ShaderInterface& shader_;
+  ProgramRunner& runner_;
+  const scene::HarnessScene& scene_;
+  const ProbeSettings& settings_;
+  ProbeReport& report_;
+  std::map<std::string, std::vector<run::CapturedScenario>> captures_;
+};
+
+/// A question with the open slots that can play `role` (as `boundAs`), the shader's constants when the role
+/// may be one, and "nothing" last.
+Question question(const Binding& b, const ShaderInterface& shader, Role role, bool inputs, bool constants) {
+  Question q;
+  q.role = role;
+  q.choices = slotChoices(b, shader, role, inputs, role);
+  if (constants) {
+    std::vector<Choice> held = constantChoices(b, shader, role);
+    q.choices.insert(q.choices.end(), held.begin(), held.end());
+  }
+  q.choices.push_back(noneChoice(role));
+  return q;
+}
+
+bool hasChoices(const Question& q) { return q.choices.size() > 1; }
+
+void zeroMaterials(Scenario& s, bool ambient, bool diffuse, bool specular) {
+  for (ObjectPose& o : s.objects) {
+    if (ambient) o.material.ambient = glm::dvec3(0.0);
+    if (diffuse) o.material.diffuse = glm::dvec3(0.0);
+    if (specular) o.material.specular = glm::dvec3(0.0);
+  }
+}
+
+}  // namespace
+
+Result<std::vector<run::CapturedScenario>> HarnessRunner::run(const bind::Binding& binding,
+                                                              const std::vector<Scenario>& scenarios) {
+  return run::captureScenarios(backend_, program_, binding, scene_, scenarios, lightSpace_);
+}
+
+ProbeScenarios makeProbeScenarios(const Scenario& base, const ProbeSettings& settings) {
+  // Another camera, another light (when the rubric lets the harness move it), a non-uniform scale: each
+  // changes what a wrong role assignment would get wrong.
+  scene::ScenarioChange orbit;
+  orbit.id = "probe-camera";
+  orbit.camera = scene::ScenarioChange::Camera{75.0, 35.0, 10.0, 12.0};
+  scene::ScenarioChange moved = orbit;
+  moved.id = "probe-moved";
+  if (!settings.fixedPosition)
+    moved.lightPosition = settings.lightSpace == LightSpace::World ? glm::dvec3(-5.0, 4.0, 2.5) : glm::dvec3(1.5, 2.0, -1.0);
+  if (!settings.fixedColour) moved.lightColour = glm::dvec3(0.9, 0.55, 0.3);
+  if (!settings.fixedAmbient) moved.ambient = glm::dvec3(0.35, 0.25, 0.3);
+  moved.scale = glm::dvec3(1.5, 0.6, 1.1);
+
+  ProbeScenarios p;
+  const Scenario camera = scene::changedScenario(base, orbit);
+  const Scenario other = scene::changedScenario(base, moved);
+  p.geometry = {base, other};
+  for (const Scenario& s : {base, other}) {
+    Scenario ambient = s, diffuse = s, specular = s;
+    zeroMaterials(ambient, false, true, true);
+    zeroMaterials(diffuse, true, false, true);
+    zeroMaterials(specular, true, true, false);
+    p.ambient.push_back(std::move(ambient));
+    p.diffuse.push_back(std::move(diffuse));
+    p.specular.push_back(std::move(specular));
+  }
+  p.specular.push_back(camera);
+  zeroMaterials(p.specular.back(), true, true, false);
+  p.full = {base, other};
+  return p;
+}
+
+Result<bind::Binding> settleBinding(bind::Binding binding, const ShaderInterface& shader, ProgramRunner& runner,
+                                    const scene::HarnessScene& scene, const Scenario& base,
+                                    const ProbeSettings& settings, ProbeReport* reportOut) {
+  ProbeReport report;
+  const auto finish = [&](Binding b) -> Result<bind::Binding> {
+    if (reportOut != nullptr) *reportOut = report;
+    return b;
+  };
+  if (binding.open.empty()) return finish(std::move(binding));
+  report.ran = true;
+  const ProbeScenarios probes = makeProbeScenarios(base, settings);
+  Search search(shader, runner, scene, settings, report);
+
+  // The output colour: the one named, else each candidate in turn (by what its name suggests).
+  std::vector<std::string> outputs = binding.open.outputs;
+  std::stable_sort(outputs.begin(), outputs.end(), [](const std::string& a, const std::string& b) {
+    return bind::nameHint(Role::OutputColour, a) > bind::nameHint(Role::OutputColour, b);
+  });
+  if (outputs.empty()) outputs.push_back("");
+
+  std::optional<Binding> fallback;
+  for (const std::string& output : outputs) {
+    Binding b = binding;
+    if (!output.empty()) bind::bindVariable(b, shader, Role::OutputColour, output, Evidence::Experiment);
+    bool everyStep = true;
+
+    // Geometry: the position input and the matrices gl_Position is made of.
+    Step geometry;
+    geometry.name = "geometry";
+    geometry.probes = &probes.geometry;
+    geometry.geometry = true;
+    if (isOpen(b.open.roles, Role::Position)) geometry.questions.push_back(question(b, shader, Role::Position, true, false));
+    for (const Role m : {Role::Projection, Role::View, Role::Model, Role::ModelView, Role::ModelViewProjection}) {
+      if (b.of(m).kind != BindingKind::Absent) continue;
+      Question q = question(b, shader, m, false, false);
+      if (hasChoices(q)) geometry.questions.push_back(std::move(q));
+    }
+    bool explained = false;
+    if (!geometry.questions.empty()) {
+      Result<Binding> settled = search.settle(b, geometry, &explained);
+      if (!settled) return settled.failure();
+      if (explained) {
+        settled = search.keepOnlyWhatMatters(b, std::move(settled).value(), geometry);
+        if (!settled) return settled.failure();
+      }
+      b = std::move(settled).value();
+      everyStep = everyStep && explained;
+    }
+
+    // The lighting: attributes first (each assignment of the open inputs), then the steps that isolate terms.
+    Step attributes;
+    for (const Role a : {Role::Normal, Role::MaterialAmbient, Role::MaterialDiffuse, Role::MaterialSpecular,
+                         Role::MaterialShininess}) {
+      if (!isOpen(b.open.roles, a)) continue;
+      Question q = question(b, shader, a, true, false);
+      if (hasChoices(q)) attributes.questions.push_back(std::move(q));
+    }
+    const std::vector<std::vector<const Choice*>> assignments =
+        combinationsByPrior(attributes.questions, kMaxAttributeAssignments);
+
+    std::optional<Binding> firstTry;
+    bool lightingExplained = false;
+    for (const std::vector<const Choice*>& assignment : assignments) {
+      Binding l = applied(b, shader, assignment, attributes.questions, Evidence::Experiment);
+      bool all = true;
+
+      Step ambient;
+      ambient.name = "ambient";
+      ambient.probes = &probes.ambient;
+      if (isOpen(l.open.roles, Role::AmbientLight)) ambient.questions.push_back(question(l, shader, Role::AmbientLight, false, true));
+      if (isOpen(l.open.roles, Role::MaterialAmbient)) {
+        Question q = question(l, shader, Role::MaterialAmbient, false, false);
+        if (hasChoices(q)) ambient.questions.push_back(std::move(q));
+      }
+      Result<Binding> a = search.settle(l, ambient, &explained);
+      if (!a) return a.failure();
+      l = std::move(a).value();
+      all = all && explained;
+
+      Step diffuse;
+      diffuse.name = "diffuse";
+      diffuse.probes = &probes.diffuse;
+      if (isOpen(l.open.roles, Role::LightPosition) && l.of(Role::LightPositionEye).kind == BindingKind::Absent) {
+        Question q = question(l, shader, Role::LightPosition, false, true);
+        if (settings.lightSpace == LightSpace::World && settings.lightMayBeSentInEyeSpace) {
+          std::vector<Choice> eye = slotChoices(l, shader, Role::LightPosition, false, Role::LightPositionEye);
+          q.choices.insert(q.choices.begin() + static_cast<std::ptrdiff_t>(q.choices.size() - 1), eye.begin(), eye.end());
+        }
+        diffuse.questions.push_back(std::move(q));
+      }
+      if (isOpen(l.open.roles, Role::LightColour)) diffuse.questions.push_back(question(l, shader, Role::LightColour, false, true));
+      for (const Role r : {Role::MaterialDiffuse, Role::NormalMatrix, Role::View, Role::Model, Role::ModelView}) {
+        if (l.of(r).kind != BindingKind::Absent) continue;
+        Question q = question(l, shader, r, false, false);
+        if (hasChoices(q)) diffuse.questions.push_back(std::move(q));
+      }
+      Result<Binding> d = search.settle(l, diffuse, &explained);
+      if (!d) return d.failure();
+      l = std::move(d).value();
+      all = all && explained;
+
+      Step specular;
+      specular.name = "specular";
+      specular.probes = &probes.specular;
+      for (const Role r : {Role::MaterialSpecular, Role::MaterialShininess, Role::CameraPosition}) {
+        if (l.of(r).kind != BindingKind::Absent) continue;
+        Question q = question(l, shader, r, false, false);
+        if (hasChoices(q)) specular.questions.push_back(std::move(q));
+      }
+      Result<Binding> s = search.settle(l, specular, &explained);
+      if (!s) return s.failure();
+      l = std::move(s).value();
+      all = all && explained;
+
+      if (!firstTry) firstTry = l;
+      if (all) {
+        b = std::move(l);
+        lightingExplained = true;
+        break;
+      }
+    }
+    if (!lightingExplained && firstTry) b = std::move(*firstTry);
+    everyStep = everyStep && lightingExplained;
+
+    if (everyStep) {
+      Result<bool> full = search.explains(b, probes.full);
+      if (!full) return full.failure();
+      if (*full) {
+        report.explained = true;
+        return finish(std::move(b));
+      }
+    }
+    if (!fallback) fallback = std::move(b);
+  }
+  return finish(std::move(*fallback));
+}
+
+Result<Diagnostics> toggleNotes(const bind::Binding& binding, ProgramRunner& runner, const Scenario& base,
+                                const std::vector<Scenario>& rubricScenarios, const std::string& file) {
+  Diagnostics notes;
+  for (const bind::ExtraUniform& extra : binding.extraUniforms) {
+    if (!extra.live || (extra.type != GlslType::Bool && extra.type != GlslType::Int)) continue;
+    const bool setByRubric = std::any_of(rubricScenarios.begin(), rubricScenarios.end(), [&](const Scenario& s) {
+      return std::any_of(s.uniforms.begin(), s.uniforms.end(), [&](const UniformOverride& u) { return u.name == extra.name; });
+    });
+    if (setByRubric) continue;
+    const double given = extra.value.empty() ? 0.0 : extra.value[0];
+    Scenario flipped = base;
+    flipped.uniforms.push_back({extra.name, {given == 0.0 ? 1.0 : 0.0}});
+    Result<std::vector<run::CapturedScenario>> captured = runner.run(binding, {base, flipped});
+    if (!captured) return captured.failure();
+    const run::CapturedScenario& a = (*captured)[0];
+    const run::CapturedScenario& b = (*captured)[1];
+    if (a.colours == b.colours && a.clipPositions == b.clipPositions) continue;
+    const std::string value = extra.type == GlslType::Bool ? (given == 0.0 ? "false" : "true")
+                                                           : std::to_string(static_cast<long long>(given));
+    notes.push_back({Severity::Note, {file, extra.line, 0},
+                     "uniform '" + extra.name + "' changes what your shader computes, and the rubric does not say "
+                         "what each of its values must do: it was graded with " + extra.name + " = " + value + " only",
+                     ""});
+  }
+  return notes;
+}
+
+}  // namespace grader::probe

@@ -1,0 +1,81 @@
+#pragma once
+/// The probe stage: settles by experiment what the names leave open in a binding (bind::Binding::open). The
+/// student's program is built once; the harness then runs it on a few probe scenarios with each candidate
+/// assignment of roles to the shader's open inputs and uniforms (and, for the light roles, to the values the
+/// shader holds: its code constants), and keeps the assignment under which the shader's outputs are the
+/// reference's. Each probe isolates a part of the lab's equation, so that the roles are settled a few at a time
+/// instead of all at once:
+///   geometry   gl_Position in the base scene and under another camera: the position input and the matrices
+///   ambient    every material's kd = ks = 0, two ambient lights: the ambient light and matamb
+///   diffuse    ka = ks = 0, the light moved and coloured, a non-uniform scale: the light position (given in
+///              world space, or sent already in eye space), its colour, kd, the normal and the normal matrix
+///   specular   ka = kd = 0, another camera: ks, the shininess, the camera position
+/// A candidate that explains its probe is kept ("found by experiment"); when none does (the shader is wrong,
+/// not only renamed), the roles stay as the names and the words in them suggest, and the grade shows the
+/// mistake. Setting uniforms and drawing again costs about a millisecond a scenario: the names settle most
+/// shaders without any experiment, and a shader whose names say nothing costs some tens of experiments.
+/// Runs only in the worker process (it calls the GL through ProgramRunner).
+
+#include <cstddef>
+#include <vector>
+
+#include "grader/bind/binding.h"
+#include "grader/core/result.h"
+#include "grader/core/scenario.h"
+#include "grader/core/shader_interface.h"
+#include "grader/gl/backend.h"
+#include "grader/probe/settings.h"
+#include "grader/run/harness_run.h"
+#include "grader/scene/harness_scene.h"
+
+namespace grader::probe {
+
+/// Runs the student's program with a candidate binding. The worker's runs it on the GL (HarnessRunner); tests
+/// give a fake.
+class ProgramRunner {
+ public:
+  virtual ~ProgramRunner() = default;
+  /// The captures of `scenarios` under `binding` (one per captured output, see run::BuiltProgram), or the GL's
+  /// error.
+  virtual Result<std::vector<run::CapturedScenario>> run(const bind::Binding& binding,
+                                                         const std::vector<Scenario>& scenarios) = 0;
+  /// The captured output colours, in capture order.
+  virtual const std::vector<InterfaceVariable>& outputs() const = 0;
+};
+
+/// ProgramRunner on a program the GL built (run::buildHarnessProgram).
+class HarnessRunner : public ProgramRunner {
+ public:
+  HarnessRunner(gl::GlBackend& backend, run::BuiltProgram program, const scene::HarnessScene& scene,
+                LightSpace lightSpace)
+      : backend_(backend), program_(std::move(program)), scene_(scene), lightSpace_(lightSpace) {}
+  Result<std::vector<run::CapturedScenario>> run(const bind::Binding& binding,
+                                                 const std::vector<Scenario>& scenarios) override;
+  const std::vector<InterfaceVariable>& outputs() const override { return program_.outputs; }
+
+ private:
+  gl::GlBackend& backend_;
+  run::BuiltProgram program_;
+  const scene::HarnessScene& scene_;
+  LightSpace lightSpace_;
+};
+
+/// The probe scenarios made from `base` (the rubric's base scenario): what each step of the search runs.
+struct ProbeScenarios {
+  std::vector<Scenario> geometry, ambient, diffuse, specular, full;
+};
+ProbeScenarios makeProbeScenarios(const Scenario& base, const ProbeSettings& settings);
+
+/// Settles binding.open by experiment. Roles bound by name are never changed. Fails only with the GL's error
+/// (a draw that failed).
+Result<bind::Binding> settleBinding(bind::Binding binding, const ShaderInterface& shader, ProgramRunner& runner,
+                                    const scene::HarnessScene& scene, const Scenario& base,
+                                    const ProbeSettings& settings, ProbeReport* report = nullptr);
+
+/// The toggles (bool and int uniforms no role binds, and that no scenario of the rubric sets) that change the
+/// shader's outputs when flipped from the value the harness gives them: the rubric does not say what each
+/// value must do, so the shader is graded in the value given, and the student is told.
+Result<Diagnostics> toggleNotes(const bind::Binding& binding, ProgramRunner& runner, const Scenario& base,
+                                const std::vector<Scenario>& rubricScenarios, const std::string& file);
+
+}  // namespace grader::probe

@@ -1,0 +1,3 @@
+grader_test(probe_test
+  SOURCES probe_test.cpp
+  DEPS grader_probe grader_rubric)
