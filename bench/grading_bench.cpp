@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   const glsl::GlslangProcess glslang;
   sandbox::WorkerContext context{glslang, scene, nullptr};
   const sandbox::WorkerRequest request{sample, "basicLlumShader.vert", rubric.roles, rubric.uniforms, scenarios,
-                                       setup.probe, setup.probeBase};
+                                       rubric.derived, setup.probe, setup.probeBase};
 
   // Warm the worker as a batch would be: glslang's tables and the GL context exist before the first job.
   sandbox::WorkerResult warm = sandbox::performJob(context, request, [](const std::string&) {});

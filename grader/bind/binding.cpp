@@ -286,10 +286,32 @@ void eraseValue(std::vector<T>& values, const T& value) {
 }  // namespace
 
 Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<rubric::RoleSpec>& roles,
-                              const std::string& file, const std::vector<rubric::UniformSetting>& uniforms) {
+                              const std::string& file, const std::vector<rubric::UniformSetting>& uniforms,
+                              const std::vector<rubric::DerivedUniform>& derived) {
   Binding binding;
   Diagnostics errors;
   std::set<std::string> taken;  // variables bound to a role
+
+  // The rubric's derived uniforms: what the instructor names is bound to its formula before anything else.
+  for (const rubric::DerivedUniform& d : derived) {
+    for (const InterfaceVariable& u : shader.uniforms) {
+      if (u.name != d.name) continue;
+      const char* given = rubric::formulaTypeName(d.formula.evaluate({}));
+      const bool convertible = (u.type == GlslType::Mat3 || u.type == GlslType::Mat4)
+                                   ? std::string(given).rfind("mat", 0) == 0
+                                   : (u.type == GlslType::Vec3 || u.type == GlslType::Vec4)
+                                         ? std::string(given).rfind("vec", 0) == 0
+                                         : u.type == GlslType::Float && std::string(given) == "float";
+      if (!convertible) {
+        errors.push_back({Severity::Error, {file, u.line, 0},
+                          "uniform '" + u.name + "' is a " + u.typeName + ", but the rubric's formula for it (" +
+                              d.formula.text() + ") gives a " + given,
+                          "declare '" + u.name + "' as a " + given + ", as the program computes it"});
+      }
+      binding.derived.push_back({u.name, u.type, u.line, d.formula});
+      taken.insert(u.name);
+    }
+  }
 
   for (const Role role : rubric::allRoles()) {
     RoleBinding b;

@@ -58,6 +58,15 @@ struct ExtraUniform {
   bool live = true;
 };
 
+/// A uniform the rubric says the program derives ([interface.derived]): the harness computes it with the
+/// rubric's formula, per object and scenario.
+struct DerivedBinding {
+  std::string name;
+  GlslType type = GlslType::Other;
+  int line = 0;
+  rubric::Formula formula;
+};
+
 /// What the names leave open: settled by probe/ with experiments in the harness.
 struct OpenQuestions {
   std::vector<std::string> inputs;    ///< live `in`s no name binds
@@ -70,6 +79,7 @@ struct OpenQuestions {
 struct Binding {
   std::vector<RoleBinding> roles;  ///< one per rubric::Role, in Role order
   std::vector<ExtraUniform> extraUniforms;
+  std::vector<DerivedBinding> derived;  ///< the rubric's derived uniforms the shader declares
   Diagnostics notes;  ///< warnings and notes for the student (unused inputs, extra uniforms, ...)
   OpenQuestions open;  ///< empty once probe/ has settled it (or when the names settle everything)
   /// The candidate constants (the shader's code constants and constant globals): what a light role not bound
@@ -91,8 +101,10 @@ struct Binding {
 /// Fails with one error per role the task needs that nothing of the shader can play, each naming what was
 /// looked for and what the shader has instead. `uniforms` gives extra uniforms their values; a value whose size
 /// does not fit the declared type is an error naming the uniform.
+/// `derived` are the rubric's derived uniforms: a uniform under one of their names is bound to its formula.
 Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<rubric::RoleSpec>& roles,
-                              const std::string& file, const std::vector<rubric::UniformSetting>& uniforms = {});
+                              const std::string& file, const std::vector<rubric::UniformSetting>& uniforms = {},
+                              const std::vector<rubric::DerivedUniform>& derived = {});
 
 /// The types the harness can drive for `role`.
 const std::vector<GlslType>& typesFor(rubric::Role role);

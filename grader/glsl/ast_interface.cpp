@@ -3,6 +3,8 @@
 #include <glslang/MachineIndependent/localintermediate.h>
 #include <glslang/Public/ShaderLang.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <string>
@@ -176,6 +178,8 @@ class CodeConstantFinder : public glslang::TIntermTraverser {
     const GlslType grader = size == 1 ? GlslType::Float : size == 3 ? GlslType::Vec3 : GlslType::Vec4;
     std::vector<double> value = valuesOf(node->getConstArray());
     if (static_cast<int>(value.size()) != size) return;
+    // 0.0 / 0.0 folds into a NaN: no light value, and not a number the worker's result can carry.
+    if (std::any_of(value.begin(), value.end(), [](double v) { return !std::isfinite(v); })) return;
     for (const CodeConstant& c : constants)
       if (c.type == grader && c.value == value) return;
     constants.push_back({grader, std::move(value), node->getLoc().line});

@@ -241,7 +241,7 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
   result.diagnostics = located->notes;
 
   const sandbox::WorkerRequest request{located->file.string(), located->displayPath, rubric.roles, rubric.uniforms,
-                                       setup.scenarios, setup.probe, setup.probeBase};
+                                       setup.scenarios, rubric.derived, setup.probe, setup.probeBase};
   sandbox::WorkerRun run = worker.run(request);
   result.seconds = run.seconds;
 

@@ -112,6 +112,9 @@ json resultJson(const pipeline::SubmissionResult& r, const ReportContext& contex
       if (b.kind == bind::BindingKind::Constant) role["value"] = b.constant;
       binding.push_back(std::move(role));
     }
+    for (const bind::DerivedBinding& d : r.binding->derived)
+      binding.push_back({{"role", "derived"}, {"kind", "uniform"}, {"name", d.name}, {"type", glslTypeName(d.type)},
+                         {"line", d.line}, {"foundBy", "rubric"}, {"formula", d.formula.text()}});
   }
   return {{"submission", r.submission},
           {"shader", r.shaderPath},

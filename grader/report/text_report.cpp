@@ -93,6 +93,9 @@ std::string bindingTable(const bind::Binding& binding, const probe::ProbeReport&
                                                                  : "";
     out += fmt::format("  {:<22} {}: {}\n", rubric::roleKey(r.role), what, how);
   }
+  for (const bind::DerivedBinding& d : binding.derived)
+    out += fmt::format("  {:<22} uniform '{}' ({}), line {}: the rubric's formula {}\n", "derived", d.name,
+                       glslTypeName(d.type), d.line, d.formula.text());
   if (probe.ran) {
     out += fmt::format("  ({} experiment{} in the harness; {})\n", probe.experiments, probe.experiments == 1 ? "" : "s",
                        probe.explained ? "under this binding every probe matched the reference"

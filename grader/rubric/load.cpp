@@ -268,7 +268,7 @@ void readInterface(Reader& r, const toml::table& root, Rubric& rubric) {
              {"position", "normal", "material_ambient", "material_diffuse", "material_specular",
               "material_shininess", "projection", "view", "model", "light_position", "light_colour",
               "ambient_light", "output_colour", "camera_position", "normal_matrix", "model_view",
-              "model_view_projection", "light_position_eye", "optional", "uniforms"});
+              "model_view_projection", "light_position_eye", "optional", "uniforms", "derived"});
   for (Role role : allRoles()) {
     RoleSpec& spec = rubric.roles[static_cast<std::size_t>(role)];
     // The camera position is for shaders that light in world space, and the uniforms the program derives are
@@ -278,6 +278,28 @@ void readInterface(Reader& r, const toml::table& root, Rubric& rubric) {
     if (spec.names.empty() || isDerivedRole(role)) spec.required = false;
   }
   if (const toml::node* uniforms = t->get("uniforms")) rubric.uniforms = readUniformSettings(r, *uniforms, "interface.uniforms");
+  if (const toml::node* derived = t->get("derived")) {
+    const toml::table* table = derived->as_table();
+    if (table == nullptr) {
+      r.error(derived, "'interface.derived' must be a table of uniform = \"formula\"",
+              "e.g. derived = { NM = \"inverse(transpose(mat3(view * TG)))\" }");
+    } else {
+      for (const auto& [key, value] : *table) {
+        const std::string path = "interface.derived." + std::string(key.str());
+        if (!value.is_string()) {
+          r.error(&value, "'" + path + "' must be a formula, as a string");
+          continue;
+        }
+        Result<Formula> formula = Formula::parse(std::string(value.as_string()->get()));
+        if (!formula) {
+          r.error(&value, "'" + path + "': " + formula.diagnostics().front().message,
+                  "see rubrics/README.md, [interface.derived], for the names and functions a formula may use");
+          continue;
+        }
+        rubric.derived.push_back({std::string(key.str()), std::move(formula).value()});
+      }
+    }
+  }
   if (std::optional<std::vector<std::string>> optional = r.strings(*t, "interface", "optional", false)) {
     for (const std::string& key : *optional) {
       if (std::optional<Role> role = parseRoleKey(key)) {

@@ -10,6 +10,7 @@
 #include "grader/core/scenario.h"
 #include "grader/core/tolerances.h"
 #include "grader/model/lighting_model.h"
+#include "grader/rubric/formula.h"
 #include "grader/scene/harness_scene.h"
 #include "grader/scene/scenarios.h"
 
@@ -124,6 +125,9 @@ struct Rubric {
   std::vector<std::string> vertexShaderGlobs;  ///< in order of preference, relative to the submission
   std::vector<RoleSpec> roles;                 ///< one per Role, in Role order
   std::vector<UniformSetting> uniforms;        ///< values for extra uniforms; others are set to 0
+  /// Uniforms the student's program derives, named by the instructor with their formula ([interface.derived]):
+  /// the harness computes them per object and scenario.
+  std::vector<DerivedUniform> derived;
   LightSpace lightSpace = LightSpace::World;
   Light light;                                 ///< the base scenario's light
   /// Whether the program may send the light position already in eye space (view * posFocus), as the lab allows

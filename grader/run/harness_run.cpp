@@ -46,6 +46,33 @@ std::optional<gl::UniformValue> overrideValue(GlslType type, const std::vector<d
   return extraValue(type, value);
 }
 
+/// A derived uniform's value as its declared type: a mat4 formula for a mat3 uniform is its upper-left 3x3, a vec3
+/// for a vec4 a point (w = 1), as GLSL's constructors convert.
+std::optional<gl::UniformValue> derivedValue(GlslType type, const rubric::FormulaValue& value) {
+  switch (type) {
+    case GlslType::Float:
+      if (const double* f = std::get_if<double>(&value)) return static_cast<float>(*f);
+      return std::nullopt;
+    case GlslType::Vec3:
+      if (const auto* v = std::get_if<glm::dvec3>(&value)) return glm::vec3(*v);
+      if (const auto* v = std::get_if<glm::dvec4>(&value)) return glm::vec3(*v);
+      return std::nullopt;
+    case GlslType::Vec4:
+      if (const auto* v = std::get_if<glm::dvec4>(&value)) return glm::vec4(*v);
+      if (const auto* v = std::get_if<glm::dvec3>(&value)) return glm::vec4(glm::vec3(*v), 1.0f);
+      return std::nullopt;
+    case GlslType::Mat3:
+      if (const auto* m = std::get_if<glm::dmat3>(&value)) return glm::mat3(*m);
+      if (const auto* m = std::get_if<glm::dmat4>(&value)) return glm::mat3(glm::dmat3(*m));
+      return std::nullopt;
+    case GlslType::Mat4:
+      if (const auto* m = std::get_if<glm::dmat4>(&value)) return glm::mat4(*m);
+      if (const auto* m = std::get_if<glm::dmat3>(&value)) return glm::mat4(glm::dmat4(*m));
+      return std::nullopt;
+    default: return std::nullopt;
+  }
+}
+
 class BatchBuilder {
  public:
   BatchBuilder(const bind::Binding& binding, const scene::HarnessScene& scene, LightSpace lightSpace)
@@ -100,6 +127,10 @@ class BatchBuilder {
                                     : glm::dvec3(scenario.view * glm::dvec4(scenario.light.position, 1.0));
     addUniform(batch, Role::LightPositionEye, vectorValue(lightEye, binding_.of(Role::LightPositionEye).type));
 
+    for (const bind::DerivedBinding& d : binding_.derived) {
+      const rubric::FormulaValue value = d.formula.evaluate(rubric::formulaInputs(scenario, objectIndex, lightSpace_));
+      if (std::optional<gl::UniformValue> v = derivedValue(d.type, value)) batch.uniforms.push_back({d.name, *v});
+    }
     for (const bind::ExtraUniform& extra : binding_.extraUniforms) {
       const auto scenarioValue = std::find_if(scenario.uniforms.begin(), scenario.uniforms.end(),
                                               [&](const UniformOverride& u) { return u.name == extra.name; });

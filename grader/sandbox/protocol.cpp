@@ -120,17 +120,27 @@ SourceFacts factsFrom(const json& j) {
   return facts;
 }
 
+/// A formula as it travels: its text, parsed again (the rubric's loader checked it).
+rubric::Formula formulaFrom(const json& j) {
+  Result<rubric::Formula> formula = rubric::Formula::parse(j.get<std::string>());
+  if (!formula) throw std::runtime_error("a derived uniform's formula does not parse: " + formula.diagnostics().front().message);
+  return std::move(formula).value();
+}
+
 json bindingJson(const bind::Binding& b) {
   json roles = json::array();
   for (const bind::RoleBinding& r : b.roles)
     roles.push_back({{"role", rubric::roleKey(r.role)}, {"kind", bind::bindingKindName(r.kind)}, {"name", r.name},
                      {"type", glslTypeName(r.type)}, {"live", r.live}, {"constant", r.constant}, {"line", r.line},
                      {"evidence", bind::evidenceName(r.evidence)}});
+  json derived = json::array();
+  for (const bind::DerivedBinding& d : b.derived)
+    derived.push_back({{"name", d.name}, {"type", glslTypeName(d.type)}, {"line", d.line}, {"formula", d.formula.text()}});
   json extras = json::array();
   for (const bind::ExtraUniform& e : b.extraUniforms)
     extras.push_back({{"name", e.name}, {"type", glslTypeName(e.type)}, {"line", e.line}, {"value", e.value},
                       {"live", e.live}});
-  return {{"roles", roles}, {"extraUniforms", extras}, {"notes", diagnosticsJson(b.notes)}};
+  return {{"roles", roles}, {"extraUniforms", extras}, {"derived", derived}, {"notes", diagnosticsJson(b.notes)}};
 }
 
 bind::Binding bindingFrom(const json& j) {
@@ -156,6 +166,9 @@ bind::Binding bindingFrom(const json& j) {
   for (const json& e : j.at("extraUniforms"))
     b.extraUniforms.push_back({e.at("name").get<std::string>(), typeFrom(e.at("type")), e.at("line").get<int>(),
                                e.at("value").get<std::vector<double>>(), e.at("live").get<bool>()});
+  for (const json& d : j.at("derived"))
+    b.derived.push_back({d.at("name").get<std::string>(), typeFrom(d.at("type")), d.at("line").get<int>(),
+                         formulaFrom(d.at("formula"))});
   b.notes = diagnosticsFrom(j.at("notes"));
   return b;
 }
@@ -264,11 +277,14 @@ std::string encodeRequest(const WorkerRequest& request) {
   for (const Scenario& s : request.scenarios) scenarios.push_back(scenarioJson(s));
   json uniforms = json::array();
   for (const rubric::UniformSetting& u : request.uniforms) uniforms.push_back({{"name", u.name}, {"value", u.value}});
+  json derived = json::array();
+  for (const rubric::DerivedUniform& d : request.derived) derived.push_back({{"name", d.name}, {"formula", d.formula.text()}});
   return json{{"shaderFile", request.shaderFile},
               {"displayPath", request.displayPath},
               {"roles", roles},
               {"uniforms", uniforms},
               {"scenarios", scenarios},
+              {"derived", derived},
               {"probe", probeSettingsJson(request.probe)},
               {"probeBase", scenarioJson(request.probeBase)}}
       .dump(-1, ' ', false, json::error_handler_t::replace);
@@ -288,6 +304,7 @@ Result<WorkerRequest> decodeRequest(std::string_view text) {
     for (const json& u : j.at("uniforms"))
       request.uniforms.push_back({u.at("name").get<std::string>(), u.at("value").get<std::vector<double>>()});
     for (const json& js : j.at("scenarios")) request.scenarios.push_back(scenarioFrom(js));
+    for (const json& d : j.at("derived")) request.derived.push_back({d.at("name").get<std::string>(), formulaFrom(d.at("formula"))});
     request.probe = probeSettingsFrom(j.at("probe"));
     request.probeBase = scenarioFrom(j.at("probeBase"));
     return request;

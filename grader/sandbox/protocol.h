@@ -34,6 +34,7 @@ struct WorkerRequest {
   std::vector<rubric::RoleSpec> roles;
   std::vector<rubric::UniformSetting> uniforms;  ///< the rubric's values for extra uniforms
   std::vector<Scenario> scenarios;
+  std::vector<rubric::DerivedUniform> derived;   ///< the rubric's derived uniforms ([interface.derived])
   /// What the binding's experiments need: the reference (rubric's model and light) and the scene they start
   /// from (the default set's base scenario under the rubric's light).
   probe::ProbeSettings probe;

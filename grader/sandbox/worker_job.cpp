@@ -58,7 +58,7 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
 
   onStage("bind");
   Result<bind::Binding> named =
-      bind::bindInterface(validation.interface, request.roles, request.displayPath, request.uniforms);
+      bind::bindInterface(validation.interface, request.roles, request.displayPath, request.uniforms, request.derived);
   if (!named) {
     result.status = WorkerStatus::InterfaceError;
     result.diagnostics.insert(result.diagnostics.end(), named.diagnostics().begin(), named.diagnostics().end());

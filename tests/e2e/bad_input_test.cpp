@@ -102,8 +102,9 @@ TEST_F(BadInput, MissingRequiredInput) {
   const json r = check(write("nonormal.vert", source));
   EXPECT_EQ(r["exitCode"], 1);
   EXPECT_EQ(r["verdict"], "interface-error");
-  EXPECT_THAT(r.dump(), HasSubstr("your shader has no vertex normal input: the harness looks for an input (in) "
-                                  "named 'normal' or 'N'"));
+  EXPECT_THAT(r.dump(), HasSubstr("your shader reads no vertex normal: the harness looks for a second `in vec3` (or "
+                                  "vec4) besides the position, and the shader's inputs are: in vec3 vertex, in vec3 "
+                                  "matamb"));
   EXPECT_EQ(r["points"], 1);  // it compiles: the compiles criterion is earned, nothing else can be checked
   EXPECT_EQ(r["criteria"][0]["passed"], true);
 }

@@ -35,13 +35,6 @@ Rubrics loadRubrics() {
   return rubrics;
 }
 
-bool inRoleOrder(const std::vector<rubric::RoleSpec>& roles) {
-  if (roles.size() != rubric::kRoleCount) return false;
-  for (std::size_t i = 0; i < roles.size(); ++i)
-    if (roles[i].role != static_cast<rubric::Role>(i)) return false;
-  return true;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -65,11 +58,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!hasErrors(binding.diagnostics())) std::abort();  // a failure always says why
     return 0;
   }
-  if (binding->roles.size() != roles.size()) std::abort();  // one binding per role asked for
-  // Binding::of() indexes by role: only meaningful for one spec per role, in Role order (as rubrics give).
-  if (inRoleOrder(roles)) {
-    const model::LightConstants constants = binding->lightConstants();
-    (void)constants;
-  }
+  if (binding->roles.size() != rubric::kRoleCount) std::abort();  // one binding per role, in Role order
+  for (std::size_t i = 0; i < binding->roles.size(); ++i)
+    if (binding->roles[i].role != static_cast<rubric::Role>(i)) std::abort();
+  // What is left open names only the shader's own variables.
+  const auto declared = [&](const std::string& name) {
+    for (const std::vector<InterfaceVariable>* list : {&input.shader.inputs, &input.shader.uniforms, &input.shader.outputs})
+      for (const InterfaceVariable& v : *list)
+        if (v.name == name) return true;
+    return false;
+  };
+  for (const std::vector<std::string>* open : {&binding->open.inputs, &binding->open.uniforms, &binding->open.outputs})
+    for (const std::string& name : *open)
+      if (!declared(name)) std::abort();
+  bind::Binding settled = *binding;
+  bind::addBindingNotes(settled, "shaders/basicLlumShader.vert", {});
+  if (!settled.open.empty()) std::abort();  // the notes settle what is left
+  const model::LightConstants constants = binding->lightConstants();
+  (void)constants;
   return 0;
 }

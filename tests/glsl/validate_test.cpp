@@ -1,5 +1,6 @@
 #include "grader/glsl/validate.h"
 
+#include <cmath>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -382,6 +383,30 @@ TEST_F(ValidateShader, ReadsTheInterfaceOfAFragmentShader) {
               ElementsAre(variable("FragColor", GlslType::Vec4, "vec4", 3, true)));
 }
 
+TEST_F(ValidateShader, CollectsTheConstantsTheCodeHolds) {
+  const Validation validation = vertex(R"(#version 330 core
+in vec3 vertex;
+in vec3 matamb;
+out vec3 fcolor;
+#define AMBIENT vec3(0.2)
+const vec3 posFocus = vec3(1.0, 0.0, 1.0);
+vec3 unused = vec3(0.0 / 0.0);
+void main() {
+  float k = 0.8;
+  fcolor = AMBIENT * matamb + k * normalize(posFocus - vertex);
+  gl_Position = vec4(vertex, 1.0);
+}
+)");
+  ASSERT_TRUE(validation.compiled) << allDiagnostics(validation);
+  std::vector<std::vector<double>> values;
+  for (const CodeConstant& c : validation.interface.codeConstants) values.push_back(c.value);
+  EXPECT_THAT(values, testing::Contains(std::vector<double>{0.2, 0.2, 0.2}));  // the macro
+  EXPECT_THAT(values, testing::Contains(std::vector<double>{1.0, 0.0, 1.0}));  // the const, folded into its use
+  EXPECT_THAT(values, testing::Contains(std::vector<double>{0.8}));            // the local's initialiser
+  for (const std::vector<double>& v : values)
+    for (double x : v) EXPECT_TRUE(std::isfinite(x));  // 0.0 / 0.0 is no light value
+}
+
 TEST_F(ValidateShader, NamesTypesTheHarnessCannotDrive) {
   const Validation validation = vertex(R"(#version 330 core
 in vec3 vertex;
@@ -396,8 +421,10 @@ void main() {
 }
 )");
   ASSERT_TRUE(validation.compiled) << allDiagnostics(validation);
+  // A uniform struct is listed member by member, as the GL names them: each member the harness can drive.
   EXPECT_THAT(validation.interface.uniforms,
-              ElementsAre(variable("light", GlslType::Other, "Light", 4, true),
+              ElementsAre(variable("light.position", GlslType::Vec3, "vec3", 4, true),
+                          variable("light.colour", GlslType::Vec3, "vec3", 4, false),
                           variable("weights", GlslType::Other, "float[4]", 5, true),
                           variable("tex", GlslType::Other, "sampler2D", 6, true),
                           variable("odd", GlslType::Other, "mat2x3", 7, true),

@@ -228,3 +228,80 @@ TEST(Rubric, UnknownBuiltInListsTheKnownOnes) {
 
 }  // namespace
 }  // namespace grader::rubric
+
+namespace grader::rubric {
+namespace {
+
+TEST(Formula, ComputesWhatTheProgramWouldSend) {
+  Result<Formula> nm = Formula::parse("inverse(transpose(mat3(view * TG)))");
+  ASSERT_TRUE(nm.ok()) << nm.diagnostics().front().message;
+  FormulaInputs in;
+  in.view = glm::dmat4(2.0);
+  in.model = glm::dmat4(1.0);
+  const FormulaValue value = nm->evaluate(in);
+  ASSERT_TRUE(std::holds_alternative<glm::dmat3>(value));
+  EXPECT_DOUBLE_EQ(std::get<glm::dmat3>(value)[0][0], 0.5);
+  Result<Formula> light = Formula::parse("vec3(view * vec4(light_world, 1.0))");
+  ASSERT_TRUE(light.ok());
+  in.view = glm::dmat4(1.0);
+  in.view[3] = glm::dvec4(0.0, 0.0, -10.0, 1.0);
+  in.lightWorld = glm::dvec3(1.0, 0.0, 1.0);
+  EXPECT_EQ(std::get<glm::dvec3>(light->evaluate(in)), glm::dvec3(1.0, 0.0, -9.0));
+  EXPECT_EQ(formulaTypeName(Formula::parse("-2 * ka + 0.5")->evaluate(in)), std::string("vec3"));
+}
+
+TEST(Formula, AMistakeIsNamedWithItsColumn) {
+  const auto error = [](const std::string& text) {
+    Result<Formula> f = Formula::parse(text);
+    return f.ok() ? std::string("(parsed)") : f.diagnostics().front().message;
+  };
+  EXPECT_EQ(error("inverse(veiw * TG)"), "unknown name 'veiw' (known: proj, view, TG, light_world, light_eye, "
+                                          "light_colour, ambient, camera_world, ka, kd, ks, shininess) at column 9");
+  EXPECT_EQ(error("view * light_world"), "a mat4 cannot be multiplied by a vec3 at column 6");
+  EXPECT_EQ(error("mat3(view"), "a ')' is missing after the arguments of mat3 at column 10");
+  EXPECT_EQ(error("invert(view)"), "unknown function 'invert' (known: inverse, transpose, mat3, mat4, vec3, vec4, "
+                                   "normalize, length) at column 1");
+}
+
+TEST(Rubric, ReadsDerivedUniformsAndRefusesABadFormula) {
+  const std::string derived = "output_colour = [\"fcolor\"]\nderived = { NM = \"inverse(transpose(mat3(view * TG)))\" }\n";
+  Result<Rubric> r = parseRubric(replaced(validRubric(), "output_colour = [\"fcolor\"]\n", derived), "exam.toml");
+  ASSERT_TRUE(r.ok()) << r.diagnostics().front().message;
+  ASSERT_EQ(r->derived.size(), 1u);
+  EXPECT_EQ(r->derived[0].name, "NM");
+  EXPECT_EQ(r->derived[0].formula.text(), "inverse(transpose(mat3(view * TG)))");
+  EXPECT_EQ(onlyError(replaced(validRubric(), "output_colour = [\"fcolor\"]\n",
+                               "output_colour = [\"fcolor\"]\nderived = { NM = \"view * posFocus\" }\n")),
+            "25: 'interface.derived.NM': unknown name 'posFocus' (known: proj, view, TG, light_world, light_eye, "
+            "light_colour, ambient, camera_world, ka, kd, ks, shininess) at column 8");
+}
+
+TEST(Rubric, ReadsFixedLightValuesAndTheEyeSpaceAllowance) {
+  Result<Rubric> r = parseRubric(replaced(validRubric(), "space = \"world\"\n",
+                                          "space = \"world\"\nfixed = [\"position\"]\nsent_in_eye_space = false\n"),
+                                 "exam.toml");
+  ASSERT_TRUE(r.ok()) << r.diagnostics().front().message;
+  EXPECT_TRUE(r->fixedLight.position);
+  EXPECT_FALSE(r->fixedLight.colour);
+  EXPECT_FALSE(r->lightMayBeSentInEyeSpace);
+  const std::vector<Scenario> scenarios = rubricScenarios(*r, scene::makeHarnessScene());
+  for (const Scenario& s : scenarios) EXPECT_FALSE(s.hasTag("light-position")) << s.id;
+  EXPECT_EQ(onlyError(replaced(validRubric(), "space = \"world\"\n", "space = \"world\"\nfixed = [\"direction\"]\n")),
+            "28: 'light.fixed' names 'direction'");
+}
+
+TEST(Rubric, AnExtraScenarioSetsTheShadersOwnUniforms) {
+  const std::string extra = "\n[scenarios]\n[[scenarios.extra]]\nid = \"toggle-on\"\nuniforms = { llumGroga = true }\n"
+                            "light_colour = [1.0, 1.0, 0.0]\n";
+  Result<Rubric> r = parseRubric(validRubric() + extra, "exam.toml");
+  ASSERT_TRUE(r.ok()) << r.diagnostics().front().message;
+  const std::vector<Scenario> scenarios = rubricScenarios(*r, scene::makeHarnessScene());
+  const std::optional<std::size_t> on = findScenario(scenarios, "toggle-on");
+  ASSERT_TRUE(on);
+  ASSERT_EQ(scenarios[*on].uniforms.size(), 1u);
+  EXPECT_EQ(scenarios[*on].uniforms[0].name, "llumGroga");
+  EXPECT_EQ(scenarios[*on].uniforms[0].value, std::vector<double>{1.0});
+}
+
+}  // namespace
+}  // namespace grader::rubric
