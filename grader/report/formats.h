@@ -12,10 +12,11 @@
 
 namespace grader::report {
 
-/// JUnit XML, as Jenkins, GitLab and GitHub test reporters read it:
-///   <testsuites name tests failures errors skipped time>
-///     <testsuite name tests failures errors skipped time>
-///       <properties> verdict, score, max-score, rubric, shader </properties>
+/// JUnit XML, as Jenkins, GitLab and GitHub test reporters read it, valid against the Jenkins xUnit plugin's
+/// junit-10.xsd (tests/e2e/junit-10.xsd):
+///   <testsuites name tests failures errors time>
+///     <testsuite name tests failures errors skipped time file="SHADER">
+///       <properties> verdict, summary, score, max-score, rubric, shader </properties>
 ///       <testcase classname="shader-grader.RUBRIC_ID" name="CRITERION_ID: TITLE" time="0">...
 /// One test case per rubric criterion, in the rubric's order:
 ///  - passed: an empty test case;
@@ -27,6 +28,10 @@ namespace grader::report {
 ///    <error message="SUMMARY" type="VERDICT"> in every criterion, so a dashboard keeps one test per
 ///    criterion from run to run and shows these runs as errors (the grader's or the environment's fault),
 ///    never as the student's failures.
+/// Where the failure is: junit-10.xsd has no file or line on <testcase>, so the shader's path (as
+/// githubAnnotationPath gives it) is the suite's `file`, and a failure or error with a line of the shader (a
+/// fault the criterion's deductions or output name, else a compile error) ends with "at SHADER:LINE", which
+/// action-junit-report reads as the annotation's line.
 /// A rubric without criteria gives one test case named "grading" holding the verdict.
 /// XML 1.0 throughout: & < > escaped (and " ' in attributes), characters XML 1.0 forbids dropped (C0 controls
 /// but tab, newline and carriage return; U+FFFE, U+FFFF), malformed UTF-8 replaced with U+FFFD. `source` is

@@ -1,12 +1,17 @@
 #pragma once
 // Checks of the formats `grader check` writes for tools, shared by the end-to-end tests: a JUnit XML
 // well-formedness and structure check (no XML library: a small checker of the XML 1.0 the grader writes),
+// validation against the Jenkins xUnit plugin's junit-10.xsd with xmllint (tests/e2e/junit-10.xsd),
 // Gradescope's results.json keys and types, GitHub's workflow-command grammar.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cctype>
+#include <cstdio>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -228,9 +233,31 @@ inline void expectValidJunit(const std::string& xml, std::size_t criteria) {
     EXPECT_EQ(counted->attributes.at("tests"), std::to_string(tests));
     EXPECT_EQ(counted->attributes.at("failures"), std::to_string(failures));
     EXPECT_EQ(counted->attributes.at("errors"), std::to_string(errors));
-    EXPECT_EQ(counted->attributes.at("skipped"), "0");
     EXPECT_EQ(counted->attributes.at("time"), "0");
   }
+  EXPECT_EQ(root->attributes.count("skipped"), 0u);  // junit-10.xsd has no skipped on <testsuites>
+  EXPECT_EQ(suite.attributes.at("skipped"), "0");
+}
+
+/// What `xmllint --schema tests/e2e/junit-10.xsd` says of `xml`: "" when it validates, else its messages.
+inline std::string junitSchemaErrors(const std::string& xml) {
+  char name[] = "/tmp/grader-junit-XXXXXX";
+  const int fd = ::mkstemp(name);
+  if (fd < 0) return "cannot create a temporary file";
+  ::close(fd);
+  std::ofstream(name, std::ios::binary) << xml;
+  const std::string command = std::string("xmllint --noout --schema '") + GRADER_SOURCE_DIR +
+                              "/tests/e2e/junit-10.xsd' '" + name + "' 2>&1";
+  std::string output;
+  int status = -1;
+  if (FILE* pipe = ::popen(command.c_str(), "r")) {
+    char buffer[4096];
+    std::size_t n;
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
+    status = ::pclose(pipe);
+  }
+  std::remove(name);
+  return status == 0 ? "" : "xmllint (status " + std::to_string(status) + "): " + output;
 }
 
 /// Checks a Gradescope results.json: every key Gradescope reads, with its type and allowed values.

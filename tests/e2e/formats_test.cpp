@@ -188,6 +188,7 @@ TEST_P(FormatsGolden, MatchesTheGoldensAndEachFormatsGrammar) {
   const std::size_t criteria = result.at("criteria").size();
   ASSERT_GT(criteria, 0u);
   expectValidJunit(r.junit, criteria);
+  EXPECT_EQ(junitSchemaErrors(r.junit), "") << "junit-10.xsd (Jenkins xUnit)";
   const json gradescope = json::parse(r.gradescope);
   expectValidGradescope(gradescope, criteria);
   EXPECT_EQ(gradescope.at("score"), result.at("points"));

@@ -100,6 +100,12 @@ TEST_F(FormatsTest, JunitIsWellFormedWhateverTheStudentWrote) {
   EXPECT_THAT(failure.text, HasSubstr("hint: declare it: "));
   EXPECT_THAT(failure.text, HasSubstr("   2 |     x = ``` a < b"));  // the quoted line
   EXPECT_THAT(xml, Not(HasSubstr("\x01")));
+  EXPECT_EQ(e2e::junitSchemaErrors(xml), "");
+  // Where a test reporter annotates: the suite's file, and the line at the end of the failure (junit-10.xsd
+  // allows no file or line on a test case).
+  EXPECT_EQ(suite.attributes.at("file"), "course, lab: 100%/shaders/basic<&\">.vert");
+  EXPECT_EQ(colour.attributes.count("file") + colour.attributes.count("line"), 0u);
+  EXPECT_THAT(failure.text, testing::EndsWith("\nat course, lab: 100%/shaders/basic<&\">.vert:2\n"));
 }
 
 TEST_F(FormatsTest, JunitReportsAShaderThatCouldNotBeGradedAsErrors) {
@@ -114,6 +120,18 @@ TEST_F(FormatsTest, JunitReportsAShaderThatCouldNotBeGradedAsErrors) {
       xml,
       HasSubstr(
           "<error message=\"your shader took longer than 10 s while the GL ran it\" type=\"timed-out\">"));
+  EXPECT_EQ(e2e::junitSchemaErrors(xml), "");
+}
+
+TEST_F(FormatsTest, TheSchemaTheJunitIsCheckedWithRefusesWhatJenkinsXunitRefuses) {
+  // The check can fail: junit-10.xsd has no skipped on <testsuites> and no file or line on <testcase>.
+  const std::string xml = junitReport(compileError(), context, source);
+  std::string withSkipped = xml;
+  withSkipped.replace(withSkipped.find("<testsuites "), 12, "<testsuites skipped=\"0\" ");
+  EXPECT_THAT(e2e::junitSchemaErrors(withSkipped), HasSubstr("attribute 'skipped': The attribute 'skipped' is not allowed"));
+  std::string withLine = xml;
+  withLine.replace(withLine.find("<testcase "), 10, "<testcase line=\"2\" ");
+  EXPECT_THAT(e2e::junitSchemaErrors(withLine), HasSubstr("attribute 'line': The attribute 'line' is not allowed"));
 }
 
 TEST_F(FormatsTest, GithubAnnotationsKeepToTheGrammarAndRoundTrip) {

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="shader-grader" tests="5" failures="0" errors="0" skipped="0" time="0">
-  <testsuite name="submissions-sample/alba-phong-skeleton" tests="5" failures="0" errors="0" skipped="0" time="0">
+<testsuites name="shader-grader" tests="5" failures="0" errors="0" time="0">
+  <testsuite name="submissions-sample/alba-phong-skeleton" tests="5" failures="0" errors="0" skipped="0" time="0" file="submissions-sample/alba-phong-skeleton/Lab3-Illuminacio/shaders/basicLlumShader.vert">
     <properties>
       <property name="verdict" value="passed"/>
       <property name="summary" value="every criterion passed"/>

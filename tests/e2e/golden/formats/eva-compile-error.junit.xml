@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="shader-grader" tests="5" failures="5" errors="0" skipped="0" time="0">
-  <testsuite name="submissions-sample/eva-compile-error" tests="5" failures="5" errors="0" skipped="0" time="0">
+<testsuites name="shader-grader" tests="5" failures="5" errors="0" time="0">
+  <testsuite name="submissions-sample/eva-compile-error" tests="5" failures="5" errors="0" skipped="0" time="0" file="submissions-sample/eva-compile-error/Lab3-Illuminacio/shaders/basicLlumShader.vert">
     <properties>
       <property name="verdict" value="compile-error"/>
       <property name="summary" value="the shader does not compile: 4 errors, the first at line 61"/>
@@ -22,6 +22,8 @@ Lab3-Illuminacio/shaders/basicLlumShader.vert:65: error: 'Phong' : no matching o
     65 |     fcolor = Phong(NormSCO, L, vertexSCO);
 Lab3-Illuminacio/shaders/basicLlumShader.vert:65: error: 'assign' : cannot convert from ' const float' to ' smooth out 3-component vector of float'
     65 |     fcolor = Phong(NormSCO, L, vertexSCO);
+
+at submissions-sample/eva-compile-error/Lab3-Illuminacio/shaders/basicLlumShader.vert:61
 </failure>
     </testcase>
     <testcase classname="shader-grader.lab-3.1-phong" name="position: gl_Position = proj * view * TG * vertex" time="0">
@@ -37,6 +39,8 @@ Lab3-Illuminacio/shaders/basicLlumShader.vert:65: error: 'Phong' : no matching o
     65 |     fcolor = Phong(NormSCO, L, vertexSCO);
 Lab3-Illuminacio/shaders/basicLlumShader.vert:65: error: 'assign' : cannot convert from ' const float' to ' smooth out 3-component vector of float'
     65 |     fcolor = Phong(NormSCO, L, vertexSCO);
+
+at submissions-sample/eva-compile-error/Lab3-Illuminacio/shaders/basicLlumShader.vert:61
 </failure>
     </testcase>
     <testcase classname="shader-grader.lab-3.1-phong" name="ambient-diffuse: Ambient and diffuse terms (Lambert)" time="0">
@@ -52,6 +56,8 @@ Lab3-Illuminacio/shaders/basicLlumShader.vert:65: error: 'Phong' : no matching o
     65 |     fcolor = Phong(NormSCO, L, vertexSCO);
 Lab3-Illuminacio/shaders/basicLlumShader.vert:65: error: 'assign' : cannot convert from ' const float' to ' smooth out 3-component vector of float'
     65 |     fcolor = Phong(NormSCO, L, vertexSCO);
+
+at submissions-sample/eva-compile-error/Lab3-Illuminacio/shaders/basicLlumShader.vert:61
 </failure>
     </testcase>
     <testcase classname="shader-grader.lab-3.1-phong" name="specular: Specular term (Phong)" time="0">
@@ -67,6 +73,8 @@ Lab3-Illuminacio/shaders/basicLlumShader.vert:65: error: 'Phong' : no matching o
     65 |     fcolor = Phong(NormSCO, L, vertexSCO);
 Lab3-Illuminacio/shaders/basicLlumShader.vert:65: error: 'assign' : cannot convert from ' const float' to ' smooth out 3-component vector of float'
     65 |     fcolor = Phong(NormSCO, L, vertexSCO);
+
+at submissions-sample/eva-compile-error/Lab3-Illuminacio/shaders/basicLlumShader.vert:61
 </failure>
     </testcase>
     <testcase classname="shader-grader.lab-3.1-phong" name="scene-light: The light belongs to the scene: moving the camera does not change the diffuse shading" time="0">
@@ -82,6 +90,8 @@ Lab3-Illuminacio/shaders/basicLlumShader.vert:65: error: 'Phong' : no matching o
     65 |     fcolor = Phong(NormSCO, L, vertexSCO);
 Lab3-Illuminacio/shaders/basicLlumShader.vert:65: error: 'assign' : cannot convert from ' const float' to ' smooth out 3-component vector of float'
     65 |     fcolor = Phong(NormSCO, L, vertexSCO);
+
+at submissions-sample/eva-compile-error/Lab3-Illuminacio/shaders/basicLlumShader.vert:61
 </failure>
     </testcase>
   </testsuite>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="shader-grader" tests="5" failures="2" errors="0" skipped="0" time="0">
-  <testsuite name="submissions-sample/gina-l-not-normalised" tests="5" failures="2" errors="0" skipped="0" time="0">
+<testsuites name="shader-grader" tests="5" failures="2" errors="0" time="0">
+  <testsuite name="submissions-sample/gina-l-not-normalised" tests="5" failures="2" errors="0" skipped="0" time="0" file="submissions-sample/gina-l-not-normalised/Lab3-Illuminacio/shaders/basicLlumShader.vert">
     <properties>
       <property name="verdict" value="failed"/>
       <property name="summary" value="2 of 5 criteria failed"/>
@@ -22,6 +22,8 @@ diagnosis:
       fix: vec3 L = normalize(focusSCO.xyz - vertexSCO.xyz);
       at Lab3-Illuminacio/shaders/basicLlumShader.vert:63
         63 |     vec3 L = focusSCO.xyz - vertexSCO.xyz;
+
+at submissions-sample/gina-l-not-normalised/Lab3-Illuminacio/shaders/basicLlumShader.vert:63
 </failure>
     </testcase>
     <testcase classname="shader-grader.lab-3.1-phong" name="specular: Specular term (Phong)" time="0">
@@ -35,6 +37,8 @@ diagnosis:
       fix: vec3 L = normalize(focusSCO.xyz - vertexSCO.xyz);
       at Lab3-Illuminacio/shaders/basicLlumShader.vert:63
         63 |     vec3 L = focusSCO.xyz - vertexSCO.xyz;
+
+at submissions-sample/gina-l-not-normalised/Lab3-Illuminacio/shaders/basicLlumShader.vert:63
 </failure>
     </testcase>
     <testcase classname="shader-grader.lab-3.1-phong" name="scene-light: The light belongs to the scene: moving the camera does not change the diffuse shading" time="0"/>

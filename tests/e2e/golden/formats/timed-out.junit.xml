@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="shader-grader" tests="5" failures="0" errors="5" skipped="0" time="0">
-  <testsuite name="hang.vert" tests="5" failures="0" errors="5" skipped="0" time="0">
+<testsuites name="shader-grader" tests="5" failures="0" errors="5" time="0">
+  <testsuite name="hang.vert" tests="5" failures="0" errors="5" skipped="0" time="0" file="hang.vert">
     <properties>
       <property name="verdict" value="timed-out"/>
       <property name="summary" value="your shader took longer than 2 s while the GL ran it: look for loops that run very long, huge local arrays or macros that expand without end"/>
