@@ -1,7 +1,9 @@
 # One library per pipeline stage (DESIGN.md). Each depends only on core and on stages before it:
 # core -> scene -> model -> rubric -> intake -> locate -> glsl -> bind -> gl -> run -> compare -> diagnose -> score
 #      -> sandbox (worker protocol, worker processes) -> pipeline (one submission) -> report -> batch (a class) -> app
+# moodle (Moodle's grading worksheet) depends on core only; report and batch use it.
 add_subdirectory(core)
+add_subdirectory(moodle)
 add_subdirectory(scene)
 add_subdirectory(model)
 add_subdirectory(rubric)

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "grader/app/exit_codes.h"
 #include "grader/app/progress.h"
@@ -34,6 +36,29 @@ std::vector<batch::ClassJob> classJobs(const intake::ClassIntake& taken, const s
   return jobs;
 }
 
+/// How gradebook.csv is made: the worksheet given (read now: a bad one is a usage error before any grading),
+/// else --gradebook-lang or the rubric's language.
+std::variant<batch::GradebookChoice, ExitCode> gradebookChoice(const GradeOptions& options,
+                                                               const rubric::Rubric& rubric) {
+  batch::GradebookChoice choice;
+  choice.options.ungradedAsZero = options.ungradedAsZero;
+  choice.options.language =
+      moodle::parseLanguage(options.gradebookLanguage.empty() ? rubric.language : options.gradebookLanguage)
+          .value_or(moodle::Language::English);
+  if (options.moodleWorksheet.empty()) return choice;
+  std::ifstream in(options.moodleWorksheet, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  Result<moodle::Worksheet> sheet = moodle::readWorksheet(options.moodleWorksheet, bytes.str());
+  if (!in || !sheet) {
+    printDiagnostics(
+        std::cerr, sheet ? fail("cannot read " + options.moodleWorksheet).diagnostics : sheet.diagnostics());
+    return ExitCode::UsageError;
+  }
+  choice.worksheet = std::move(sheet).value();
+  return choice;
+}
+
 }  // namespace
 
 CLI::App* addGradeCommand(CLI::App& app, GradeOptions& options) {
@@ -55,6 +80,20 @@ CLI::App* addGradeCommand(CLI::App& app, GradeOptions& options) {
       ->capture_default_str();
   grade->add_flag("-q,--quiet", options.quiet, "no progress lines");
   grade->add_flag("--html,!--no-html", options.html, "write report.html with pictures for every student (default)");
+  grade
+      ->add_option("--moodle-worksheet", options.moodleWorksheet,
+                   "the grading worksheet downloaded from the Moodle assignment: gradebook.csv is it, filled")
+      ->check(CLI::ExistingFile);
+  grade
+      ->add_option(
+          "--gradebook-lang", options.gradebookLanguage,
+          "language of gradebook.csv's headers without a worksheet: en, ca or es, as the Moodle you upload "
+          "it in (default: the rubric's)")
+      ->check(CLI::IsMember({"en", "ca", "es"}));
+  grade->add_flag(
+      "--ungraded-as-zero", options.ungradedAsZero,
+      "give 0 rather than an empty grade to students who could not be graded (no shader, refused, timed "
+      "out, crashed)");
   addRubricOptions(*grade, options.rubric);
   addOutputOptions(*grade, options.output);
   return grade;
@@ -76,6 +115,8 @@ int runGrade(const GradeOptions& options) {
   const Grading& grading = std::get<Grading>(prepared);
   const pipeline::GradingSetup& setup = grading.setup;
   const report::ReportContext context{setup.rubric, grading.catalogue, reportLanguage(options.output, setup.rubric)};
+  std::variant<batch::GradebookChoice, ExitCode> gradebook = gradebookChoice(options, setup.rubric);
+  if (const ExitCode* failed = std::get_if<ExitCode>(&gradebook)) return toInt(*failed);
 
   std::error_code ec;
   if (!fs::exists(options.input, ec)) {
@@ -119,9 +160,13 @@ int runGrade(const GradeOptions& options) {
     return toInt(ExitCode::CouldNotGrade);
   }
 
-  Result<Done> written = batch::writeClassOutputs(out, run->records, stamp, {grading.catalogue, context.language});
+  Result<batch::GradebookReport> gradebookReport =
+      batch::writeClassOutputs(out, run->records, stamp, {grading.catalogue, context.language},
+                               std::get<batch::GradebookChoice>(gradebook));
+  Result<Done> written = gradebookReport ? Result<Done>(Done{}) : Result<Done>(gradebookReport.failure());
   if (written) {
     batch::RunManifest manifest;
+    manifest.gradebook = *gradebookReport;
     manifest.graderVersion = std::string(graderVersion());
     manifest.rubric = stamp;
     manifest.rubricOrigin = setup.rubric.origin;
@@ -154,6 +199,7 @@ int runGrade(const GradeOptions& options) {
     std::cout << report::classResultsJson(records, stamp);
   } else {
     std::cout << report::classTable(records) << "\n" << report::classSummaryText(summary, context);
+    std::cout << batch::gradebookSummaryText(*gradebookReport);
     std::cout << "gradebook: " << (out / "gradebook.csv").string() << ", summary: " << (out / "summary.html").string()
               << ", reports: " << (out / "students").string() << "/\n";
   }

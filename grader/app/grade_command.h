@@ -20,6 +20,9 @@ struct GradeOptions {
   double maxSubmissionMiB = 64.0;
   bool quiet = false;       ///< no progress
   bool html = true;         ///< report.html with pictures per student
+  std::string moodleWorksheet;  ///< the grading worksheet Moodle gave, to fill as gradebook.csv; "" for none
+  std::string gradebookLanguage;  ///< en | ca | es: gradebook.csv's headers (no worksheet); "": the rubric's
+  bool ungradedAsZero = false;  ///< 0 rather than an empty grade for students who could not be graded
   RubricOptions rubric;
   OutputOptions output;
 };

@@ -1,6 +1,7 @@
 #include "grader/batch/class_outputs.h"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,7 +13,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "grader/intake/submission_hash.h"
 #include "grader/report/html_report.h"
+#include "grader/report/student_paths.h"
 
 namespace grader::batch {
 namespace {
@@ -86,8 +89,10 @@ fs::path studentFolder(const fs::path& studentsFolder, const std::string& studen
 }
 
 Result<Done> writeStudentReports(const fs::path& folder, const pipeline::GradingSetup& setup,
-                                 const pipeline::SubmissionResult& result, const report::ReportContext& context,
-                                 bool html) {
+                                 const pipeline::SubmissionResult& graded,
+                                 const report::ReportContext& context, bool html) {
+  // Students read these: files are named relative to their submission.
+  const pipeline::SubmissionResult result = report::relativeToSubmission(graded);
   const std::string source = pipeline::shaderTextForQuoting(result);
   const std::string text = report::textReport(result, context, source, {false, true});
   if (Result<Done> written = writeFileAtomically(folder / "report.txt", text); !written) return written;
@@ -99,20 +104,203 @@ Result<Done> writeStudentReports(const fs::path& folder, const pipeline::Grading
   return writeFileAtomically(folder / "report.html", *page);
 }
 
-Result<Done> writeClassOutputs(const fs::path& outFolder, std::vector<report::StudentRecord> records,
-                               const report::RubricStamp& rubric, const SummaryWords& words) {
+namespace {
+
+constexpr const char* kSavedWorksheet = "moodle-worksheet.csv";
+
+/// The gradebook of `records` (sorted), and what the instructor should know of it.
+struct Gradebook {
+  std::string bytes;
+  GradebookReport report;
+};
+
+Gradebook makeGradebook(const std::vector<report::StudentRecord>& records, const report::RubricStamp& rubric,
+                        const GradebookChoice& choice) {
+  Gradebook book;
+  GradebookReport& r = book.report;
+  r.ungradedAsZero = choice.options.ungradedAsZero;
+  r.rubricTotal = rubric.totalPoints;
+  for (const report::StudentRecord& record : records) {
+    if (!report::participantNumber(record)) r.withoutParticipantNumber.push_back(record.student.id);
+    if (!report::gradebookPoints(record, choice.options.ungradedAsZero)) ++r.emptyGrades;
+  }
+  if (!choice.worksheet) {
+    r.language = moodle::languageCode(choice.options.language);
+    r.rows = records.size();
+    book.bytes = report::gradebookCsv(records, choice.options);
+    return book;
+  }
+  const moodle::Worksheet& sheet = *choice.worksheet;
+  r.language = moodle::languageCode(sheet.language);
+  r.worksheet = sheet.name;
+  r.worksheetHash = intake::hashBytes(sheet.bytes);
+  r.maximumGrade = sheet.maximumGrade;
+  r.notes = sheet.notes;
+  std::vector<moodle::WorksheetEntry> entries;
+  for (const report::StudentRecord& record : records)
+    entries.push_back({record.student.id, report::participantNumber(record).value_or(""),
+                       report::gradebookPoints(record, choice.options.ungradedAsZero), record.maxPoints,
+                       report::gradebookFeedback(record)});
+  moodle::FilledWorksheet filled = moodle::fillWorksheet(sheet, entries);
+  r.rows = filled.filledRows;
+  r.rowsWithoutSubmission = std::move(filled.rowsWithoutSubmission);
+  r.submissionsWithoutRow = std::move(filled.submissionsWithoutRow);
+  r.ambiguousParticipants = std::move(filled.ambiguousParticipants);
+  // Empty grades are counted among the rows written, not among submissions the worksheet has no row for.
+  r.emptyGrades = 0;
+  for (const report::StudentRecord& record : records) {
+    const std::optional<std::string> number = report::participantNumber(record);
+    const bool inSheet =
+        number && std::any_of(sheet.rows.begin(), sheet.rows.end(),
+                              [&](const moodle::WorksheetRow& w) { return w.participant == number; });
+    if (inSheet && !report::gradebookPoints(record, choice.options.ungradedAsZero)) ++r.emptyGrades;
+  }
+  book.bytes = std::move(filled.bytes);
+  return book;
+}
+
+/// "a, b, c and 4 more".
+std::string listed(const std::vector<std::string>& items, std::size_t most = 5) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size() && i < most; ++i) out += (i == 0 ? "" : ", ") + items[i];
+  if (items.size() > most) out += " and " + std::to_string(items.size() - most) + " more";
+  return out;
+}
+
+json gradebookJson(const GradebookReport& r) {
+  json notes = json::array();
+  for (const Diagnostic& d : r.notes) notes.push_back(formatDiagnostic(d));
+  return {{"language", r.language},
+          {"ungradedAsZero", r.ungradedAsZero},
+          {"worksheet", r.worksheet},
+          {"worksheetHash", r.worksheetHash},
+          {"maximumGrade", r.maximumGrade},
+          {"rubricTotal", r.rubricTotal},
+          {"rows", r.rows},
+          {"emptyGrades", r.emptyGrades},
+          {"rowsWithoutSubmission", r.rowsWithoutSubmission},
+          {"submissionsWithoutRow", r.submissionsWithoutRow},
+          {"ambiguousParticipants", r.ambiguousParticipants},
+          {"withoutParticipantNumber", r.withoutParticipantNumber},
+          {"notes", notes}};
+}
+
+GradebookReport gradebookFrom(const json& j) {
+  GradebookReport r;
+  r.language = j.at("language").get<std::string>();
+  r.ungradedAsZero = j.at("ungradedAsZero").get<bool>();
+  r.worksheet = j.at("worksheet").get<std::string>();
+  r.worksheetHash = j.at("worksheetHash").get<std::string>();
+  r.maximumGrade = j.at("maximumGrade").get<double>();
+  r.rubricTotal = j.at("rubricTotal").get<double>();
+  r.rows = j.at("rows").get<std::size_t>();
+  r.emptyGrades = j.at("emptyGrades").get<std::size_t>();
+  r.rowsWithoutSubmission = j.at("rowsWithoutSubmission").get<std::vector<std::string>>();
+  r.submissionsWithoutRow = j.at("submissionsWithoutRow").get<std::vector<std::string>>();
+  r.ambiguousParticipants = j.at("ambiguousParticipants").get<std::vector<std::string>>();
+  r.withoutParticipantNumber = j.at("withoutParticipantNumber").get<std::vector<std::string>>();
+  return r;
+}
+
+}  // namespace
+
+Result<GradebookReport> writeClassOutputs(const fs::path& outFolder,
+                                          std::vector<report::StudentRecord> records,
+                                          const report::RubricStamp& rubric, const SummaryWords& words,
+                                          const GradebookChoice& gradebook) {
   std::sort(records.begin(), records.end(), [](const report::StudentRecord& a, const report::StudentRecord& b) {
     return a.student.id < b.student.id;
   });
-  if (Result<Done> written = writeFileAtomically(outFolder / "gradebook.csv", report::gradebookCsv(records)); !written)
-    return written;
+  Gradebook book = makeGradebook(records, rubric, gradebook);
+  if (gradebook.worksheet) {
+    if (Result<Done> written = writeFileAtomically(outFolder / kSavedWorksheet, gradebook.worksheet->bytes);
+        !written)
+      return written.failure();
+  }
+  if (Result<Done> written = writeFileAtomically(outFolder / "gradebook.csv", book.bytes); !written)
+    return written.failure();
   if (Result<Done> written = writeFileAtomically(outFolder / "results.json", report::classResultsJson(records, rubric));
       !written)
-    return written;
+    return written.failure();
   if (Result<Done> written = writeFileAtomically(outFolder / "summary.csv", report::classSummaryCsv(records)); !written)
-    return written;
-  return writeFileAtomically(outFolder / "summary.html",
-                             report::classSummaryHtml(records, rubric, words.catalogue, words.language));
+    return written.failure();
+  if (Result<Done> written =
+          writeFileAtomically(outFolder / "summary.html",
+                              report::classSummaryHtml(records, rubric, words.catalogue, words.language));
+      !written)
+    return written.failure();
+  return std::move(book.report);
+}
+
+std::string gradebookSummaryText(const GradebookReport& r) {
+  const moodle::Language language = moodle::parseLanguage(r.language).value_or(moodle::Language::English);
+  const moodle::LanguageStrings& words = moodle::strings(language);
+  std::string out;
+  if (r.worksheet.empty()) {
+    out += fmt::format(
+        "gradebook.csv: for Moodle in {} (upload it with Moodle in that language: its importer "
+        "matches the headers \"{}\", \"{}\" and \"{}\" exactly), grades out of {} (the rubric's total)\n",
+        r.language, words.identifier, words.grade, words.lastModifiedGrade,
+        fmt::format("{:g}", r.rubricTotal));
+    out += fmt::format(
+        "  the assignment's Maximum grade in Moodle must be {:g}: Moodle skips a grade above it and does "
+        "not scale; --moodle-worksheet FILE fills the worksheet Moodle gives, scaled to its maximum\n",
+        r.rubricTotal);
+  } else {
+    out += fmt::format(
+        "gradebook.csv: {} filled (headers in {}): {} row{} graded, points scaled from {:g} to the "
+        "worksheet's Maximum grade {:g}\n",
+        r.worksheet, r.language, r.rows, r.rows == 1 ? "" : "s", r.rubricTotal, r.maximumGrade);
+    if (!r.rowsWithoutSubmission.empty())
+      out += fmt::format("  {} worksheet row{} without a submission, left as {}: {}\n",
+                         r.rowsWithoutSubmission.size(), r.rowsWithoutSubmission.size() == 1 ? "" : "s",
+                         r.rowsWithoutSubmission.size() == 1 ? "it was" : "they were",
+                         listed(r.rowsWithoutSubmission));
+    if (!r.submissionsWithoutRow.empty())
+      out += fmt::format(
+          "  warning: {} submission{} without a row in the worksheet, not in the gradebook: {} (a "
+          "participant who left the course, or a worksheet of another assignment or group?)\n",
+          r.submissionsWithoutRow.size(), r.submissionsWithoutRow.size() == 1 ? "" : "s",
+          listed(r.submissionsWithoutRow));
+    if (!r.ambiguousParticipants.empty())
+      out += fmt::format(
+          "  warning: two submissions claim participant {}: their row is left as it was; grade it by hand\n",
+          listed(r.ambiguousParticipants));
+  }
+  if (!r.withoutParticipantNumber.empty())
+    out += fmt::format(
+        "  warning: {} student{} without a Moodle participant number ({}): {} folder{} not named as "
+        "Moodle's \"Download all submissions\" names them (Full Name_12345_assignsubmission_file_), so "
+        "Moodle matches no participant and drops {} row{} without a word; grade Moodle's download, or "
+        "enter {} grade{} by hand\n",
+        r.withoutParticipantNumber.size(), r.withoutParticipantNumber.size() == 1 ? "" : "s",
+        listed(r.withoutParticipantNumber), r.withoutParticipantNumber.size() == 1 ? "its" : "their",
+        r.withoutParticipantNumber.size() == 1 ? " is" : "s are",
+        r.withoutParticipantNumber.size() == 1 ? "its" : "their",
+        r.withoutParticipantNumber.size() == 1 ? "" : "s",
+        r.withoutParticipantNumber.size() == 1 ? "that" : "those",
+        r.withoutParticipantNumber.size() == 1 ? "" : "s");
+  if (r.emptyGrades > 0)
+    out += fmt::format(
+        "  {} student{} not graded {} an empty grade (Moodle keeps what it has) and feedback saying why{}\n",
+        r.emptyGrades, r.emptyGrades == 1 ? "" : "s", r.emptyGrades == 1 ? "has" : "have",
+        r.ungradedAsZero ? "" : "; --ungraded-as-zero gives them 0 instead");
+  for (const Diagnostic& d : r.notes) out += "  " + formatDiagnostic(d) + "\n";
+  return out;
+}
+
+Result<std::optional<moodle::Worksheet>> savedWorksheet(const fs::path& outFolder,
+                                                        const GradebookReport& report) {
+  if (report.worksheet.empty()) return std::optional<moodle::Worksheet>();
+  const fs::path path = outFolder / kSavedWorksheet;
+  Result<std::string> bytes = readText(path);
+  if (!bytes) return bytes.failure();
+  if (intake::hashBytes(*bytes) != report.worksheetHash)
+    return fail(path.string() + " is not the worksheet this run filled (it changed)", {path.string(), 0, 0},
+                "grade the shard again with the same --moodle-worksheet");
+  Result<moodle::Worksheet> sheet = moodle::readWorksheet(report.worksheet, std::move(bytes).value());
+  if (!sheet) return sheet.failure();
+  return std::optional<moodle::Worksheet>(std::move(sheet).value());
 }
 
 Result<Done> writeManifest(const fs::path& outFolder, const RunManifest& m) {
@@ -134,7 +322,8 @@ Result<Done> writeManifest(const fs::path& outFolder, const RunManifest& m) {
                {"workerStarts", m.workerStarts},
                {"seconds", m.seconds},
                {"peakWorkerResidentKiB", m.peakWorkerResidentKiB},
-               {"peakParentResidentKiB", m.peakParentResidentKiB}};
+               {"peakParentResidentKiB", m.peakParentResidentKiB},
+               {"gradebook", gradebookJson(m.gradebook)}};
   return writeFileAtomically(outFolder / "run-manifest.json", j.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
 }
 
@@ -159,6 +348,7 @@ Result<RunManifest> readManifest(const fs::path& outFolder) {
     m.seconds = j.at("seconds").get<double>();
     m.peakWorkerResidentKiB = j.at("peakWorkerResidentKiB").get<std::uint64_t>();
     m.peakParentResidentKiB = j.at("peakParentResidentKiB").get<std::uint64_t>();
+    m.gradebook = gradebookFrom(j.at("gradebook"));
     return m;
   } catch (const std::exception& e) {
     return fail(path.string() + " is not a grader run manifest: " + e.what(), {path.string(), 0, 0},

@@ -1,7 +1,10 @@
 #pragma once
 /// The files a class's grading leaves in its output folder, each written atomically (a temporary file beside
 /// it, synced, then renamed over it):
-///   gradebook.csv       Moodle's grading-worksheet import (report::gradebookCsv)
+///   gradebook.csv       for Moodle's "Upload grading worksheet": the worksheet the teacher
+///                       downloaded, filled (moodle::fillWorksheet), or one written in a language
+///                       (report::gradebookCsv)
+///   moodle-worksheet.csv  the downloaded worksheet as given, when there was one (`grader merge` fills it)
 ///   results.json        every student's full outcome (report::classResultsJson)
 ///   run-manifest.json   what varies from run to run: times, host, versions, counts, peak memory
 ///   journal.jsonl       the batch journal (batch/journal.h)
@@ -12,11 +15,13 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "grader/core/result.h"
+#include "grader/moodle/worksheet.h"
 #include "grader/pipeline/grade_submission.h"
 #include "grader/report/class_report.h"
 #include "grader/report/report.h"
@@ -40,10 +45,45 @@ struct SummaryWords {
   diagnose::Language language = diagnose::Language::English;
 };
 
+/// How gradebook.csv is made: in a language, or by filling the worksheet Moodle gave.
+struct GradebookChoice {
+  report::GradebookOptions options;
+  std::optional<moodle::Worksheet> worksheet;
+};
+
+/// What the gradebook holds that the instructor should know before uploading it: shown in the run summary
+/// (gradebookSummaryText) and kept in run-manifest.json.
+struct GradebookReport {
+  std::string language = "en";  ///< of its headers: the language of the Moodle session to upload it in
+  bool ungradedAsZero = false;
+  std::string worksheet;      ///< the worksheet filled, as given; "" when the gradebook was written anew
+  std::string worksheetHash;  ///< of its bytes
+  double maximumGrade = 0.0;  ///< the worksheet's Maximum grade (0 without a worksheet: the rubric's total)
+  double rubricTotal = 0.0;
+  std::size_t rows = 0;         ///< students in the gradebook (filled rows with a worksheet)
+  std::size_t emptyGrades = 0;  ///< of them with an empty grade (not graded)
+  std::vector<std::string> rowsWithoutSubmission;  ///< worksheet rows (Identifier) the grader saw no work of
+  std::vector<std::string> submissionsWithoutRow;  ///< students (id) the worksheet has no row for
+  std::vector<std::string> ambiguousParticipants;  ///< participant numbers two submissions claim
+  std::vector<std::string> withoutParticipantNumber;  ///< students (id) not from a Moodle download
+  Diagnostics notes;                                  ///< the worksheet reader's notes
+};
+
 /// Writes gradebook.csv, results.json, summary.html and summary.csv into `outFolder`, the records sorted by
-/// student id.
-Result<Done> writeClassOutputs(const std::filesystem::path& outFolder, std::vector<report::StudentRecord> records,
-                               const report::RubricStamp& rubric, const SummaryWords& words);
+/// student id, and (with a worksheet) moodle-worksheet.csv.
+Result<GradebookReport> writeClassOutputs(const std::filesystem::path& outFolder,
+                                          std::vector<report::StudentRecord> records,
+                                          const report::RubricStamp& rubric, const SummaryWords& words,
+                                          const GradebookChoice& gradebook);
+
+/// The lines of the run summary about the gradebook: its language, what was filled or scaled, the rows and
+/// submissions that do not meet, and what to do about each.
+std::string gradebookSummaryText(const GradebookReport& report);
+
+/// The worksheet saved beside a run's outputs (moodle-worksheet.csv), read again; nullopt when `report`
+/// used none. Fails when it is missing or changed.
+Result<std::optional<moodle::Worksheet>> savedWorksheet(const std::filesystem::path& outFolder,
+                                                        const GradebookReport& report);
 
 /// What varies between runs of the same class, kept apart from the results.
 struct RunManifest {
@@ -65,6 +105,7 @@ struct RunManifest {
   double seconds = 0.0;
   std::uint64_t peakWorkerResidentKiB = 0;
   std::uint64_t peakParentResidentKiB = 0;
+  GradebookReport gradebook;
 };
 Result<Done> writeManifest(const std::filesystem::path& outFolder, const RunManifest& manifest);
 Result<RunManifest> readManifest(const std::filesystem::path& outFolder);

@@ -39,6 +39,13 @@ Result<MergeOutcome> mergeShards(const fs::path& outFolder, const std::vector<fs
       return fail(where + " was graded with another rubric (" + manifest->rubric.id + ", " + manifest->rubric.hash +
                       ") than the first shard (" + merged.manifest.rubric.id + ", " + merged.manifest.rubric.hash + ")",
                   {where, 0, 0}, "grade every shard with the same rubric file");
+    } else if (manifest->gradebook.language != merged.manifest.gradebook.language ||
+               manifest->gradebook.ungradedAsZero != merged.manifest.gradebook.ungradedAsZero ||
+               manifest->gradebook.worksheetHash != merged.manifest.gradebook.worksheetHash) {
+      return fail(where +
+                      "'s gradebook was made with other options than the first shard's (--gradebook-lang, "
+                      "--ungraded-as-zero, --moodle-worksheet)",
+                  {where, 0, 0}, "grade every shard with the same gradebook options");
     }
     if (!manifest->shard.empty()) {
       const std::size_t slash = manifest->shard.find('/');
@@ -92,9 +99,20 @@ Result<MergeOutcome> mergeShards(const fs::path& outFolder, const std::vector<fs
       if (ec) return fail("cannot copy " + entry.path().string() + ": " + ec.message(), {to.string(), 0, 0});
     }
   }
-  if (Result<Done> written = writeClassOutputs(outFolder, merged.records, merged.manifest.rubric, words); !written)
-    return written.failure();
-  if (Result<Done> written = writeManifest(outFolder, merged.manifest); !written) return written.failure();
+  // The gradebook as each shard made it: the same language and options, the same worksheet filled.
+  Result<std::optional<moodle::Worksheet>> worksheet =
+      savedWorksheet(shards.front(), merged.manifest.gradebook);
+  if (!worksheet) return worksheet.failure();
+  GradebookChoice gradebook;
+  gradebook.options.language =
+      moodle::parseLanguage(merged.manifest.gradebook.language).value_or(moodle::Language::English);
+  gradebook.options.ungradedAsZero = merged.manifest.gradebook.ungradedAsZero;
+  gradebook.worksheet = std::move(worksheet).value();
+  Result<GradebookReport> written =
+      writeClassOutputs(outFolder, merged.records, merged.manifest.rubric, words, gradebook);
+  if (!written) return written.failure();
+  merged.manifest.gradebook = std::move(written).value();
+  if (Result<Done> manifest = writeManifest(outFolder, merged.manifest); !manifest) return manifest.failure();
   return merged;
 }
 

@@ -6,6 +6,10 @@
 #include <cctype>
 #include <nlohmann/json.hpp>
 
+#include "grader/moodle/csv.h"
+#include "grader/moodle/worksheet.h"
+#include "grader/report/student_paths.h"
+
 namespace grader::report {
 namespace {
 
@@ -50,15 +54,8 @@ std::string feedbackText(const pipeline::SubmissionResult& result, const ReportC
   return out;
 }
 
-/// RFC 4180: a field with a comma, quote or line break is quoted, quotes doubled.
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-/// Moodle shows feedback comments as HTML: the text is escaped and its lines joined with <br>.
+/// Moodle shows feedback comments as HTML: the text is escaped and its lines joined with <br>. A backslash
+/// becomes &#92;: Moodle's CSV reader (PHP's fgetcsv) takes a backslash before a quote as an escape.
 std::string moodleFeedback(const std::string& text) {
   std::string out;
   for (char c : text) {
@@ -67,12 +64,38 @@ std::string moodleFeedback(const std::string& text) {
       case '<': out += "&lt;"; break;
       case '>': out += "&gt;"; break;
       case '"': out += "&quot;"; break;
+      case '\\':
+        out += "&#92;";
+        break;
       case '\n': out += "<br>"; break;
       case '\r': break;
       default: out += c;
     }
   }
   while (out.size() >= 4 && out.compare(out.size() - 4, 4, "<br>") == 0) out.resize(out.size() - 4);
+  return out;
+}
+
+/// A plain-text cell of the gradebook (a name, a non-Moodle identifier): safe for a spreadsheet, and
+/// without a backslash (see moodleFeedback) so that Moodle's reader splits the row as written.
+std::string plainCell(const std::string& text) {
+  std::string out = text;
+  std::replace(out.begin(), out.end(), '\\', '/');
+  return moodle::csvCell(moodle::spreadsheetSafe(out));
+}
+
+/// The feedback of a submission that was not graded (no shader, refused, timed out, crashed): why, what to
+/// do when the grader knows, and the warnings (a shader ignored because it is a link, say).
+std::string notGradedText(const pipeline::SubmissionResult& result) {
+  std::string out = "Not graded: " + result.summary + "\n";
+  for (const Diagnostic& d : result.diagnostics) {
+    if (d.severity == Severity::Note) continue;
+    if (d.message == result.summary) {
+      if (!d.hint.empty()) out += "What to do: " + d.hint + "\n";
+      continue;
+    }
+    out += formatDiagnostic(d) + "\n";
+  }
   return out;
 }
 
@@ -116,8 +139,9 @@ std::string percentEncode(const std::string& text) {
   return out;
 }
 
-StudentRecord studentRecord(const pipeline::SubmissionResult& result, const StudentIdentity& student, std::string key,
-                            const ReportContext& context) {
+StudentRecord studentRecord(const pipeline::SubmissionResult& graded, const StudentIdentity& student,
+                            std::string key, const ReportContext& context) {
+  const pipeline::SubmissionResult result = relativeToSubmission(graded);
   StudentRecord record;
   record.student = student;
   record.key = std::move(key);
@@ -140,7 +164,8 @@ StudentRecord studentRecord(const pipeline::SubmissionResult& result, const Stud
   record.feedback = result.verdict == pipeline::Verdict::InternalError
                         ? "Not graded: the grader failed on this submission (" + result.summary +
                               "). The instructor will grade it again.\n"
-                        : feedbackText(result, context);
+                    : record.graded ? feedbackText(result, context)
+                                    : notGradedText(result);
   record.resultJson = json::parse(jsonReport(result, context)).dump(-1, ' ', false, json::error_handler_t::replace);
   return record;
 }
@@ -175,12 +200,38 @@ Result<StudentRecord> decodeRecord(std::string_view line) {
   }
 }
 
-std::string gradebookCsv(const std::vector<StudentRecord>& records) {
-  std::string out = "Identifier,Full name,Grade,Maximum Grade,Feedback comments\r\n";
+std::optional<double> gradebookPoints(const StudentRecord& record, bool ungradedAsZero) {
+  if (record.graded) return record.points;
+  if (ungradedAsZero && record.points) return 0.0;
+  return std::nullopt;
+}
+
+std::string gradebookFeedback(const StudentRecord& record) {
+  return moodleFeedback(record.feedback);
+}
+
+std::optional<std::string> participantNumber(const StudentRecord& record) {
+  return moodle::participantNumber(record.student.identifier);
+}
+
+std::string gradebookCsv(const std::vector<StudentRecord>& records, const GradebookOptions& options) {
+  const moodle::LanguageStrings& words = moodle::strings(options.language);
+  std::string out = "\xEF\xBB\xBF";  // as Moodle's own download: Excel then reads the accents as UTF-8
+  const std::string_view headers[] = {words.identifier,   words.fullName,          words.grade,
+                                      words.maximumGrade, words.lastModifiedGrade, words.feedbackComments};
+  for (const std::string_view header : headers)
+    out += (header.data() == headers[0].data() ? "" : ",") + moodle::csvCell(header);
+  out += "\n";
   for (const StudentRecord& r : records) {
-    out += csvField(r.student.identifier) + "," + csvField(r.student.name) + "," +
-           (r.points ? points(*r.points) : std::string()) + "," + points(r.maxPoints) + "," +
-           csvField(moodleFeedback(r.feedback)) + "\r\n";
+    const std::optional<std::string> number = participantNumber(r);
+    const std::optional<double> grade = gradebookPoints(r, options.ungradedAsZero);
+    out += (number ? moodle::csvCell(moodle::identifierFor(options.language, *number))
+                   : plainCell(r.student.identifier)) +
+           "," + plainCell(r.student.name) + "," +
+           moodle::csvCell(grade ? moodle::formatDecimal(*grade, 2, words.decimalSeparator) : std::string()) +
+           "," + moodle::csvCell(moodle::formatDecimal(r.maxPoints, 2, words.decimalSeparator)) + "," +
+           std::string(kGradebookLastModified) + "," +
+           moodle::csvCell(moodle::spreadsheetSafe(gradebookFeedback(r))) + "\n";
   }
   return out;
 }

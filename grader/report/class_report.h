@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "grader/core/result.h"
+#include "grader/moodle/moodle_strings.h"
 #include "grader/report/report.h"
 
 namespace grader::report {
@@ -61,10 +62,42 @@ struct RubricStamp {
   std::string hash;  ///< of the rubric's text
 };
 
-/// gradebook.csv for Moodle's "upload a grading worksheet" import: Identifier, Full name, Grade, Maximum
-/// Grade, Feedback comments (HTML-escaped, lines joined with <br>), one row per record in the given order,
-/// RFC 4180 quoting.
-std::string gradebookCsv(const std::vector<StudentRecord>& records);
+/// How gradebook.csv is written.
+struct GradebookOptions {
+  /// The language of the Moodle the teacher uploads it in: the importer matches headers in the uploading
+  /// teacher's language, and reads decimals with its separator.
+  moodle::Language language = moodle::Language::English;
+  /// Students who could not be graded (no shader, refused, timed out, crashed) get 0 instead of an empty
+  /// grade. A failure of the grader itself (internal error) stays empty even then.
+  bool ungradedAsZero = false;
+};
+
+/// What the "Last modified (grade)" cell of a gradebook written without a worksheet holds: "now", which
+/// PHP's strtotime() reads as the moment of the upload, so Moodle's stale-grade check (a grade modified in
+/// Moodle more than 60 s after this date is kept) never skips a student.
+inline constexpr std::string_view kGradebookLastModified = "now";
+
+/// The grade a gradebook gives a record: its points when it was graded; when not, 0 with `ungradedAsZero`
+/// for the verdicts that have points (not an internal error), else nothing (an empty cell, which Moodle's
+/// importer skips, keeping what it has).
+std::optional<double> gradebookPoints(const StudentRecord& record, bool ungradedAsZero);
+
+/// The Feedback comments cell: the record's feedback as HTML (escaped, lines joined with <br>).
+std::string gradebookFeedback(const StudentRecord& record);
+
+/// Moodle's participant number of a record ("12345" for the identifier "Participant 12345"), or nullopt
+/// for a submission that did not come from a Moodle download (Moodle matches no row of it).
+std::optional<std::string> participantNumber(const StudentRecord& record);
+
+/// gradebook.csv for Moodle's "Upload grading worksheet" when there is no downloaded worksheet to fill: the
+/// columns the importer reads, headed in `options.language` (Identifier, Full name, Grade, Maximum grade,
+/// Last modified (grade), Feedback comments), one row per record in the given order, written as Moodle
+/// writes its own worksheet (a UTF-8 byte order mark, PHP fputcsv quoting, "\n" line ends). Grades are the
+/// rubric's points with 2 decimals (Moodle's default) and the language's decimal separator; Identifier is
+/// "Participant N" in the language (moodle::identifierFor), or the student's id when the submission has no
+/// participant number. Text cells are neutralised for spreadsheets (a leading ' before = + - @ TAB CR);
+/// Moodle identifiers never need it.
+std::string gradebookCsv(const std::vector<StudentRecord>& records, const GradebookOptions& options);
 
 /// results.json: schema "grader-class/1", the rubric, and every student's record with its full result.
 std::string classResultsJson(const std::vector<StudentRecord>& records, const RubricStamp& rubric);

@@ -67,8 +67,10 @@ CliRun* BatchRun::wholeRun = nullptr;
 TEST_F(BatchRun, AnUninterruptedRunWritesTheGradebookAndAReportPerStudent) {
   ASSERT_EQ(wholeRun->exitCode, 0) << wholeRun->err;
   const std::string gradebook = readFile(out("whole") / "gradebook.csv");
-  EXPECT_THAT(gradebook, HasSubstr("Identifier,Full name,Grade,Maximum Grade,Feedback comments\r\n"));
-  EXPECT_THAT(gradebook, HasSubstr("\r\nferran-normal-matrix-no-inverse,ferran-normal-matrix-no-inverse,4,10,"));
+  EXPECT_THAT(gradebook, HasSubstr("Identifier,\"Full name\",Grade,\"Maximum grade\",\"Last modified "
+                                   "(grade)\",\"Feedback comments\"\n"));
+  EXPECT_THAT(gradebook,
+              HasSubstr("\nferran-normal-matrix-no-inverse,ferran-normal-matrix-no-inverse,4.00,10.00,now,"));
   EXPECT_THAT(gradebook, HasSubstr("NormalMatrix without the inverse transpose"));
   EXPECT_EQ(lineCount(out("whole") / "gradebook.csv"), 13u);
   EXPECT_EQ(lineCount(out("whole") / "journal.jsonl"), 12u);
@@ -161,8 +163,8 @@ TEST(Batch, AMoodleArchiveIsGradedUnderItsParticipantsAndHostileEntriesAreRefuse
                                shellQuote((dir.path() / "out").string()));
   ASSERT_EQ(run.exitCode, 0) << run.err;
   const std::string gradebook = readFile(dir.path() / "out" / "gradebook.csv");
-  EXPECT_THAT(gradebook, HasSubstr("\r\nParticipant 12345,Núria Vidal Roca,10,10,"));
-  EXPECT_THAT(gradebook, HasSubstr("\r\nParticipant 23456,Pau Soler,4,10,"));
+  EXPECT_THAT(gradebook, HasSubstr("\n\"Participant 12345\",\"Núria Vidal Roca\",10.00,10.00,now,"));
+  EXPECT_THAT(gradebook, HasSubstr("\n\"Participant 23456\",\"Pau Soler\",4.00,10.00,now,"));
   EXPECT_THAT(readFile(dir.path() / "out" / "students" / "23456" / "report.txt"), HasSubstr("escape.vert"));
   EXPECT_FALSE(fs::exists(dir.path() / "escape.vert"));
   EXPECT_FALSE(fs::exists(dir.path() / "out" / "escape.vert"));
@@ -196,8 +198,11 @@ TEST(Batch, HostileShadersInAClassGetTheirVerdictAndTheOthersAreGraded) {
   EXPECT_EQ(run.exitCode, 2) << run.err;  // some could not be graded
   EXPECT_LT(seconds, 30.0);
   const std::string gradebook = readFile(dir.path() / "out" / "gradebook.csv");
-  EXPECT_THAT(gradebook, HasSubstr("\r\na-correct,a-correct,10,10,"));
-  EXPECT_THAT(gradebook, HasSubstr("\r\ne-correct,e-correct,10,10,"));
+  EXPECT_THAT(gradebook, HasSubstr("\na-correct,a-correct,10.00,10.00,now,"));
+  EXPECT_THAT(gradebook, HasSubstr("\ne-correct,e-correct,10.00,10.00,now,"));
+  // Not graded: an empty grade and why, never a 0.
+  EXPECT_THAT(gradebook,
+              HasSubstr("\nb-hangs,b-hangs,,10.00,now,\"Not graded: your shader took longer than 2 s"));
   EXPECT_THAT(run.out, HasSubstr("b-hangs                                  timed-out"));
   EXPECT_THAT(run.out, HasSubstr("c-crashes-mesa                           crashed"));
   EXPECT_THAT(run.out, HasSubstr("d-empty                                  invalid-shader"));

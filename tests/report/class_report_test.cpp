@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "grader/moodle/csv.h"
+#include "grader/report/student_paths.h"
 #include "grader/rubric/load.h"
 
 namespace grader::report {
@@ -39,14 +41,35 @@ class ClassReportTest : public testing::Test {
 
 TEST_F(ClassReportTest, TheGradebookIsWhatMoodlesWorksheetImportReads) {
   const StudentRecord record = studentRecord(failedResult(), {"12345", "Núria Vidal", "Participant 12345"}, "k", context);
-  const std::string csv = gradebookCsv({record});
-  EXPECT_EQ(csv.substr(0, csv.find("\r\n")), "Identifier,Full name,Grade,Maximum Grade,Feedback comments");
-  EXPECT_THAT(csv, HasSubstr("\r\nParticipant 12345,Núria Vidal,1,4,\""));
-  // Feedback is HTML for Moodle: the student's text is escaped, quotes doubled for CSV, lines joined by <br>.
+  const std::string csv = gradebookCsv({record}, {});
+  // As Moodle writes its own worksheet: a byte order mark, PHP fputcsv quoting (a cell with a space is
+  // quoted), "\n" line ends; every column its importer reads, "Last modified (grade)" included.
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "\xEF\xBB\xBFIdentifier,\"Full name\",Grade,\"Maximum grade\",\"Last modified "
+            "(grade)\",\"Feedback comments\"");
+  EXPECT_THAT(csv, HasSubstr("\n\"Participant 12345\",\"Núria Vidal\",1.00,4.00,now,\""));
+  EXPECT_THAT(csv, Not(HasSubstr("\r")));
+  // Feedback is HTML for Moodle: the student's text is escaped, lines joined by <br>.
   EXPECT_THAT(csv, HasSubstr("&lt;script&gt;alert(1)&lt;/script&gt;"));
   EXPECT_THAT(csv, Not(HasSubstr("<script>")));
   EXPECT_THAT(csv, HasSubstr("[failed] Specular term, &quot;Phong&quot; (0/3)"));
   EXPECT_THAT(csv, HasSubstr("1/4: 1 of 2 criteria failed<br>[ok] Compiles and links (1/1)<br>"));
+}
+
+TEST_F(ClassReportTest, TheGradebookSpeaksTheLanguageOfTheMoodleItIsUploadedTo) {
+  const StudentRecord record =
+      studentRecord(failedResult(), {"12345", "Núria Vidal", "Participant 12345"}, "k", context);
+  const std::string ca = gradebookCsv({record}, {moodle::Language::Catalan, false});
+  EXPECT_EQ(ca.substr(0, ca.find('\n')),
+            "\xEF\xBB\xBFIdentificador,\"Nom complet\",Qualificació,\"Qualificació màxima\","
+            "\"Darrera modificació (qualificació)\",\"Comentaris de retroacció.\"");
+  // Catalan decimals have a comma, so the cell is quoted; the identifier keeps its space (see identifierFor).
+  EXPECT_THAT(ca, HasSubstr("\n\"Participant 12345\",\"Núria Vidal\",\"1,00\",\"4,00\",now,"));
+  const std::string es = gradebookCsv({record}, {moodle::Language::Spanish, false});
+  EXPECT_EQ(es.substr(0, es.find('\n')),
+            "\xEF\xBB\xBFIdentificador,\"Nombre completo\",Calificación,\"Calificación máxima\","
+            "\"Última modificación (calificación)\",\"Comentarios de retroalimentación\"");
+  EXPECT_THAT(es, HasSubstr("\n\"Participante 12345\","));
 }
 
 TEST_F(ClassReportTest, AGraderFailureLeavesTheGradeEmptyRatherThanAZero) {
@@ -55,7 +78,82 @@ TEST_F(ClassReportTest, AGraderFailureLeavesTheGradeEmptyRatherThanAZero) {
   r.summary = "the grader could not run its worker";
   const StudentRecord record = studentRecord(r, {"a", "a", "a"}, "k", context);
   EXPECT_FALSE(record.points.has_value());
-  EXPECT_THAT(gradebookCsv({record}), HasSubstr("\r\na,a,,4,Not graded: the grader failed on this submission"));
+  EXPECT_THAT(gradebookCsv({record}, {}),
+              HasSubstr("\na,a,,4.00,now,\"Not graded: the grader failed on this submission"));
+  // Not even --ungraded-as-zero makes the grader's own failure a zero.
+  EXPECT_THAT(gradebookCsv({record}, {moodle::Language::English, true}), HasSubstr("\na,a,,4.00,now,"));
+}
+
+TEST_F(ClassReportTest, AStudentWhoCouldNotBeGradedGetsAnEmptyGradeAndWhyUnlessZerosAreAskedFor) {
+  for (const pipeline::Verdict verdict : {pipeline::Verdict::NoShader, pipeline::Verdict::Refused,
+                                          pipeline::Verdict::TimedOut, pipeline::Verdict::Crashed}) {
+    pipeline::SubmissionResult r = failedResult();
+    r.verdict = verdict;
+    r.summary = "your shader took longer than 10 s while the GL ran it";
+    r.score.points = 0;
+    r.diagnostics = {{Severity::Error, {}, r.summary, "simplify the loop at line 12"}};
+    const StudentRecord record = studentRecord(r, {"12345", "N", "Participant 12345"}, "k", context);
+    EXPECT_FALSE(gradebookPoints(record, false).has_value()) << pipeline::verdictName(verdict);
+    EXPECT_EQ(gradebookPoints(record, true), 0.0) << pipeline::verdictName(verdict);
+    const std::string csv = gradebookCsv({record}, {});
+    EXPECT_THAT(
+        csv,
+        HasSubstr("\"Participant 12345\",N,,4.00,now,\"Not graded: your shader took longer than 10 s while "
+                  "the GL ran it<br>What to do: simplify the loop at line 12\""));
+    EXPECT_THAT(gradebookCsv({record}, {moodle::Language::English, true}),
+                HasSubstr("\"Participant 12345\",N,0.00,4.00,"));
+  }
+}
+
+TEST_F(ClassReportTest, CellsASpreadsheetWouldRunAsFormulasAreNeutralisedButMoodlesIdentifiersAreNot) {
+  for (const char* name : {"=HYPERLINK(\"http://x\")", "+1", "-2", "@SUM(A1)", "\tx", "\rx"}) {
+    const StudentRecord record = studentRecord(failedResult(), {name, name, name}, "k", context);
+    const std::string csv = gradebookCsv({record}, {});
+    const std::string row = csv.substr(csv.find('\n') + 1);
+    // Both text cells (the identifier of a non-Moodle submission, the name) start with ' before the text.
+    const std::string cell = moodle::csvCell("'" + std::string(name));
+    EXPECT_THAT(row, testing::StartsWith(cell + "," + cell + ",")) << row;
+  }
+  const StudentRecord moodle =
+      studentRecord(failedResult(), {"12345", "-Anna", "Participant 12345"}, "k", context);
+  EXPECT_THAT(gradebookCsv({moodle}, {}), HasSubstr("\n\"Participant 12345\",'-Anna,"));
+}
+
+TEST_F(ClassReportTest, NoBackslashReachesMoodlesCsvReader) {
+  pipeline::SubmissionResult r = failedResult();
+  r.score.criteria[1].explanation = "a path C:\\temp\\ and a quote \\\"";
+  const StudentRecord record = studentRecord(r, {"x\\", "Anna\\", "x\\"}, "k", context);
+  const std::string csv = gradebookCsv({record}, {});
+  EXPECT_EQ(csv.find('\\'), std::string::npos) << csv;
+  EXPECT_THAT(csv, HasSubstr("C:&#92;temp&#92; and a quote &#92;&quot;"));
+}
+
+TEST_F(ClassReportTest, FeedbackNamesFilesRelativeToTheSubmissionNeverByTheGradingMachinesPaths) {
+  pipeline::SubmissionResult r = failedResult();
+  r.verdict = pipeline::Verdict::NoShader;
+  r.submission = "12345";
+  r.shaderPath.clear();
+  const std::string folder = "/srv/grading/out/intake/12345";
+  r.summary = "no vertex shader found in " + folder + " (looked for **/*.vert)";
+  r.diagnostics = {
+      {Severity::Error, {folder, 0, 0}, r.summary, "hand in your vertex shader"},
+      {Severity::Warning, {"shaders/x.vert", 0, 0}, "ignored 'shaders/x.vert': it is a link", ""}};
+  r.score.criteria[0].explanation = r.summary;
+  const StudentRecord record = studentRecord(r, {"12345", "N", "Participant 12345"}, "k", context);
+  EXPECT_EQ(record.feedback.find("/srv"), std::string::npos) << record.feedback;
+  EXPECT_EQ(record.resultJson.find("/srv"), std::string::npos) << record.resultJson;
+  EXPECT_THAT(record.feedback, HasSubstr("no vertex shader found in your submission (looked for **/*.vert)"));
+  EXPECT_THAT(record.feedback, HasSubstr("shaders/x.vert: warning: ignored 'shaders/x.vert'"));
+
+  pipeline::SubmissionResult graded = failedResult();
+  graded.shaderFile = "/home/teacher/lab3/out/intake/12345/Lab3/shaders/basicLlumShader.vert";
+  graded.shaderPath = "Lab3/shaders/basicLlumShader.vert";
+  graded.diagnostics = {{Severity::Note,
+                         {},
+                         "graded /home/teacher/lab3/out/intake/12345/Lab3/shaders/basicLlumShader.vert",
+                         ""}};
+  const pipeline::SubmissionResult relative = relativeToSubmission(graded);
+  EXPECT_EQ(relative.diagnostics.front().message, "graded Lab3/shaders/basicLlumShader.vert");
 }
 
 TEST_F(ClassReportTest, ARecordSurvivesItsJournalLine) {
