@@ -1,15 +1,20 @@
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "grader/report/feedback_text.h"
 #include "grader/report/formats.h"
+#include "grader/report/student_paths.h"
 
 namespace grader::report {
 
-std::string gradescopeResults(const pipeline::SubmissionResult& result, const ReportContext& context,
+std::string gradescopeResults(const pipeline::SubmissionResult& original, const ReportContext& context,
                               const std::string& source) {
   using nlohmann::json;
+  // Students read this: files are named relative to their submission, never /autograder/submission.
+  const pipeline::SubmissionResult result = relativeToSubmission(original);
+  const rubric::GradescopeSettings& settings = context.rubric.gradescope;
   const bool graded = pipeline::isGraded(result.verdict);
   const std::string findings = feedback::findingsText(result, context, source);
 
@@ -24,13 +29,15 @@ std::string gradescopeResults(const pipeline::SubmissionResult& result, const Re
       // Not the student's mistake, or not only: the reason, not a criterion's judgement.
       output = result.summary + "\n";
     }
+    const bool alwaysVisible = std::find(settings.visibleCriteria.begin(), settings.visibleCriteria.end(), c.id) !=
+                               settings.visibleCriteria.end();
     tests.push_back({{"name", c.id + ": " + c.title},
                      {"number", std::to_string(number)},
                      {"score", c.points},
                      {"max_score", c.maxPoints},
                      {"status", c.passed && graded ? "passed" : "failed"},
                      {"output", output},
-                     {"visibility", "visible"}});
+                     {"visibility", alwaysVisible ? std::string("visible") : settings.visibility}});
   }
 
   std::string output = fmt::format(
@@ -42,7 +49,7 @@ std::string gradescopeResults(const pipeline::SubmissionResult& result, const Re
   const json results{{"score", result.score.points},
                      {"output", output},
                      {"output_format", "text"},
-                     {"visibility", "visible"},
+                     {"visibility", settings.visibility},
                      {"stdout_visibility", "hidden"},
                      {"tests", tests},
                      {"extra_data",

@@ -467,6 +467,29 @@ void readLimits(Reader& r, const toml::table& root, Rubric& rubric) {
   limits.memoryMiB = r.number(*t, "limits", "memory_mib", false, 256.0, 16384.0).value_or(limits.memoryMiB);
 }
 
+void readGradescope(Reader& r, const toml::table& root, Rubric& rubric) {
+  const toml::table* t = r.table(root, "", "gradescope", false);
+  if (t == nullptr) return;
+  r.onlyKeys(*t, "gradescope", {"visibility", "visible_criteria"});
+  if (std::optional<std::string> visibility = r.string(*t, "gradescope", "visibility", false)) {
+    if (*visibility == "visible" || *visibility == "hidden" || *visibility == "after_due_date" ||
+        *visibility == "after_published") {
+      rubric.gradescope.visibility = *visibility;
+    } else {
+      r.error(t->get("visibility"), "'gradescope.visibility' is \"" + *visibility + "\"",
+              "use \"visible\", \"hidden\", \"after_due_date\" or \"after_published\"");
+    }
+  }
+  if (std::optional<std::vector<std::string>> visible = r.strings(*t, "gradescope", "visible_criteria", false)) {
+    for (const std::string& id : *visible) {
+      if (std::none_of(rubric.criteria.begin(), rubric.criteria.end(), [&](const Criterion& c) { return c.id == id; }))
+        r.error(t->get("visible_criteria"), "'gradescope.visible_criteria' names \"" + id + "\", which is no criterion",
+                "give ids of the rubric's [[criteria]]");
+    }
+    rubric.gradescope.visibleCriteria = *visible;
+  }
+}
+
 }  // namespace
 
 Result<Rubric> parseRubric(std::string_view text, const std::string& origin) {
@@ -482,7 +505,8 @@ Result<Rubric> parseRubric(std::string_view text, const std::string& origin) {
   Rubric rubric;
   rubric.origin = origin;
   rubric.text = std::string(text);
-  r.onlyKeys(root, "", {"assignment", "files", "interface", "light", "scenarios", "criteria", "tolerances", "limits"});
+  r.onlyKeys(root, "", {"assignment", "files", "interface", "light", "scenarios", "criteria", "tolerances", "limits",
+                        "gradescope"});
   readAssignment(r, root, rubric);
   readFiles(r, root, rubric);
   readInterface(r, root, rubric);
@@ -491,6 +515,7 @@ Result<Rubric> parseRubric(std::string_view text, const std::string& origin) {
   readCriteria(r, root, rubric);
   readTolerances(r, root, rubric);
   readLimits(r, root, rubric);
+  readGradescope(r, root, rubric);
   if (r.failed()) return Failure{r.take()};
   return rubric;
 }

@@ -93,6 +93,16 @@ struct Limits {
   double memoryMiB = 2048.0;     ///< address-space limit of the worker
 };
 
+/// What Gradescope shows students of the results (its autograder specification's "visibility").
+struct GradescopeSettings {
+  /// "visible" (always), "hidden" (never), "after_due_date", "after_published": the results as a whole and
+  /// every test.
+  std::string visibility = "visible";
+  /// Criteria (ids) whose tests are always visible whatever `visibility` says ("compiles": a student sees
+  /// before the due date that the shader was taken in).
+  std::vector<std::string> visibleCriteria;
+};
+
 struct Rubric {
   std::string origin;  ///< file path, or "built-in:lab-3.1-phong"
   std::string text;    ///< the TOML it was read from (hashed into batch journal keys)
@@ -122,6 +132,7 @@ struct Rubric {
   std::vector<Criterion> criteria;
   Tolerances tolerances;
   Limits limits;
+  GradescopeSettings gradescope;
 
   const RoleSpec& spec(Role role) const { return roles[static_cast<std::size_t>(role)]; }
 };

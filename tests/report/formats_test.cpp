@@ -183,6 +183,31 @@ TEST_F(FormatsTest, GradescopeResultsAreValidJson) {
   EXPECT_EQ(results.at("tests").at(1).at("status"), "failed");
   EXPECT_THAT(results.at("tests").at(1).at("output").get<std::string>(), HasSubstr("undeclared identifier"));
   EXPECT_EQ(results.at("extra_data").at("graded"), true);
+  EXPECT_EQ(results.at("visibility"), "visible");
+}
+
+TEST_F(FormatsTest, GradescopeShowsWhatTheRubricSaysWhenItSaysIt) {
+  rubric.gradescope.visibility = "after_published";
+  rubric.gradescope.visibleCriteria = {"compiles"};
+  const json results = json::parse(gradescopeResults(compileError(), context, source));
+  e2e::expectValidGradescope(results, 2);
+  EXPECT_EQ(results.at("visibility"), "after_published");
+  EXPECT_EQ(results.at("tests").at(0).at("visibility"), "visible");  // compiles: always shown
+  EXPECT_EQ(results.at("tests").at(1).at("visibility"), "after_published");
+}
+
+TEST_F(FormatsTest, GradescopeNamesNoFolderOfTheGradingMachine) {
+  pipeline::SubmissionResult r = compileError();
+  r.verdict = pipeline::Verdict::NoShader;
+  r.submission = "/autograder/submission";
+  r.shaderPath.clear();
+  r.shaderFile.clear();
+  r.summary = "no vertex shader found in /autograder/submission (looked for **/*.vert)";
+  r.diagnostics = {{Severity::Error, {r.submission, 0, 0}, r.summary, "hand in your vertex shader"}};
+  for (score::CriterionResult& c : r.score.criteria) c.explanation = r.summary;
+  const std::string text = gradescopeResults(r, context, "");
+  EXPECT_EQ(text.find("/autograder"), std::string::npos) << text;
+  EXPECT_THAT(text, HasSubstr("no vertex shader found in your submission (looked for **/*.vert)"));
 }
 
 }  // namespace

@@ -122,6 +122,20 @@ TEST(Rubric, ImpossibleValuesAreRefused) {
             "41: criterion 'colour' has check \"color\"");
 }
 
+TEST(Rubric, GradescopeVisibilityIsOneOfGradescopesAndNamesRealCriteria) {
+  EXPECT_EQ(parseRubric(validRubric(), "exam.toml")->gradescope.visibility, "visible");
+  const Result<Rubric> hidden = parseRubric(
+      validRubric() + "\n[gradescope]\nvisibility = \"after_due_date\"\nvisible_criteria = [\"compiles\"]\n", "exam.toml");
+  ASSERT_TRUE(hidden.ok()) << hidden.diagnostics().front().message;
+  EXPECT_EQ(hidden->gradescope.visibility, "after_due_date");
+  EXPECT_EQ(hidden->gradescope.visibleCriteria, std::vector<std::string>{"compiles"});
+  EXPECT_EQ(onlyError(validRubric() + "\n[gradescope]\nvisibility = \"later\"\n"),
+            "45: 'gradescope.visibility' is \"later\"");
+  EXPECT_EQ(onlyError(validRubric() + "\n[gradescope]\nvisible_criteria = [\"compile\"]\n"),
+            "45: 'gradescope.visible_criteria' names \"compile\", which is no criterion");
+  EXPECT_EQ(onlyError(validRubric() + "\n[gradescope]\nshow = true\n"), "45: unknown key 'gradescope.show'");
+}
+
 TEST(Rubric, PointsMustAddUpToTheTotal) {
   Result<Rubric> r = parseRubric(replaced(validRubric(), "total = 3", "total = 4"), "exam.toml");
   ASSERT_FALSE(r.ok());
