@@ -13,7 +13,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libfmt-dev
   libarchive-dev libxxhash-dev
   chromium fonts-dejavu-core
-  libxml2-utils
+  libxml2-utils python3
 )
 
 missing=()

@@ -18,3 +18,4 @@ foreach(stage core moodle scene model rubric intake locate glsl bind gl run comp
   add_subdirectory(${stage})
 endforeach()
 add_subdirectory(fuzz)
+add_subdirectory(bundle)

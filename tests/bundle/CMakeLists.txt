@@ -1,0 +1,7 @@
+# The portable bundle (scripts/make-bundle.sh), packed from this build and run in an empty chroot holding only
+# it, /proc, /dev and the submissions. Label "bundle": packing ~520 MB of libraries takes minutes
+# (`ctest -L bundle` runs it alone, `ctest -LE bundle` leaves it out).
+add_test(NAME bundle.RunsInAnEmptyRoot
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bundle_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(bundle.RunsInAnEmptyRoot PROPERTIES LABELS bundle TIMEOUT 1800
+                     ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
