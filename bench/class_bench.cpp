@@ -3,8 +3,8 @@
 // with --no-html, once with the HTML reports and their pictures, the default),
 // against the floor, measured in the same run: the bare GL cost of the same shaders (GL compile + link, first
 // draw, every scenario's transform-feedback captures), summed over the class and divided by N (perfect
-// parallelism). The class is generated from submissions-sample/: every sample, repeated with a distinct
-// comment so that no two submissions are byte-identical.
+// parallelism). The class is generated from every sample (submissions-sample/ and rubrics/examples/*/),
+// repeated with a distinct comment so that no two submissions are byte-identical.
 //
 // Usage: class_bench [students (default 300)] [repetitions (default 3)] [workers (default 2)]
 // Prints medians; the machine is shared and noisy.
@@ -51,8 +51,12 @@ std::string readFile(const fs::path& path) {
 /// The class: `students` folders made from the samples in turn; returns every student's vertex shader.
 std::vector<fs::path> generateClass(const fs::path& classFolder, std::size_t students) {
   std::vector<fs::path> samples;
+  // Every sample: the default rubric's (submissions-sample/) and the other rubrics' (rubrics/examples/*/).
   for (const auto& entry : fs::directory_iterator(fs::path(GRADER_SOURCE_DIR) / "submissions-sample"))
     if (entry.is_directory()) samples.push_back(entry.path());
+  for (const auto& rubric : fs::directory_iterator(fs::path(GRADER_SOURCE_DIR) / "rubrics" / "examples"))
+    for (const auto& entry : fs::directory_iterator(rubric.path()))
+      if (entry.is_directory()) samples.push_back(entry.path());
   std::sort(samples.begin(), samples.end());
   std::vector<fs::path> shaders;
   for (std::size_t s = 0; s < students; ++s) {

@@ -3,10 +3,12 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cli_runner.h"
 
@@ -188,15 +190,62 @@ TEST(Explain, ListsTheCatalogueAndExplainsOneFaultInTheCoursesLanguages) {
   EXPECT_THAT(unknown.err, HasSubstr("did you mean one of: light-not-in-eye-space, light-transformed-twice"));
 }
 
-TEST(Grade, TheReadmesMainJobGradesEverySampleAndExitsZero) {
-  // README command 1: `grader grade submissions-sample` with the default rubric.
-  const CliRun run = runGrader("grade " + shellQuote(std::string(GRADER_SOURCE_DIR) + "/submissions-sample"));
+TEST(Grade, TheReadmesMainJobGivesEverySampleTheGradeItsExpectedJsonSays) {
+  // README command 1: `grader grade submissions-sample` with the default rubric. Every student there is meant
+  // for it: each gets the verdict and points of its expected.json, the correct ones full marks.
+  const fs::path samples = fs::path(GRADER_SOURCE_DIR) / "submissions-sample";
+  const CliRun run = runGrader("grade " + shellQuote(samples.string()) + " --out " +
+                               shellQuote((fs::temp_directory_path() / ("readme-main-" + std::to_string(::getpid()))).string()));
   EXPECT_EQ(run.exitCode, 0) << run.out;
+  std::size_t count = 0, passed = 0;
+  for (const auto& entry : fs::directory_iterator(samples)) {
+    std::ifstream in(entry.path() / "expected.json");
+    const nlohmann::json expected = nlohmann::json::parse(in);
+    const std::string verdict = expected.at("verdict").get<std::string>();
+    std::ostringstream points;
+    points << expected.at("points").get<double>() << "/10";
+    const std::string name = entry.path().filename().string();
+    // The table's row: name (40 wide), verdict (16), points right-aligned in 7.
+    const std::string row = name + std::string(40 - name.size(), ' ') + " " + verdict +
+                            std::string(16 - verdict.size(), ' ') + " " +
+                            std::string(7 - points.str().size(), ' ') + points.str();
+    EXPECT_THAT(run.out, HasSubstr(row)) << name;
+    ++count;
+    passed += verdict == "passed" ? 1 : 0;
+  }
+  EXPECT_THAT(run.out, HasSubstr(std::to_string(count) + " submissions: " + std::to_string(passed) + " passed, " +
+                                 std::to_string(count - passed) + " failed, 0 could not be graded"));
+  EXPECT_THAT(run.out, testing::Not(HasSubstr("interface-error")));
   EXPECT_THAT(run.out, HasSubstr("ferran-normal-matrix-no-inverse          failed              4/10"));
   EXPECT_THAT(run.out, HasSubstr("NormalMatrix without the inverse transpose"));
-  const std::size_t count = static_cast<std::size_t>(std::distance(
-      fs::directory_iterator(std::string(GRADER_SOURCE_DIR) + "/submissions-sample"), fs::directory_iterator{}));
-  EXPECT_THAT(run.out, HasSubstr(std::to_string(count) + " submissions: "));
+  fs::remove_all(fs::temp_directory_path() / ("readme-main-" + std::to_string(::getpid())));
+}
+
+TEST(Grade, EachRubricsExamplesGetTheirExpectedGradesFromTheReadmesCommand) {
+  // README, Rubrics: `grader grade rubrics/examples/ID --rubric rubrics/ID.toml` (builtin:ID when built in).
+  const fs::path examples = fs::path(GRADER_SOURCE_DIR) / "rubrics" / "examples";
+  std::size_t classes = 0;
+  for (const auto& folder : fs::directory_iterator(examples)) {
+    const std::string id = folder.path().filename().string();
+    const bool builtIn = id == "lab-3.1-lambert";
+    const std::string rubric = builtIn ? "builtin:" + id : (fs::path(GRADER_SOURCE_DIR) / "rubrics" / (id + ".toml")).string();
+    const fs::path out = fs::temp_directory_path() / ("examples-" + id + "-" + std::to_string(::getpid()));
+    const CliRun run = runGrader("grade " + shellQuote(folder.path().string()) + " --rubric " + shellQuote(rubric) +
+                                 " -q --no-html --out " + shellQuote(out.string()));
+    EXPECT_EQ(run.exitCode, 0) << id << "\n" << run.out << run.err;
+    for (const auto& student : fs::directory_iterator(folder.path())) {
+      std::ifstream in(student.path() / "expected.json");
+      const nlohmann::json expected = nlohmann::json::parse(in);
+      const std::string name = student.path().filename().string();
+      const std::string verdict = expected.at("verdict").get<std::string>();
+      std::ostringstream points;
+      points << expected.at("points").get<double>() << "/";
+      EXPECT_THAT(run.out, testing::ContainsRegex(name + " +" + verdict + " +" + points.str())) << id;
+    }
+    fs::remove_all(out);
+    ++classes;
+  }
+  EXPECT_EQ(classes, 7u);
 }
 
 TEST_F(BadInput, GradeOfAFolderWithoutSubmissionsIsAUsageError) {

@@ -1,5 +1,6 @@
-// End-to-end golden tests: `grader check --format json` on every sample student of submissions-sample/,
-// against the expected outcome beside it (<student>/expected.json). The expectation holds what a student
+// End-to-end golden tests: `grader check --format json` on every sample student, those of the default
+// rubric in submissions-sample/ and those of the other rubrics in rubrics/examples/<rubric id>/, against the
+// expected outcome beside it (<student>/expected.json). The expectation holds what a student
 // would see: the verdict, the exit code, each criterion's pass/fail and points, and the errors with their
 // lines. Set GRADER_UPDATE_GOLDENS=1 to rewrite the expectations from the current output, on purpose.
 
@@ -7,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -19,12 +21,23 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const fs::path kSamples = fs::path(GRADER_SOURCE_DIR) / "submissions-sample";
+const fs::path kExamples = fs::path(GRADER_SOURCE_DIR) / "rubrics" / "examples";
+
+/// Every sample student's folder, by name (names are unique across both places).
+std::map<std::string, fs::path> samples() {
+  std::map<std::string, fs::path> found;
+  for (const auto& entry : fs::directory_iterator(kSamples))
+    if (entry.is_directory()) found[entry.path().filename().string()] = entry.path();
+  for (const auto& rubric : fs::directory_iterator(kExamples))
+    if (rubric.is_directory())
+      for (const auto& entry : fs::directory_iterator(rubric.path()))
+        if (entry.is_directory()) found[entry.path().filename().string()] = entry.path();
+  return found;
+}
 
 std::vector<std::string> sampleNames() {
   std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(kSamples))
-    if (entry.is_directory()) names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
+  for (const auto& [name, path] : samples()) names.push_back(name);
   return names;
 }
 
@@ -72,7 +85,7 @@ json outcomeOf(const json& report, int exitCode, const std::string& rubric) {
 class Golden : public testing::TestWithParam<std::string> {};
 
 TEST_P(Golden, MatchesTheExpectedOutcome) {
-  const fs::path student = kSamples / GetParam();
+  const fs::path student = samples().at(GetParam());
   const fs::path expectedFile = student / "expected.json";
   json expected;
   std::string rubric = "builtin:lab-3.1-phong";
@@ -103,10 +116,31 @@ INSTANTIATE_TEST_SUITE_P(SubmissionsSample, Golden, testing::ValuesIn(sampleName
                            return name;
                          });
 
+/// The layout the README's commands rely on: submissions-sample/ holds only the default rubric's students,
+/// so `grader grade submissions-sample` gives each the grade meant for them; every other rubric's students
+/// are in rubrics/examples/<its id>/, graded with --rubric rubrics/<its id>.toml.
+TEST(GoldenSanity, EachSampleLivesWithTheRubricItIsGradedWith) {
+  std::size_t count = 0;
+  for (const auto& [name, path] : samples()) {
+    std::ifstream in(path / "expected.json");
+    ASSERT_TRUE(in) << path;
+    const std::string rubric = json::parse(in).at("rubric").get<std::string>();
+    if (path.parent_path() == kSamples) {
+      EXPECT_EQ(rubric, "builtin:lab-3.1-phong") << name;
+    } else {
+      const std::string id = path.parent_path().filename().string();
+      EXPECT_TRUE(rubric == "rubrics/" + id + ".toml" || rubric == "builtin:" + id) << name << ": " << rubric;
+      EXPECT_TRUE(fs::exists(fs::path(GRADER_SOURCE_DIR) / "rubrics" / (id + ".toml"))) << id;
+    }
+    ++count;
+  }
+  EXPECT_EQ(count, 38u);
+}
+
 /// What the goldens must say, whatever they were rewritten to: a guard against updating them blindly.
 TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriterion) {
   const auto outcome = [](const std::string& name) {
-    std::ifstream in(kSamples / name / "expected.json");
+    std::ifstream in(samples().at(name) / "expected.json");
     return json::parse(in);
   };
   EXPECT_EQ(outcome("dani-lambert").at("verdict"), "passed");  // with the Lambert rubric

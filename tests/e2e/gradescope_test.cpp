@@ -83,7 +83,7 @@ TEST_F(Gradescope, GradesASampleSubmission) {
 }
 
 TEST_F(Gradescope, ARubricBesideTheSourceIsUsed) {
-  fs::copy(kSourceDir / "submissions-sample" / "dani-lambert", root / "submission",
+  fs::copy(kSourceDir / "rubrics" / "examples" / "lab-3.1-lambert" / "dani-lambert", root / "submission",
            fs::copy_options::recursive);
   fs::copy_file(kSourceDir / "rubrics" / "lab-3.1-lambert.toml", root / "source" / "rubric.toml");
   int exitCode = -1;
