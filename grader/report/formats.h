@@ -70,11 +70,14 @@ std::string githubStepSummary(const pipeline::SubmissionResult& result, const Re
                               const std::string& source, const GithubOptions& options);
 
 /// Gradescope's results.json (the autograder specification's format):
-///   {"score", "output", "output_format": "text", "visibility": "visible", "stdout_visibility": "hidden",
+///   {"score", "output", "output_format": "text", "visibility", "stdout_visibility": "hidden",
 ///    "tests": [{"name", "number", "score", "max_score", "status": "passed"|"failed", "output",
-///               "visibility": "visible"}],
-///    "extra_data": {"schema": "grader-gradescope/1", "verdict", "graded", "rubric"}}
+///               "visibility"}],
+///    "extra_data": {"schema": "grader-gradescope/1", "verdict", "graded", "rubric", "max_score"}}
 /// One test per criterion, its output the criterion's explanation and the diagnosis (as in junitReport).
+/// The visibility of the whole and of each test is the rubric's [gradescope] visibility ("visible" by
+/// default), but "visible" for the criteria of its visible_criteria. Files are named relative to the
+/// submission (relativeToSubmission): never the grading machine's /autograder/submission.
 /// "execution_time" is left out: the output stays deterministic. A submission that could not be graded
 /// scores 0 with every test failed and the reason in "output" (extra_data.graded false says it was not the
 /// student's mistake that cost the points).
