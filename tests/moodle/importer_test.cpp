@@ -244,6 +244,29 @@ TEST_F(MoodleImport, TheSpanishWorksheetOutOfTenTakesTheRubricsPointsAsTheyAre) 
   EXPECT_DOUBLE_EQ(import.grades.at(kBernat), 4.0);
 }
 
+TEST_F(MoodleImport, ShardsFillingTheWorksheetMergeIntoTheWholeClasssWorksheet) {
+  const fs::path worksheet = kWorksheets / "ca.csv";
+  ASSERT_EQ(grade("--moodle-worksheet " + shellQuote(worksheet.string())).exitCode, 2);
+  const std::string whole = gradebook();
+  std::string shards;
+  for (const char* shard : {"1/2", "2/2"}) {
+    const fs::path folder = root->path() / ("shard-" + std::string(1, shard[0]));
+    runGrader("grade " + shellQuote(classFolder().string()) + " -q --no-html --shard " + shard + " --out " +
+              shellQuote(folder.string()) + " --moodle-worksheet " + shellQuote(worksheet.string()));
+    shards += " " + shellQuote(folder.string());
+  }
+  const CliRun merged = runGrader("merge --out " + shellQuote((root->path() / "merged").string()) + shards);
+  ASSERT_EQ(merged.exitCode, 0) << merged.err;
+  EXPECT_EQ(readFile(root->path() / "merged" / "gradebook.csv"), whole);
+  // A shard graded without the worksheet does not merge with one graded with it.
+  const fs::path plain = root->path() / "shard-plain";
+  runGrader("grade " + shellQuote(classFolder().string()) + " -q --no-html --shard 2/2 --out " + shellQuote(plain.string()));
+  const CliRun mixed = runGrader("merge --out " + shellQuote((root->path() / "mixed").string()) + " " +
+                                 shellQuote((root->path() / "shard-1").string()) + " " + shellQuote(plain.string()));
+  EXPECT_EQ(mixed.exitCode, 3);
+  EXPECT_THAT(mixed.err, HasSubstr("gradebook was made with other options than the first shard's"));
+}
+
 TEST_F(MoodleImport, AWorksheetTheGraderCannotRecogniseIsAUsageErrorBeforeAnyGrading) {
   const fs::path bad = root->path() / "grades.csv";
   std::ofstream(bad) << "name,points\nanna,5\n";
