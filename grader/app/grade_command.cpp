@@ -4,9 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "grader/app/exit_codes.h"
 #include "grader/app/progress.h"
@@ -36,29 +34,6 @@ std::vector<batch::ClassJob> classJobs(const intake::ClassIntake& taken, const s
   return jobs;
 }
 
-/// How gradebook.csv is made: the worksheet given (read now: a bad one is a usage error before any grading),
-/// else --gradebook-lang or the rubric's language.
-std::variant<batch::GradebookChoice, ExitCode> gradebookChoice(const GradeOptions& options,
-                                                               const rubric::Rubric& rubric) {
-  batch::GradebookChoice choice;
-  choice.options.ungradedAsZero = options.ungradedAsZero;
-  choice.options.language =
-      moodle::parseLanguage(options.gradebookLanguage.empty() ? rubric.language : options.gradebookLanguage)
-          .value_or(moodle::Language::English);
-  if (options.moodleWorksheet.empty()) return choice;
-  std::ifstream in(options.moodleWorksheet, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  Result<moodle::Worksheet> sheet = moodle::readWorksheet(options.moodleWorksheet, bytes.str());
-  if (!in || !sheet) {
-    printDiagnostics(
-        std::cerr, sheet ? fail("cannot read " + options.moodleWorksheet).diagnostics : sheet.diagnostics());
-    return ExitCode::UsageError;
-  }
-  choice.worksheet = std::move(sheet).value();
-  return choice;
-}
-
 }  // namespace
 
 CLI::App* addGradeCommand(CLI::App& app, GradeOptions& options) {
@@ -80,20 +55,16 @@ CLI::App* addGradeCommand(CLI::App& app, GradeOptions& options) {
       ->capture_default_str();
   grade->add_flag("-q,--quiet", options.quiet, "no progress lines");
   grade->add_flag("--html,!--no-html", options.html, "write report.html with pictures for every student (default)");
-  grade
-      ->add_option("--moodle-worksheet", options.moodleWorksheet,
-                   "the grading worksheet downloaded from the Moodle assignment: gradebook.csv is it, filled")
+  grade->add_option("--moodle-worksheet", options.moodleWorksheet,
+                    "the grading worksheet downloaded from the Moodle assignment: gradebook.csv is it, filled")
       ->check(CLI::ExistingFile);
-  grade
-      ->add_option(
-          "--gradebook-lang", options.gradebookLanguage,
-          "language of gradebook.csv's headers without a worksheet: en, ca or es, as the Moodle you upload "
-          "it in (default: the rubric's)")
+  grade->add_option("--gradebook-lang", options.gradebookLanguage,
+                    "language of gradebook.csv's headers without a worksheet: en, ca or es, as the Moodle you "
+                    "upload it in (default: the rubric's)")
       ->check(CLI::IsMember({"en", "ca", "es"}));
-  grade->add_flag(
-      "--ungraded-as-zero", options.ungradedAsZero,
-      "give 0 rather than an empty grade to students who could not be graded (no shader, refused, timed "
-      "out, crashed)");
+  grade->add_flag("--ungraded-as-zero", options.ungradedAsZero,
+                  "give 0 rather than an empty grade to students who could not be graded (no shader, refused, "
+                  "timed out, crashed)");
   addRubricOptions(*grade, options.rubric);
   addOutputOptions(*grade, options.output);
   return grade;
@@ -115,8 +86,14 @@ int runGrade(const GradeOptions& options) {
   const Grading& grading = std::get<Grading>(prepared);
   const pipeline::GradingSetup& setup = grading.setup;
   const report::ReportContext context{setup.rubric, grading.catalogue, reportLanguage(options.output, setup.rubric)};
-  std::variant<batch::GradebookChoice, ExitCode> gradebook = gradebookChoice(options, setup.rubric);
-  if (const ExitCode* failed = std::get_if<ExitCode>(&gradebook)) return toInt(*failed);
+  // A worksheet the grader cannot use is a usage error before any grading.
+  const Result<batch::GradebookChoice> gradebook = batch::gradebookChoice(
+      options.moodleWorksheet, options.gradebookLanguage.empty() ? setup.rubric.language : options.gradebookLanguage,
+      options.ungradedAsZero);
+  if (!gradebook) {
+    printDiagnostics(std::cerr, gradebook.diagnostics());
+    return toInt(ExitCode::UsageError);
+  }
 
   std::error_code ec;
   if (!fs::exists(options.input, ec)) {
@@ -161,8 +138,7 @@ int runGrade(const GradeOptions& options) {
   }
 
   Result<batch::GradebookReport> gradebookReport =
-      batch::writeClassOutputs(out, run->records, stamp, {grading.catalogue, context.language},
-                               std::get<batch::GradebookChoice>(gradebook));
+      batch::writeClassOutputs(out, run->records, stamp, {grading.catalogue, context.language}, *gradebook);
   Result<Done> written = gradebookReport ? Result<Done>(Done{}) : Result<Done>(gradebookReport.failure());
   if (written) {
     batch::RunManifest manifest;

@@ -204,6 +204,20 @@ GradebookReport gradebookFrom(const json& j) {
 
 }  // namespace
 
+Result<GradebookChoice> gradebookChoice(const std::string& worksheetPath, std::string_view language,
+                                        bool ungradedAsZero) {
+  GradebookChoice choice;
+  choice.options.ungradedAsZero = ungradedAsZero;
+  choice.options.language = moodle::parseLanguage(language).value_or(moodle::Language::English);
+  if (worksheetPath.empty()) return choice;
+  Result<std::string> bytes = readText(worksheetPath);
+  if (!bytes) return bytes.failure();
+  Result<moodle::Worksheet> sheet = moodle::readWorksheet(worksheetPath, std::move(bytes).value());
+  if (!sheet) return sheet.failure();
+  choice.worksheet = std::move(sheet).value();
+  return choice;
+}
+
 Result<GradebookReport> writeClassOutputs(const fs::path& outFolder,
                                           std::vector<report::StudentRecord> records,
                                           const report::RubricStamp& rubric, const SummaryWords& words,

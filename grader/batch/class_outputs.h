@@ -51,6 +51,12 @@ struct GradebookChoice {
   std::optional<moodle::Worksheet> worksheet;
 };
 
+/// The choice for a run: the worksheet at `worksheetPath` read (refused as moodle::readWorksheet refuses one,
+/// or when it cannot be read), or none when the path is empty; gradebooks written anew in `language` ("en",
+/// "ca", "es").
+Result<GradebookChoice> gradebookChoice(const std::string& worksheetPath, std::string_view language,
+                                        bool ungradedAsZero);
+
 /// What the gradebook holds that the instructor should know before uploading it: shown in the run summary
 /// (gradebookSummaryText) and kept in run-manifest.json.
 struct GradebookReport {
