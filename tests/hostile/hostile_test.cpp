@@ -657,8 +657,8 @@ TEST(HostileClass, EveryHostileStudentGetsItsVerdictAndTheCorrectOnesFullMarks) 
   RecordProperty("seconds", std::to_string(seconds));
 
   const std::string gradebook = readFile(out / "gradebook.csv");
-  EXPECT_THAT(gradebook, HasSubstr("\r\ncorrect-a,correct-a,10,10,"));
-  EXPECT_THAT(gradebook, HasSubstr("\r\ncorrect-b,correct-b,10,10,"));
+  EXPECT_THAT(gradebook, HasSubstr("\ncorrect-a,correct-a,10.00,10.00,now,"));
+  EXPECT_THAT(gradebook, HasSubstr("\ncorrect-b,correct-b,10.00,10.00,now,"));
 
   const json results = json::parse(readFile(out / "results.json"), nullptr, false);
   ASSERT_FALSE(results.is_discarded());
