@@ -55,6 +55,16 @@ CLI::App* addGradeCommand(CLI::App& app, GradeOptions& options) {
       ->capture_default_str();
   grade->add_flag("-q,--quiet", options.quiet, "no progress lines");
   grade->add_flag("--html,!--no-html", options.html, "write report.html with pictures for every student (default)");
+  grade->add_option("--moodle-worksheet", options.moodleWorksheet,
+                    "the grading worksheet downloaded from the Moodle assignment: gradebook.csv is it, filled")
+      ->check(CLI::ExistingFile);
+  grade->add_option("--gradebook-lang", options.gradebookLanguage,
+                    "language of gradebook.csv's headers without a worksheet: en, ca or es, as the Moodle you "
+                    "upload it in (default: the rubric's)")
+      ->check(CLI::IsMember({"en", "ca", "es"}));
+  grade->add_flag("--ungraded-as-zero", options.ungradedAsZero,
+                  "give 0 rather than an empty grade to students who could not be graded (no shader, refused, "
+                  "timed out, crashed)");
   addRubricOptions(*grade, options.rubric);
   addOutputOptions(*grade, options.output);
   return grade;
@@ -76,6 +86,14 @@ int runGrade(const GradeOptions& options) {
   const Grading& grading = std::get<Grading>(prepared);
   const pipeline::GradingSetup& setup = grading.setup;
   const report::ReportContext context{setup.rubric, grading.catalogue, reportLanguage(options.output, setup.rubric)};
+  // A worksheet the grader cannot use is a usage error before any grading.
+  const Result<batch::GradebookChoice> gradebook = batch::gradebookChoice(
+      options.moodleWorksheet, options.gradebookLanguage.empty() ? setup.rubric.language : options.gradebookLanguage,
+      options.ungradedAsZero);
+  if (!gradebook) {
+    printDiagnostics(std::cerr, gradebook.diagnostics());
+    return toInt(ExitCode::UsageError);
+  }
 
   std::error_code ec;
   if (!fs::exists(options.input, ec)) {
@@ -119,9 +137,12 @@ int runGrade(const GradeOptions& options) {
     return toInt(ExitCode::CouldNotGrade);
   }
 
-  Result<Done> written = batch::writeClassOutputs(out, run->records, stamp, {grading.catalogue, context.language});
+  Result<batch::GradebookReport> gradebookReport =
+      batch::writeClassOutputs(out, run->records, stamp, {grading.catalogue, context.language}, *gradebook);
+  Result<Done> written = gradebookReport ? Result<Done>(Done{}) : Result<Done>(gradebookReport.failure());
   if (written) {
     batch::RunManifest manifest;
+    manifest.gradebook = *gradebookReport;
     manifest.graderVersion = std::string(graderVersion());
     manifest.rubric = stamp;
     manifest.rubricOrigin = setup.rubric.origin;
@@ -154,6 +175,7 @@ int runGrade(const GradeOptions& options) {
     std::cout << report::classResultsJson(records, stamp);
   } else {
     std::cout << report::classTable(records) << "\n" << report::classSummaryText(summary, context);
+    std::cout << batch::gradebookSummaryText(*gradebookReport);
     std::cout << "gradebook: " << (out / "gradebook.csv").string() << ", summary: " << (out / "summary.html").string()
               << ", reports: " << (out / "students").string() << "/\n";
   }

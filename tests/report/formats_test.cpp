@@ -100,6 +100,12 @@ TEST_F(FormatsTest, JunitIsWellFormedWhateverTheStudentWrote) {
   EXPECT_THAT(failure.text, HasSubstr("hint: declare it: "));
   EXPECT_THAT(failure.text, HasSubstr("   2 |     x = ``` a < b"));  // the quoted line
   EXPECT_THAT(xml, Not(HasSubstr("\x01")));
+  EXPECT_EQ(e2e::junitSchemaErrors(xml), "");
+  // Where a test reporter annotates: the suite's file, and the line at the end of the failure (junit-10.xsd
+  // allows no file or line on a test case).
+  EXPECT_EQ(suite.attributes.at("file"), "course, lab: 100%/shaders/basic<&\">.vert");
+  EXPECT_EQ(colour.attributes.count("file") + colour.attributes.count("line"), 0u);
+  EXPECT_THAT(failure.text, testing::EndsWith("\nat course, lab: 100%/shaders/basic<&\">.vert:2\n"));
 }
 
 TEST_F(FormatsTest, JunitReportsAShaderThatCouldNotBeGradedAsErrors) {
@@ -114,6 +120,18 @@ TEST_F(FormatsTest, JunitReportsAShaderThatCouldNotBeGradedAsErrors) {
       xml,
       HasSubstr(
           "<error message=\"your shader used more than 10 s of processor time while the GL ran it\" type=\"timed-out\">"));
+  EXPECT_EQ(e2e::junitSchemaErrors(xml), "");
+}
+
+TEST_F(FormatsTest, TheSchemaTheJunitIsCheckedWithRefusesWhatJenkinsXunitRefuses) {
+  // The check can fail: junit-10.xsd has no skipped on <testsuites> and no file or line on <testcase>.
+  const std::string xml = junitReport(compileError(), context, source);
+  std::string withSkipped = xml;
+  withSkipped.replace(withSkipped.find("<testsuites "), 12, "<testsuites skipped=\"0\" ");
+  EXPECT_THAT(e2e::junitSchemaErrors(withSkipped), HasSubstr("attribute 'skipped': The attribute 'skipped' is not allowed"));
+  std::string withLine = xml;
+  withLine.replace(withLine.find("<testcase "), 10, "<testcase line=\"2\" ");
+  EXPECT_THAT(e2e::junitSchemaErrors(withLine), HasSubstr("attribute 'line': The attribute 'line' is not allowed"));
 }
 
 TEST_F(FormatsTest, GithubAnnotationsKeepToTheGrammarAndRoundTrip) {
@@ -165,6 +183,31 @@ TEST_F(FormatsTest, GradescopeResultsAreValidJson) {
   EXPECT_EQ(results.at("tests").at(1).at("status"), "failed");
   EXPECT_THAT(results.at("tests").at(1).at("output").get<std::string>(), HasSubstr("undeclared identifier"));
   EXPECT_EQ(results.at("extra_data").at("graded"), true);
+  EXPECT_EQ(results.at("visibility"), "visible");
+}
+
+TEST_F(FormatsTest, GradescopeShowsWhatTheRubricSaysWhenItSaysIt) {
+  rubric.gradescope.visibility = "after_published";
+  rubric.gradescope.visibleCriteria = {"compiles"};
+  const json results = json::parse(gradescopeResults(compileError(), context, source));
+  e2e::expectValidGradescope(results, 2);
+  EXPECT_EQ(results.at("visibility"), "after_published");
+  EXPECT_EQ(results.at("tests").at(0).at("visibility"), "visible");  // compiles: always shown
+  EXPECT_EQ(results.at("tests").at(1).at("visibility"), "after_published");
+}
+
+TEST_F(FormatsTest, GradescopeNamesNoFolderOfTheGradingMachine) {
+  pipeline::SubmissionResult r = compileError();
+  r.verdict = pipeline::Verdict::NoShader;
+  r.submission = "/autograder/submission";
+  r.shaderPath.clear();
+  r.shaderFile.clear();
+  r.summary = "no vertex shader found in /autograder/submission (looked for **/*.vert)";
+  r.diagnostics = {{Severity::Error, {r.submission, 0, 0}, r.summary, "hand in your vertex shader"}};
+  for (score::CriterionResult& c : r.score.criteria) c.explanation = r.summary;
+  const std::string text = gradescopeResults(r, context, "");
+  EXPECT_EQ(text.find("/autograder"), std::string::npos) << text;
+  EXPECT_THAT(text, HasSubstr("no vertex shader found in your submission (looked for **/*.vert)"));
 }
 
 }  // namespace
