@@ -29,10 +29,10 @@
 //                      outside the catalogue has no faults=)
 //   A | B              alternatives: a toggle the program sets either way; each is run
 
-#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <map>
+#include <algorithm>
 #include <optional>
 #include <regex>
 #include <set>

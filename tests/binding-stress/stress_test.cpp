@@ -9,11 +9,9 @@
 // deleted, so the list only shrinks and never hides a shader that works. GRADER_STRESS_IGNORE_TODAY=1 ignores
 // today.tsv: every row then asserts its label. README.md holds the table of today's results.
 
-#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -69,8 +67,11 @@ std::string describe(const json& report) {
       out << "\n";
     }
   }
-  for (const json& d : report.at("diagnostics"))
-    out << "  " << d.value("severity", "") << " line " << number(d.at("line")) << ": " << d.value("message", "") << "\n";
+  for (const json& d : report.at("diagnostics")) {
+    const bool hasLine = d.at("line").is_number() && d.at("line").get<int>() > 0;
+    out << "  " << d.value("severity", "") << (hasLine ? " line " + number(d.at("line")) : std::string()) << ": "
+        << d.value("message", "") << "\n";
+  }
   return out.str();
 }
 
