@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <iterator>
+#include <optional>
 #include <set>
 
 namespace grader::bind {
@@ -22,6 +24,11 @@ std::string lower(const std::string& text) {
   return out;
 }
 
+/// The name a role is looked for under: a uniform array's first element ('posFocus[0]') by its array's.
+std::string arrayName(const std::string& name) {
+  return name.ends_with("[0]") ? name.substr(0, name.size() - 3) : name;
+}
+
 bool fits(Role role, GlslType type) {
   const std::vector<GlslType>& types = typesFor(role);
   return std::find(types.begin(), types.end(), type) != types.end();
@@ -36,7 +43,7 @@ const InterfaceVariable* findByNames(const std::vector<InterfaceVariable>& candi
     for (const std::string& name : names)
       for (const InterfaceVariable& c : candidates) {
         if (taken.count(c.name) > 0 || !fits(role, c.type)) continue;
-        if (exact ? c.name == name : equalsIgnoringCase(c.name, name)) return &c;
+        if (exact ? arrayName(c.name) == name : equalsIgnoringCase(arrayName(c.name), name)) return &c;
       }
   return nullptr;
 }
@@ -57,7 +64,7 @@ const InterfaceVariable* wronglyTyped(const std::vector<InterfaceVariable>& cand
                                       const std::vector<std::string>& names, Role role) {
   for (const std::string& name : names)
     for (const InterfaceVariable& c : candidates)
-      if (c.name == name && !fits(role, c.type)) return &c;
+      if (arrayName(c.name) == name && !fits(role, c.type)) return &c;
   return nullptr;
 }
 
@@ -150,7 +157,8 @@ const std::vector<GlslType>& typesFor(Role role) {
   static const std::vector<GlslType> scalar{GlslType::Float};
   static const std::vector<GlslType> mat4{GlslType::Mat4};
   static const std::vector<GlslType> mat34{GlslType::Mat3, GlslType::Mat4};
-  static const std::vector<GlslType> vec3{GlslType::Vec3, GlslType::Vec4};
+  // A colour may be one float the program sets (uniform float llumAmbient = 0.2): a grey light.
+  static const std::vector<GlslType> colour{GlslType::Vec3, GlslType::Vec4, GlslType::Float};
   switch (role) {
     case Role::MaterialShininess: return scalar;
     case Role::Projection:
@@ -160,7 +168,7 @@ const std::vector<GlslType>& typesFor(Role role) {
     case Role::ModelViewProjection: return mat4;
     case Role::NormalMatrix: return mat34;
     case Role::LightColour:
-    case Role::AmbientLight: return vec3;
+    case Role::AmbientLight: return colour;
     default: return vec34;
   }
 }
@@ -186,7 +194,7 @@ bool mayBeConstant(Role role) {
 }
 
 double nameHint(Role role, const std::string& name) {
-  const std::string n = lower(name);
+  const std::string n = lower(arrayName(name));
   switch (role) {
     case Role::Position:
       if (isOneOf(n, {"vertex", "vertice", "vertex_", "apos", "vpos", "inpos", "pos", "position", "p", "v"})) return 1.0;
@@ -257,6 +265,8 @@ model::LightConstants Binding::lightConstants() const {
   held.position = read(Role::LightPosition);
   held.colour = read(Role::LightColour);
   held.ambient = read(Role::AmbientLight);
+  held.greyColour = of(Role::LightColour).kind == BindingKind::Uniform && of(Role::LightColour).type == GlslType::Float;
+  held.greyAmbient = of(Role::AmbientLight).kind == BindingKind::Uniform && of(Role::AmbientLight).type == GlslType::Float;
   return held;
 }
 
@@ -482,6 +492,35 @@ void bindConstant(Binding& binding, Role role, const CodeConstant& constant, Evi
   eraseValue(binding.open.roles, role);
 }
 
+namespace {
+
+/// The roles whose values a shader can use in each other's place and still compile and light: the light's
+/// colours and the material's. An experiment tells which one a variable plays; only the program knows which it
+/// sends.
+constexpr Role kInterchangeableColours[] = {Role::LightColour, Role::AmbientLight, Role::MaterialAmbient,
+                                            Role::MaterialDiffuse, Role::MaterialSpecular};
+
+/// The other role `b`'s name plainly says, when the experiment bound it to a role its name does not suggest.
+std::optional<Role> roleTheNameSays(const RoleBinding& b) {
+  const auto interchangeable = [](Role r) {
+    return std::find(std::begin(kInterchangeableColours), std::end(kInterchangeableColours), r) !=
+           std::end(kInterchangeableColours);
+  };
+  if (!interchangeable(b.role) || b.name.empty() || nameHint(b.role, b.name) >= 0.5) return std::nullopt;
+  std::optional<Role> said;
+  double strongest = 0.7;
+  for (const Role other : kInterchangeableColours) {
+    const double hint = nameHint(other, b.name);
+    if (other != b.role && hint >= strongest) {
+      said = other;
+      strongest = hint;
+    }
+  }
+  return said;
+}
+
+}  // namespace
+
 void addBindingNotes(Binding& binding, const std::string& file, const NoteSettings& settings) {
   for (const RoleBinding& b : binding.roles) {
     const std::string what = std::string("the ") + rubric::roleDescription(b.role);
@@ -500,12 +539,30 @@ void addBindingNotes(Binding& binding, const std::string& file, const NoteSettin
            ""});
     } else if (b.kind != BindingKind::Absent && !b.live) {
       binding.notes.push_back({Severity::Warning, {file, b.line, 0}, "'" + b.name + "' (" + what + ") is declared but never used", ""});
+    } else if (b.evidence == Evidence::Experiment) {
+      if (const std::optional<Role> named = roleTheNameSays(b); named)
+        binding.notes.push_back(
+            {Severity::Warning, {file, b.line, 0},
+             "'" + b.name + "' is used as " + what + " (that is what makes your shader match the reference), but its "
+                 "name says the " + rubric::roleDescription(*named) + ". It was graded as your shader uses it; if your "
+                 "program sends the " + rubric::roleDescription(*named) + " in '" + b.name + "', your shader has the "
+                 "two mixed up",
+             ""});
     } else if (b.evidence == Evidence::Hint) {
       binding.notes.push_back({Severity::Note, {file, b.line, 0},
                                "'" + b.name + "' was taken for " + what + " by its name: no assignment the harness "
                                    "tried made your shader match the reference, so this is a guess",
                                ""});
     }
+  }
+  for (const Role role : {Role::LightColour, Role::AmbientLight}) {
+    const RoleBinding& b = binding.of(role);
+    if (b.kind != BindingKind::Uniform || b.type != GlslType::Float) continue;
+    binding.notes.push_back({Severity::Note, {file, b.line, 0},
+                             "'" + b.name + "' (the " + rubric::roleDescription(role) + ") is one float, a grey light: "
+                                 "the scenarios that give it a colour were graded with that colour's grey (the mean "
+                                 "of its components), as your program could only send a grey",
+                             ""});
   }
   if (binding.of(rubric::Role::LightPositionEye).kind == BindingKind::Uniform && settings.lightSpace == LightSpace::World) {
     const RoleBinding& b = binding.of(rubric::Role::LightPositionEye);

@@ -183,7 +183,7 @@ struct CapturedLayout {
 /// What capture() and render() need to know about a linked program, read once after linking.
 struct ProgramInterface {
   /// Active default-block uniforms by name; an array is listed under its bare name ("lights", not
-  /// "lights[0]") and sets its first element.
+  /// "lights[0]") and sets its first element (asked for by either name).
   std::unordered_map<std::string, ActiveUniform> uniforms;
   std::vector<CapturedLayout> captured;  ///< transform-feedback varyings in capture order
   int capturedFloatsPerVertex = 0;
@@ -508,7 +508,11 @@ Status OsMesaBackend::bindBatch(GLuint program, const ProgramInterface& interfac
   }
 
   for (const NamedUniform& uniform : batch.uniforms) {
-    const auto found = interface.uniforms.find(uniform.name);
+    // An array's first element may be asked for by the GL's name for it ("posFocus[0]") or by the bare name.
+    const std::string_view bare = std::string_view(uniform.name).ends_with("[0]")
+                                      ? std::string_view(uniform.name).substr(0, uniform.name.size() - 3)
+                                      : std::string_view(uniform.name);
+    const auto found = interface.uniforms.find(std::string(bare));
     if (found == interface.uniforms.end()) continue;  // undeclared or inactive
     const ActiveUniform& active = found->second;
     const Status set = std::visit(

@@ -280,6 +280,14 @@ ShaderInterface readShaderInterface(const glslang::TIntermediate& ast, const gls
         if (type.getBasicType() == glslang::EbtBlock) break;
         if (type.isStruct() && !type.isArray()) {
           addStructMembers(name, type, lineOf(name, 0), live.uniformMembers, interface.uniforms);
+        } else if (type.isArray() && !type.isStruct() && type.getArraySizes()->getNumDims() == 1) {
+          // A uniform array (one light per element, a loop over them) is driven through its first element,
+          // named as the GL names it: 'posFocus[0]'. The others stay 0 (a light with no colour adds nothing).
+          const glslang::TType element(type, 0);
+          InterfaceVariable first = variable(live.uniforms);
+          first.name = name + "[0]";
+          first.type = graderType(element, glslSpelling(element));
+          interface.uniforms.push_back(std::move(first));
         } else {
           interface.uniforms.push_back(variable(live.uniforms));
         }

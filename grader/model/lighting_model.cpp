@@ -29,11 +29,15 @@ const char* lightingModelName(LightingModel model) {
   return "phong";
 }
 
+glm::dvec3 greyOf(const glm::dvec3& colour) { return glm::dvec3((colour.x + colour.y + colour.z) / 3.0); }
+
 Light effectiveLight(const Scenario& scenario, const LightConstants& constants) {
   Light light = scenario.light;
   if (constants.position) light.position = *constants.position;
   if (constants.colour) light.colour = *constants.colour;
+  else if (constants.greyColour) light.colour = greyOf(light.colour);
   if (constants.ambient) light.ambient = *constants.ambient;
+  else if (constants.greyAmbient) light.ambient = greyOf(light.ambient);
   return light;
 }
 

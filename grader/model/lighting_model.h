@@ -33,7 +33,15 @@ struct LightConstants {
   std::optional<glm::dvec3> position;  ///< in the rubric's light space
   std::optional<glm::dvec3> colour;
   std::optional<glm::dvec3> ambient;
+  /// The shader takes the light colour (the ambient light) as one float: the harness sends the grey of the
+  /// scenario's colour (its mean), and the reference sees that grey, since no program can send such a shader
+  /// a coloured light.
+  bool greyColour = false;
+  bool greyAmbient = false;
 };
+
+/// The grey a float colour uniform gets for `colour`: the mean of its components.
+glm::dvec3 greyOf(const glm::dvec3& colour);
 
 struct ReferenceSettings {
   LightingModel model = LightingModel::Phong;

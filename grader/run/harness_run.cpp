@@ -23,6 +23,7 @@ std::vector<float> flatten(const std::vector<glm::dvec3>& values) {
 /// The value for a vec3-or-vec4 uniform: a vec4 position is a point (w = 1); a vec4 colour is opaque (a = 1).
 gl::UniformValue vectorValue(const glm::dvec3& v, GlslType type) {
   if (type == GlslType::Vec4) return glm::vec4(glm::vec3(v), 1.0f);
+  if (type == GlslType::Float) return static_cast<float>(model::greyOf(v).x);  // a grey light's one value
   return glm::vec3(v);
 }
 

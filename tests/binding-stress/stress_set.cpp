@@ -85,9 +85,11 @@ std::vector<StressShader> stressShaders() {
     if (fields.size() != 5) throw std::runtime_error(where + "expected 5 tab-separated fields");
     StressShader s;
     s.path = fields[0];
-    if (fields[1] != "correct" && fields[1] != "faulty")
-      throw std::runtime_error(where + "the second field must be 'correct' or 'faulty', not '" + fields[1] + "'");
+    if (fields[1] != "correct" && fields[1] != "faulty" && fields[1] != "names-disagree")
+      throw std::runtime_error(where + "the second field must be 'correct', 'faulty' or 'names-disagree', not '" +
+                               fields[1] + "'");
     s.correct = fields[1] == "correct";
+    s.namesDisagree = fields[1] == "names-disagree";
     s.rubric = fields[2];
     s.style = fields[3];
     s.mistakes = fields[4];

@@ -19,6 +19,10 @@ struct StressShader {
   std::string rubric;    ///< as `grader check --rubric` takes it: "builtin:lab-3.1-phong" or "rubrics/x.toml"
   std::string style;     ///< a few words
   std::string mistakes;  ///< faulty ones: the mistake(s); empty for correct ones
+  /// expected.tsv's "names-disagree": faulty as its program sends the values (the names say so), but what the
+  /// shader does with each variable is a correct shader's: only the program knows which value it sends where.
+  /// The grader grades what the shader does (full marks) and warns that the names say otherwise.
+  bool namesDisagree = false;
   std::string program;   ///< programs.tsv: what the student's program sends the shader (see README.md)
   /// today.tsv: what the grader gave this shader when the set was written, for a shader that did not yet get
   /// what its label deserves (issue 11 is open); empty when it must already.

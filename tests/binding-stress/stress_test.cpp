@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -124,8 +125,12 @@ TEST_P(StressCheck, GetsWhatItsLabelDeserves) {
 
   const std::string header = shader.path + " (" + shader.style + ", rubric " + shader.rubric + ")";
   // A faulty shader compiles (every file of the set does) and is graded: its points are the student's own.
-  const bool deserved = shader.correct ? verdict == "passed" && points == total
-                                       : report.value("graded", false) && verdict != "compile-error" && points < total;
+  const bool warnedOfTheNames = std::any_of(report.at("diagnostics").begin(), report.at("diagnostics").end(), [](const json& d) {
+    return d.value("severity", "") == "warning" && d.value("message", "").find("mixed up") != std::string::npos;
+  });
+  const bool deserved = shader.correct         ? verdict == "passed" && points == total
+                        : shader.namesDisagree ? verdict == "passed" && points == total && warnedOfTheNames
+                                               : report.value("graded", false) && verdict != "compile-error" && points < total;
   const char* ignoreToday = std::getenv("GRADER_STRESS_IGNORE_TODAY");
   if (!shader.today.empty() && !(ignoreToday && std::string(ignoreToday) == "1")) {
     if (!deserved) GTEST_SKIP() << "open (issue 11, today.tsv): " << header << " gets\n" << describe(report);
@@ -135,6 +140,10 @@ TEST_P(StressCheck, GetsWhatItsLabelDeserves) {
   }
   if (shader.correct) {
     EXPECT_TRUE(deserved) << header << " is correct and must get full marks; it got\n" << describe(report);
+  } else if (shader.namesDisagree) {
+    EXPECT_TRUE(deserved) << header << " uses its variables as a correct shader would, against what their names say ("
+                          << shader.mistakes << "): it must get full marks and a warning that the names say "
+                          << "otherwise; it got\n" << describe(report);
   } else {
     EXPECT_TRUE(deserved) << header << " has " << shader.mistakes << " and must lose points; it got\n" << describe(report);
   }
