@@ -6,6 +6,8 @@
 #include <cctype>
 #include <nlohmann/json.hpp>
 
+#include "grader/core/file_name.h"
+
 namespace grader::report {
 namespace {
 
@@ -96,12 +98,7 @@ json recordJson(const StudentRecord& r, bool withResult) {
 
 }  // namespace
 
-std::string safeFileName(const std::string& id) {
-  std::string name;
-  for (const char c : id) name += (c == '/' || c == '\\' || c == '\0') ? '_' : c;
-  if (name.empty() || name == "." || name == "..") name = "_" + name;
-  return name;
-}
+std::string safeFileName(const std::string& id) { return grader::safeFileName(id); }
 
 std::string percentEncode(const std::string& text) {
   std::string out;

@@ -48,7 +48,8 @@ StudentRecord studentRecord(const pipeline::SubmissionResult& result, const Stud
 std::string encodeRecord(const StudentRecord& record);
 Result<StudentRecord> decodeRecord(std::string_view line);
 
-/// A student id as one file or folder name: '/', '\\' and NUL become '_'; "", "." and ".." get a '_' in front.
+/// A student id as one file or folder name (grader::safeFileName: unchanged when safe, else made safe with a
+/// hash of the id, so that two ids never share a folder and none is too long).
 std::string safeFileName(const std::string& id);
 /// `text` percent-encoded for a relative URL path segment (RFC 3986 unreserved characters kept).
 std::string percentEncode(const std::string& text);

@@ -86,7 +86,10 @@ TEST_F(HtmlReportTest, TheClassSummaryChartsAndLinksEveryStudent) {
   records[1].verdict = "passed", records[1].graded = true, records[1].points = 10, records[1].maxPoints = 10;
   const std::string html = classSummaryHtml(records, {"lab", "Lab 3.1", 10, "h"}, catalogue, diagnose::Language::English);
   EXPECT_THAT(html, HasSubstr("<a href=\"students/12345/report.html\">Núria Vidal</a>"));
-  EXPECT_THAT(html, HasSubstr("<a href=\"students/pau%20soler_x/report.html\">Pau &lt;Soler&gt;</a>"));
+  // An id that is not a safe folder name links to the folder safeFileName gives it (with a hash of the id).
+  EXPECT_THAT(html, HasSubstr("<a href=\"students/" + percentEncode(safeFileName("pau soler/x")) +
+                              "/report.html\">Pau &lt;Soler&gt;</a>"));
+  EXPECT_THAT(html, HasSubstr("<a href=\"students/pau%20soler_x~"));
   EXPECT_THAT(html, HasSubstr("aria-label=\"score distribution\""));
   EXPECT_THAT(html, HasSubstr(">L is not normalised</text>"));
   const std::string csv = classSummaryCsv(records);
