@@ -55,6 +55,9 @@ int runCheck(const CheckOptions& options) {
   if (const ExitCode* failed = std::get_if<ExitCode>(&prepared)) return toInt(*failed);
   const Grading& grading = std::get<Grading>(prepared);
   const pipeline::SubmissionResult result = pipeline::gradeSubmission(grading.setup, options.path);
+  // Not graded for a reason outside the student's work: the report says so to the student; whoever runs the
+  // check also learns what failed and what to do.
+  if (result.outsideFault) std::cerr << "grader: " << result.outsideFault->forInstructor << "\n";
 
   const report::ReportContext context{grading.setup.rubric, grading.catalogue,
                                       reportLanguage(options.output, grading.setup.rubric)};

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -17,14 +18,29 @@
 
 namespace grader::app {
 
+CLI::Validator finiteRange(double min, double max) {
+  const std::string range = "[" + CLI::detail::to_string(min) + " - " + CLI::detail::to_string(max) + "]";
+  return CLI::Validator(
+      [min, max, range](std::string& text) -> std::string {
+        const char* begin = text.c_str();
+        char* end = nullptr;
+        const double value = std::strtod(begin, &end);
+        if (end == begin || *end != '\0') return "'" + text + "' is not a number";
+        if (!std::isfinite(value)) return "'" + text + "' is not a finite number";
+        if (value < min || value > max) return "'" + text + "' is not in " + range;
+        return "";
+      },
+      "NUMBER in " + range, "FINITE_RANGE");
+}
+
 void addRubricOptions(CLI::App& command, RubricOptions& options) {
   command.add_option("--rubric", options.rubricPath,
                      "rubric TOML file, or builtin:ID (default: builtin:" + std::string(rubric::kDefaultRubricId) + ")");
   command.add_option("--timeout", options.timeoutSeconds,
                      "processor seconds one submission may use before it counts as hanging (default: the rubric's)")
-      ->check(CLI::Range(0.5, 600.0));
+      ->check(finiteRange(0.5, 600.0));
   command.add_option("--memory-mib", options.memoryMiB, "address-space limit of a worker process, MiB")
-      ->check(CLI::Range(256.0, 65536.0));
+      ->check(finiteRange(256.0, 65536.0));
 }
 
 void addOutputOptions(CLI::App& command, OutputOptions& options) {

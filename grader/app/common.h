@@ -25,6 +25,10 @@ struct RubricOptions {
 
 /// Registers --rubric, --timeout and --memory-mib on a grading subcommand.
 void addRubricOptions(CLI::App& command, RubricOptions& options);
+
+/// A CLI11 check for a number option: a finite number (not nan, not inf) from `min` to `max`. CLI::Range alone
+/// lets NaN through (every comparison with NaN is false), which would turn a limit off.
+CLI::Validator finiteRange(double min, double max);
 /// A format a report is written in.
 enum class ReportFormat { Text, Json, Junit, Github, Gradescope, Html };
 const char* reportFormatName(ReportFormat format);

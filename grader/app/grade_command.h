@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "grader/app/common.h"
@@ -18,6 +19,8 @@ struct GradeOptions {
   bool resume = false;
   std::string shard;        ///< "K/N", or empty
   double maxSubmissionMiB = 64.0;
+  std::optional<double> maxClassMiB;  ///< unset: half the free space of the output folder's disk
+  bool keepIntake = false;            ///< keep intake's copies of the students' files
   bool quiet = false;       ///< no progress
   bool html = true;         ///< report.html with pictures per student
   RubricOptions rubric;

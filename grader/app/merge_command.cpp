@@ -6,6 +6,7 @@
 #include "grader/app/common.h"
 #include "grader/app/exit_codes.h"
 #include "grader/batch/merge.h"
+#include "grader/batch/output_folder.h"
 
 namespace grader::app {
 
@@ -27,11 +28,17 @@ int runMerge(const MergeOptions& options) {
     return toInt(ExitCode::CouldNotGrade);
   }
   const diagnose::Language language = diagnose::parseLanguage(options.language).value_or(diagnose::Language::English);
-  Result<batch::MergeOutcome> merged = batch::mergeShards(options.outFolder, shards, {*catalogue, language});
+  Result<batch::OutputFolder> out = batch::OutputFolder::open(options.outFolder);
+  if (!out) {
+    printDiagnostics(std::cerr, out.diagnostics());
+    return toInt(ExitCode::CouldNotGrade);
+  }
+  Result<batch::MergeOutcome> merged = batch::mergeShards(*out, shards, {*catalogue, language});
   if (!merged) {
     printDiagnostics(std::cerr, merged.diagnostics());
     return toInt(ExitCode::UsageError);
   }
+  printDiagnostics(std::cerr, merged->notes);
   std::cout << "merged " << shards.size() << " shards: " << merged->records.size() << " students into "
             << options.outFolder << "\n";
   return toInt(ExitCode::Passed);

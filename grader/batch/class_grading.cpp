@@ -1,5 +1,7 @@
 #include "grader/batch/class_grading.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -29,8 +31,8 @@ struct SharedState {
 
 pipeline::SubmissionResult gradeJob(const pipeline::GradingSetup& setup, const ClassJob& job,
                                     sandbox::WorkerProcess& worker, int attempt) {
-  if (job.refusal)
-    return pipeline::submissionNotRun(setup, job.student.id, pipeline::Verdict::Refused, *job.refusal, job.notes);
+  if (job.problem) return pipeline::notGraded(setup, job.student.id, *job.problem, job.notes, attempt);
+  if (job.refusal) return pipeline::submissionRefused(setup, job.student.id, *job.refusal, job.notes);
   pipeline::SubmissionResult result = pipeline::gradeSubmission(setup, job.folder, worker, attempt);
   result.diagnostics.insert(result.diagnostics.begin(), job.notes.begin(), job.notes.end());
   return result;
@@ -43,34 +45,63 @@ struct GradedJob {
   report::StudentRecord record;
 };
 
+report::StudentRecord recordOf(const pipeline::SubmissionResult& result, const ClassJob& job,
+                               const report::ReportContext& context) {
+  report::StudentRecord record = report::studentRecord(result, job.student, job.key, context);
+  // The instructor reads the record's summary (the terminal's table, results.json); the student reads the
+  // report and the feedback, which keep the sentence meant for them.
+  if (result.outsideFault) record.summary = result.outsideFault->forInstructor;
+  if (job.identityConflict && record.points) {
+    record.points.reset();
+    record.summary = *job.identityConflict;
+    record.feedback = "Your grade was not entered automatically: the download the instructor graded holds "
+                      "another student with your participant number. The instructor will enter it.\n" +
+                      record.feedback;
+  }
+  return record;
+}
+
 GradedJob gradeAndRecord(const pipeline::GradingSetup& setup, const report::ReportContext& context,
                          const ClassJob& job, sandbox::WorkerProcess& worker, int attempt) {
   try {
     pipeline::SubmissionResult result = gradeJob(setup, job, worker, attempt);
     result.submission = job.student.id;
-    report::StudentRecord record = report::studentRecord(result, job.student, job.key, context);
+    report::StudentRecord record = recordOf(result, job, context);
     return {std::move(result), std::move(record)};
   } catch (const std::exception& e) {
-    pipeline::SubmissionResult result = pipeline::submissionNotRun(
-        setup, job.student.id, pipeline::Verdict::InternalError,
-        std::string("the grader failed on this submission (") + e.what() + "): this is a problem of the grader",
-        job.notes);
-    result.machineFault = true;
-    result.attempts = attempt;
-    report::StudentRecord record = report::studentRecord(result, job.student, job.key, context);
+    pipeline::SubmissionResult result = pipeline::notGraded(
+        setup, job.student.id,
+        {FaultOrigin::Grader,
+         std::string("the grader failed on this submission (") + e.what() +
+             "): run again with --resume; if it fails again, report it",
+         "the grader failed on your submission: this is a problem of the grader, not of your work, and it will be "
+         "graded again"},
+        job.notes, attempt);
+    report::StudentRecord record = recordOf(result, job, context);
     return {std::move(result), std::move(record)};
   }
 }
 
+void removeIntakeCopy(const ClassJob& job, const ClassOptions& options) {
+  if (options.keepIntake || job.intakeCopy.empty()) return;
+  std::error_code ec;
+  std::filesystem::remove_all(job.intakeCopy, ec);
+}
+
 }  // namespace
 
-std::string journalKey(const std::string& submissionHash, const std::string& rubricHash) {
-  return intake::hashBytes(submissionHash + "\n" + rubricHash + "\n" + std::string(graderVersion()));
+std::string journalKey(const std::string& submissionHash, const std::string& rubricHash, const std::string& options) {
+  return intake::hashBytes(submissionHash + "\n" + rubricHash + "\n" + std::string(graderVersion()) + "\n" + options);
+}
+
+std::string GradingOptions::keyText() const {
+  return fmt::format("timeout={} memory-mib={} lang={} html={}", timeoutSeconds, memoryMiB, language,
+                     html ? "yes" : "no");
 }
 
 Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::ReportContext& context,
-                            const std::vector<ClassJob>& jobs, Journal& journal, const ClassOptions& options,
-                            const ProgressListener& onProgress) {
+                            const std::vector<ClassJob>& jobs, Journal& journal, const OutputFolder& out,
+                            const ClassOptions& options, const ProgressListener& onProgress) {
   const Clock::time_point start = Clock::now();
   SharedState shared;
   shared.records.resize(jobs.size());
@@ -84,6 +115,7 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
       ++shared.progress.resumed;
       ++shared.progress.done;
       shared.progress.notGraded += done->graded ? 0 : 1;
+      removeIntakeCopy(jobs[i], options);
     } else {
       pending.push_back(i);
     }
@@ -105,13 +137,19 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
     // The reports first, then the journal line: a run killed between the two grades the student again and
     // writes the same bytes.
     Result<Done> written =
-        writeStudentReports(studentFolder(options.studentsFolder, job.student.id), setup, result, context, options.html);
+        writeStudentReports(out, studentFolder(job.student.id), setup, result, context, options.html);
     const std::lock_guard<std::mutex> lock(shared.mutex);
-    if (written) written = journal.append(graded);
     if (!written) {
       if (!shared.failure) shared.failure = written.failure();
       return false;
     }
+    Result<report::StudentRecord> held = journal.append(graded);
+    if (!held) {
+      if (!shared.failure) shared.failure = held.failure();
+      return false;
+    }
+    graded = std::move(held).value();  // as --resume will read it: the same bytes either way
+    removeIntakeCopy(job, options);
     ++shared.gradedNow;
     shared.peakWorkerKiB = std::max(shared.peakWorkerKiB, result.workerEnvironment.peakResidentKiB);
     if (!result.workerEnvironment.glslangVersion.empty()) shared.glslangVersion = result.workerEnvironment.glslangVersion;

@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "grader/batch/journal.h"
+#include "grader/batch/output_folder.h"
+#include "grader/core/outside_fault.h"
 #include "grader/core/diagnostic.h"
 #include "grader/pipeline/grade_submission.h"
 #include "grader/report/class_report.h"
@@ -22,19 +24,38 @@ namespace grader::batch {
 /// One student's submission to grade, as intake found it.
 struct ClassJob {
   report::StudentIdentity student;
-  std::filesystem::path folder;         ///< empty when refused
-  std::optional<std::string> refusal;   ///< intake could not take it in: graded as refused, no worker
-  Diagnostics notes;                    ///< intake's notes (refused entries, unpacked archives)
-  std::string key;                      ///< journalKey of its content
+  std::filesystem::path folder;          ///< empty when refused or not taken in
+  std::optional<std::string> refusal;    ///< intake refused it for a reason of the student's: verdict refused
+  /// Intake could not take it in for a reason outside the student's work (unreadable, a full disk, the class
+  /// limit): not graded, retried.
+  std::optional<OutsideFault> problem;
+  /// Another student of the download has the same participant number: graded, but no grade goes into the
+  /// gradebook (the worksheet could not tell them apart). For the instructor.
+  std::optional<std::string> identityConflict;
+  Diagnostics notes;                     ///< intake's notes (refused entries, unpacked archives)
+  std::string key;                       ///< journalKey of its content and the grading options
+  std::filesystem::path intakeCopy;      ///< intake's copy of the files, removed once journaled (unless kept)
 };
 
-/// The journal key of a submission: its content hash, the rubric's hash and the grader's version.
-std::string journalKey(const std::string& submissionHash, const std::string& rubricHash);
+/// The journal key of a submission: its content hash, the rubric's hash, the grader's version and `options`,
+/// a text of every option that can change a grade or a report (GradingOptions::keyText).
+std::string journalKey(const std::string& submissionHash, const std::string& rubricHash, const std::string& options);
+
+/// The options of a run that can change a grade or a report, beyond the rubric's text: each one is in the
+/// journal key, so that --resume with another value grades again.
+struct GradingOptions {
+  double timeoutSeconds = 0.0;  ///< the processor-time budget in force (the rubric's or --timeout)
+  double memoryMiB = 0.0;       ///< the worker's address-space limit in force
+  std::string language;         ///< of the reports: en, ca, es
+  bool html = true;             ///< report.html is written
+  /// "timeout=20 memory-mib=2048 lang=en html=yes": exact (shortest round-trip) numbers.
+  std::string keyText() const;
+};
 
 struct ClassOptions {
-  std::size_t workers = 0;                ///< worker processes; 0: one per core
-  std::filesystem::path studentsFolder;   ///< per-student reports go to studentsFolder/<id>/
-  bool html = true;                       ///< also report.html with pictures
+  std::size_t workers = 0;  ///< worker processes; 0: one per core
+  bool html = true;         ///< also report.html with pictures
+  bool keepIntake = false;  ///< keep intake's copy of a student's files once journaled
 };
 
 /// Where a batch is, after each submission.
@@ -50,7 +71,7 @@ struct ClassProgress {
 using ProgressListener = std::function<void(const ClassProgress&)>;
 
 struct ClassRun {
-  std::vector<report::StudentRecord> records;  ///< one per job, in the jobs' order
+  std::vector<report::StudentRecord> records;  ///< one per job, in the jobs' order, as the journal holds them
   std::size_t resumed = 0;                     ///< taken from the journal
   std::size_t gradedNow = 0;
   std::size_t workers = 0;
@@ -61,12 +82,16 @@ struct ClassRun {
   double seconds = 0.0;
 };
 
-/// Grades every job not in `journal` and appends it there. A job whose first run timed out or was stopped by
-/// the machine (pipeline::deservesRetry) is graded again once every other job is done, one at a time on an idle
-/// worker; only that second run is recorded. Fails only when a file cannot be written (the
-/// journal, a report): the records appended so far stay, and --resume carries on.
+/// Grades every job not in `journal` (Journal::find) and appends it there, its reports written into `out`'s
+/// students/<folder>/ first. A job whose first run timed out or was not graded for a reason outside the
+/// student's work (pipeline::deservesRetry) is graded again once every other job is done, one at a time on an
+/// idle worker; only that second run is recorded. A record not graded for such a reason has the instructor's
+/// reason as its summary (the student's stays in the report and the feedback). Intake's copy of a job's files
+/// is removed once it is journaled (and at once for a job the journal already holds) unless
+/// options.keepIntake. Fails only when a file cannot be written (the journal, a report): the records appended
+/// so far stay, and --resume carries on.
 Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::ReportContext& context,
-                            const std::vector<ClassJob>& jobs, Journal& journal, const ClassOptions& options,
-                            const ProgressListener& onProgress);
+                            const std::vector<ClassJob>& jobs, Journal& journal, const OutputFolder& out,
+                            const ClassOptions& options, const ProgressListener& onProgress);
 
 }  // namespace grader::batch

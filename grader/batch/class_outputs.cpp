@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <set>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -19,11 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-Failure writeFailure(const fs::path& path, int error) {
-  return fail("cannot write " + path.string() + ": " + std::strerror(error), {path.string(), 0, 0},
-              "check that the output folder is writable and the disk is not full");
-}
 
 Result<std::string> readText(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -48,14 +45,20 @@ Result<Done> writeFileAtomically(const fs::path& path, std::string_view bytes) {
   std::error_code ec;
   if (!path.parent_path().empty()) fs::create_directories(path.parent_path(), ec);
   const fs::path temporary = path.string() + ".tmp-" + std::to_string(::getpid());
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // O_EXCL | O_NOFOLLOW: a link planted under the temporary name is never written through.
+  constexpr int kFlags = O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC;
+  int fd = ::open(temporary.c_str(), kFlags, 0644);
+  if (fd < 0 && errno == EEXIST) {
+    ::unlink(temporary.c_str());
+    fd = ::open(temporary.c_str(), kFlags, 0644);
+  }
   if (fd < 0) return writeFailure(path, errno);
   std::size_t written = 0;
   while (written < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      const int error = errno;
+      const int error = n < 0 ? errno : EIO;
       ::close(fd);
       ::unlink(temporary.c_str());
       return writeFailure(path, error);
@@ -81,41 +84,61 @@ Result<Done> writeFileAtomically(const fs::path& path, std::string_view bytes) {
   return Done{};
 }
 
-fs::path studentFolder(const fs::path& studentsFolder, const std::string& studentId) {
-  return studentsFolder / report::safeFileName(studentId);
-}
+std::string studentFolder(const std::string& studentId) { return "students/" + report::safeFileName(studentId); }
 
-Result<Done> writeStudentReports(const fs::path& folder, const pipeline::GradingSetup& setup,
+Result<Done> writeStudentReports(const OutputFolder& out, const std::string& folder, const pipeline::GradingSetup& setup,
                                  const pipeline::SubmissionResult& result, const report::ReportContext& context,
                                  bool html) {
   const std::string source = pipeline::shaderTextForQuoting(result);
   const std::string text = report::textReport(result, context, source, {false, true});
-  if (Result<Done> written = writeFileAtomically(folder / "report.txt", text); !written) return written;
-  if (Result<Done> written = writeFileAtomically(folder / "report.json", report::jsonReport(result, context)); !written)
+  if (Result<Done> written = out.writeFile(folder + "/report.txt", text); !written) return written;
+  if (Result<Done> written = out.writeFile(folder + "/report.json", report::jsonReport(result, context)); !written)
     return written;
-  if (!html) return Done{};
+  if (!html) return out.removeFile(folder + "/report.html");
   Result<std::string> page = report::htmlReport(result, context, source, report::makePictures(setup, result));
   if (!page) return page.failure();
-  return writeFileAtomically(folder / "report.html", *page);
+  return out.writeFile(folder + "/report.html", *page);
 }
 
-Result<Done> writeClassOutputs(const fs::path& outFolder, std::vector<report::StudentRecord> records,
+Diagnostics removeStaleStudentFolders(const OutputFolder& out, const std::vector<std::string>& studentIds) {
+  static constexpr std::array<std::string_view, 3> kReports{"report.txt", "report.json", "report.html"};
+  Diagnostics notes;
+  std::set<std::string> current;
+  for (const std::string& id : studentIds) current.insert(report::safeFileName(id));
+  Result<std::vector<FolderEntry>> entries = out.list("students");
+  if (!entries) return notes;
+  for (const FolderEntry& entry : *entries) {
+    const std::string folder = "students/" + entry.name;
+    if (!entry.folder) continue;
+    out.removeLeftoverTemporaries(folder);
+    if (current.count(entry.name)) continue;
+    Result<std::vector<FolderEntry>> inside = out.list(folder);
+    if (!inside) continue;
+    const bool onlyReports = std::all_of(inside->begin(), inside->end(), [](const FolderEntry& file) {
+      return !file.folder && std::find(kReports.begin(), kReports.end(), file.name) != kReports.end();
+    });
+    if (onlyReports && out.removeTree(folder)) continue;
+    notes.push_back({Severity::Warning, {out.pathOf(folder).string(), 0, 0},
+                     "left " + out.pathOf(folder).string() +
+                         ": no student of this run has it, but it holds files the grader did not write",
+                     "remove it yourself if it is not needed"});
+  }
+  return notes;
+}
+
+Result<Done> writeClassOutputs(const OutputFolder& out, std::vector<report::StudentRecord> records,
                                const report::RubricStamp& rubric, const SummaryWords& words) {
   std::sort(records.begin(), records.end(), [](const report::StudentRecord& a, const report::StudentRecord& b) {
     return a.student.id < b.student.id;
   });
-  if (Result<Done> written = writeFileAtomically(outFolder / "gradebook.csv", report::gradebookCsv(records)); !written)
+  if (Result<Done> written = out.writeFile("gradebook.csv", report::gradebookCsv(records)); !written) return written;
+  if (Result<Done> written = out.writeFile("results.json", report::classResultsJson(records, rubric)); !written)
     return written;
-  if (Result<Done> written = writeFileAtomically(outFolder / "results.json", report::classResultsJson(records, rubric));
-      !written)
-    return written;
-  if (Result<Done> written = writeFileAtomically(outFolder / "summary.csv", report::classSummaryCsv(records)); !written)
-    return written;
-  return writeFileAtomically(outFolder / "summary.html",
-                             report::classSummaryHtml(records, rubric, words.catalogue, words.language));
+  if (Result<Done> written = out.writeFile("summary.csv", report::classSummaryCsv(records)); !written) return written;
+  return out.writeFile("summary.html", report::classSummaryHtml(records, rubric, words.catalogue, words.language));
 }
 
-Result<Done> writeManifest(const fs::path& outFolder, const RunManifest& m) {
+Result<Done> writeManifest(const OutputFolder& out, const RunManifest& m) {
   const json j{{"schema", "grader-run/1"},
                {"grader", m.graderVersion},
                {"rubric", stampJson(m.rubric)},
@@ -133,9 +156,11 @@ Result<Done> writeManifest(const fs::path& outFolder, const RunManifest& m) {
                {"workers", m.workers},
                {"workerStarts", m.workerStarts},
                {"seconds", m.seconds},
+               {"options", m.options},
+               {"attention", m.attention},
                {"peakWorkerResidentKiB", m.peakWorkerResidentKiB},
                {"peakParentResidentKiB", m.peakParentResidentKiB}};
-  return writeFileAtomically(outFolder / "run-manifest.json", j.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
+  return out.writeFile("run-manifest.json", j.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
 }
 
 Result<RunManifest> readManifest(const fs::path& outFolder) {

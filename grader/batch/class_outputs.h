@@ -8,7 +8,9 @@
 ///   summary.html        the class at a glance (charts, a table linking every report.html)
 ///   summary.csv         the numbers of its charts
 ///   students/<id>/      report.txt, report.json and report.html (with pictures) of each student
-/// Everything but the manifest is byte-identical for the same submissions and rubric.
+///   .grader.lock        held while a run writes the folder (batch/output_folder.h)
+/// Everything but the manifest is byte-identical for the same submissions and rubric. Everything is written
+/// through an OutputFolder: never through a link planted in the folder.
 
 #include <cstdint>
 #include <filesystem>
@@ -16,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "grader/batch/output_folder.h"
 #include "grader/core/result.h"
 #include "grader/pipeline/grade_submission.h"
 #include "grader/report/class_report.h"
@@ -23,16 +26,25 @@
 
 namespace grader::batch {
 
-/// Writes `bytes` to `path` atomically: readers see the old file or the new one, never a part.
+/// Writes `bytes` to `path` atomically: readers see the old file or the new one, never a part. The new file is
+/// made beside it without following links (a link at `path` is replaced, not written through).
 Result<Done> writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
 
-/// The folder of a student's reports: studentsFolder/<id>, the id made safe as one file name.
-std::filesystem::path studentFolder(const std::filesystem::path& studentsFolder, const std::string& studentId);
+/// The folder of a student's reports inside the output folder: "students/<name>", the id made safe as one
+/// folder name (report::safeFileName: unique per id, bounded in length).
+std::string studentFolder(const std::string& studentId);
 
-/// Writes report.txt and report.json of one student, and report.html with pictures when `html`.
-Result<Done> writeStudentReports(const std::filesystem::path& folder, const pipeline::GradingSetup& setup,
+/// Writes report.txt and report.json of one student into `folder` (studentFolder), and report.html with
+/// pictures when `html`; without `html` a report.html of an earlier run is removed, so no stale report is left
+/// beside the new ones.
+Result<Done> writeStudentReports(const OutputFolder& out, const std::string& folder, const pipeline::GradingSetup& setup,
                                  const pipeline::SubmissionResult& result, const report::ReportContext& context,
                                  bool html);
+
+/// Removes what earlier runs left in students/ that this run's students do not own: the folder of a student
+/// no longer in the class (when it holds only the grader's reports), and temporary files of killed runs.
+/// Returns a note for each folder it left because it holds files the grader did not write.
+Diagnostics removeStaleStudentFolders(const OutputFolder& out, const std::vector<std::string>& studentIds);
 
 /// What the class-wide HTML needs to name mistakes.
 struct SummaryWords {
@@ -40,9 +52,9 @@ struct SummaryWords {
   diagnose::Language language = diagnose::Language::English;
 };
 
-/// Writes gradebook.csv, results.json, summary.html and summary.csv into `outFolder`, the records sorted by
+/// Writes gradebook.csv, results.json, summary.html and summary.csv into `out`, the records sorted by
 /// student id.
-Result<Done> writeClassOutputs(const std::filesystem::path& outFolder, std::vector<report::StudentRecord> records,
+Result<Done> writeClassOutputs(const OutputFolder& out, std::vector<report::StudentRecord> records,
                                const report::RubricStamp& rubric, const SummaryWords& words);
 
 /// What varies between runs of the same class, kept apart from the results.
@@ -63,10 +75,15 @@ struct RunManifest {
   std::size_t workers = 0;
   std::size_t workerStarts = 0;
   double seconds = 0.0;
+  /// What the grading options were (those that can change a grade or a report: the journal key holds them).
+  std::string options;
+  /// What needs the instructor's attention (students not graded for a reason outside their work, duplicate
+  /// participant numbers, names shortened for folders), one sentence each.
+  std::vector<std::string> attention;
   std::uint64_t peakWorkerResidentKiB = 0;
   std::uint64_t peakParentResidentKiB = 0;
 };
-Result<Done> writeManifest(const std::filesystem::path& outFolder, const RunManifest& manifest);
+Result<Done> writeManifest(const OutputFolder& out, const RunManifest& manifest);
 Result<RunManifest> readManifest(const std::filesystem::path& outFolder);
 
 /// The records of a finished run's results.json in `outFolder`, and its rubric.

@@ -5,26 +5,25 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
-namespace grader::batch {
-namespace {
+#include "grader/pipeline/grade_submission.h"
 
-std::string readAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+namespace grader::batch {
+
+bool recordIsTheStudents(const report::StudentRecord& record) {
+  return record.verdict != pipeline::verdictName(pipeline::Verdict::InternalError);
 }
 
-}  // namespace
-
-Result<Journal> Journal::open(const std::filesystem::path& path, bool resume) {
+Result<Journal> Journal::open(const OutputFolder& folder, std::string_view name, bool resume) {
+  const std::filesystem::path path = folder.pathOf(name);
   const std::string where = path.string();
   std::string existing;
-  std::error_code ec;
-  if (resume && std::filesystem::exists(path, ec)) existing = readAll(path);
+  if (resume) {
+    Result<std::optional<std::string>> read = folder.readFile(name);
+    if (!read) return read.failure();
+    existing = read->value_or("");
+  }
 
   // A torn last line (no newline) is cut off before appending, so the next record starts on its own line.
   Diagnostics notes;
@@ -36,18 +35,12 @@ Result<Journal> Journal::open(const std::filesystem::path& path, bool resume) {
                      "graded again",
                      ""});
   }
-  const int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (resume ? 0 : O_TRUNC);
-  const int fd = ::open(path.c_str(), flags, 0644);
-  if (fd < 0) {
-    return fail("cannot open the journal " + where + ": " + std::strerror(errno), {where, 0, 0},
-                "check that the output folder is writable");
-  }
-  if (::ftruncate(fd, static_cast<off_t>(keep)) != 0 || ::lseek(fd, 0, SEEK_END) < 0) {
-    const int error = errno;
-    ::close(fd);
-    return fail("cannot prepare the journal " + where + ": " + std::strerror(error), {where, 0, 0});
-  }
-  Journal journal(fd, path);
+  Result<UniqueFd> fd = folder.openForAppend(name, !resume);
+  if (!fd) return fd.failure();
+  if (::ftruncate(fd->get(), static_cast<off_t>(keep)) != 0 || ::lseek(fd->get(), 0, SEEK_END) < 0)
+    return writeFailure(path, errno);
+  Journal journal(std::move(fd).value(), path);
+  journal.end_ = static_cast<off_t>(keep);
   journal.notes_ = std::move(notes);
   std::istringstream lines(existing.substr(0, keep));
   std::string line;
@@ -67,48 +60,41 @@ Result<Journal> Journal::open(const std::filesystem::path& path, bool resume) {
   return journal;
 }
 
-Journal::Journal(Journal&& other) noexcept
-    : fd_(std::exchange(other.fd_, -1)),
-      path_(std::move(other.path_)),
-      byStudent_(std::move(other.byStudent_)),
-      notes_(std::move(other.notes_)) {}
-
-Journal& Journal::operator=(Journal&& other) noexcept {
-  if (this != &other) {
-    if (fd_ >= 0) ::close(fd_);
-    fd_ = std::exchange(other.fd_, -1);
-    path_ = std::move(other.path_);
-    byStudent_ = std::move(other.byStudent_);
-    notes_ = std::move(other.notes_);
-  }
-  return *this;
-}
-
-Journal::~Journal() {
-  if (fd_ >= 0) ::close(fd_);
-}
-
 const report::StudentRecord* Journal::find(const std::string& studentId, const std::string& key) const {
   const auto found = byStudent_.find(studentId);
-  return found != byStudent_.end() && found->second.key == key ? &found->second : nullptr;
+  if (found == byStudent_.end() || found->second.key != key || !recordIsTheStudents(found->second)) return nullptr;
+  return &found->second;
 }
 
-Result<Done> Journal::append(const report::StudentRecord& record) {
-  const std::string line = report::encodeRecord(record) + "\n";
+Result<report::StudentRecord> Journal::append(const report::StudentRecord& record) {
+  if (broken_) {
+    return fail("the journal " + path_.string() + " could not be repaired after a failed write",
+                {path_.string(), 0, 0}, "free some disk space, then run again with --resume");
+  }
+  const std::string encoded = report::encodeRecord(record);
+  Result<report::StudentRecord> held = report::decodeRecord(encoded);
+  if (!held) return held.failure();
+  const std::string line = encoded + "\n";
   std::size_t written = 0;
+  int error = 0;
   while (written < line.size()) {
-    const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
+    const ssize_t n = ::write(fd_.get(), line.data() + written, line.size() - written);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      return fail("cannot write the journal " + path_.string() + ": " + std::strerror(errno), {path_.string(), 0, 0},
-                  "free some disk space, then run again with --resume");
+      error = n < 0 ? errno : EIO;
+      break;
     }
     written += static_cast<std::size_t>(n);
   }
-  if (::fdatasync(fd_) != 0)
-    return fail("cannot sync the journal " + path_.string() + ": " + std::strerror(errno), {path_.string(), 0, 0});
-  byStudent_.insert_or_assign(record.student.id, record);
-  return Done{};
+  if (error == 0 && ::fdatasync(fd_.get()) != 0) error = errno;
+  if (error != 0) {
+    // Cut the partial line off, so that a later append does not glue a record onto it.
+    if (::ftruncate(fd_.get(), end_) != 0 || ::lseek(fd_.get(), end_, SEEK_SET) < 0) broken_ = true;
+    return writeFailure(path_, error);
+  }
+  end_ += static_cast<off_t>(line.size());
+  byStudent_.insert_or_assign(record.student.id, *held);
+  return held;
 }
 
 }  // namespace grader::batch

@@ -2,12 +2,23 @@
 /// The batch journal: one line of JSON per finished submission (a report::StudentRecord), appended, flushed
 /// and synced to disk before the next. A batch killed at any moment (SIGKILL included) loses at most the
 /// line it was writing; --resume reads the journal back and grades only what it does not hold.
+///
+/// What --resume takes from the journal: a record whose key matches (the same files, rubric, grader and
+/// grading options) and whose result is the student's own doing. A record of a submission that was not graded
+/// for a reason outside the student's work (verdict internal-error: the machine, the grader, the instructor's
+/// input) is graded again on every resume until it is graded. A timed-out record is kept: its budget is
+/// processor time, which the machine's load does not use up, and it was already run twice, the second time
+/// alone (class_grading.h); running it again would give the same verdict at twice its budget's cost.
+
+#include <sys/types.h>
 
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "grader/batch/output_folder.h"
 #include "grader/core/result.h"
 #include "grader/report/class_report.h"
 
@@ -15,33 +26,44 @@ namespace grader::batch {
 
 class Journal {
  public:
-  /// Opens the journal at `path` for appending, creating it. `resume`: its records are kept; a torn last line
-  /// (a run killed while writing it) is cut off, with a note. Otherwise it starts empty.
-  static Result<Journal> open(const std::filesystem::path& path, bool resume);
+  /// Opens the journal `name` in `folder` for appending, creating it, never through a link. `resume`: its
+  /// records are kept; a torn last line (a run killed while writing it) is cut off, with a note. Otherwise it
+  /// starts empty.
+  static Result<Journal> open(const OutputFolder& folder, std::string_view name, bool resume);
 
-  Journal(Journal&& other) noexcept;
-  Journal& operator=(Journal&& other) noexcept;
+  Journal(Journal&& other) noexcept = default;
+  Journal& operator=(Journal&& other) noexcept = default;
   Journal(const Journal&) = delete;
   Journal& operator=(const Journal&) = delete;
-  ~Journal();
 
-  /// The record of `studentId` with journal key `key`, when the journal holds one (the last one appended wins).
+  /// The record of `studentId` with journal key `key` that --resume may reuse (the last one appended wins):
+  /// none when the journal holds none, or only one that was not the student's doing (see above).
   const report::StudentRecord* find(const std::string& studentId, const std::string& key) const;
 
-  /// Appends `record`, durably: written, then fsync'ed. Not thread-safe: the caller serialises appends.
-  Result<Done> append(const report::StudentRecord& record);
+  /// Appends `record`, durably: written, then fsync'ed. Returns the record as the journal holds it, i.e. as
+  /// --resume will read it back (names already valid UTF-8 stay as they are; report::encodeRecord replaces
+  /// what is not): the caller writes the class outputs from it, so a resumed run writes the same bytes.
+  /// When the write fails (a full disk), the partial line is cut off again before the failure is returned.
+  /// Not thread-safe: the caller serialises appends.
+  Result<report::StudentRecord> append(const report::StudentRecord& record);
 
   /// What opening found worth telling: a torn line cut off, unreadable lines skipped.
   const Diagnostics& notes() const { return notes_; }
   std::size_t size() const { return byStudent_.size(); }
 
  private:
-  Journal(int fd, std::filesystem::path path) : fd_(fd), path_(std::move(path)) {}
+  Journal(UniqueFd fd, std::filesystem::path path) : fd_(std::move(fd)), path_(std::move(path)) {}
 
-  int fd_ = -1;
+  UniqueFd fd_;
   std::filesystem::path path_;
+  off_t end_ = 0;       ///< the journal's length: where the next line goes
+  bool broken_ = false; ///< a failed append could not be cut off again: no line may follow it
   std::map<std::string, report::StudentRecord> byStudent_;  ///< student id -> its last record
   Diagnostics notes_;
 };
+
+/// Whether a record is the student's own doing (graded, or a verdict about their work) rather than a
+/// submission not graded for a reason outside it.
+bool recordIsTheStudents(const report::StudentRecord& record);
 
 }  // namespace grader::batch

@@ -1,8 +1,10 @@
 #include "grader/batch/merge.h"
 
 #include <algorithm>
+#include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "grader/core/process_memory.h"
 
@@ -13,7 +15,7 @@ namespace fs = std::filesystem;
 
 }  // namespace
 
-Result<MergeOutcome> mergeShards(const fs::path& outFolder, const std::vector<fs::path>& shards,
+Result<MergeOutcome> mergeShards(const OutputFolder& out, const std::vector<fs::path>& shards,
                                  const SummaryWords& words) {
   if (shards.empty()) return fail("give the output folders of the shards to merge");
   MergeOutcome merged;
@@ -81,20 +83,26 @@ Result<MergeOutcome> mergeShards(const fs::path& outFolder, const std::vector<fs
   merged.manifest.peakParentResidentKiB = peakResidentKiB();
 
   // The students' reports, copied from the shard that graded them.
-  std::error_code ec;
+  std::vector<std::string> ids;
   for (const report::StudentRecord& record : merged.records) {
-    const fs::path from = studentFolder(owner.at(record.student.id) / "students", record.student.id);
-    const fs::path to = studentFolder(outFolder / "students", record.student.id);
-    fs::create_directories(to, ec);
+    ids.push_back(record.student.id);
+    const std::string folder = studentFolder(record.student.id);
+    const fs::path from = owner.at(record.student.id) / folder;
+    std::error_code ec;
     for (const auto& entry : fs::directory_iterator(from, ec)) {
-      if (!entry.is_regular_file(ec)) continue;
-      fs::copy_file(entry.path(), to / entry.path().filename(), fs::copy_options::overwrite_existing, ec);
-      if (ec) return fail("cannot copy " + entry.path().string() + ": " + ec.message(), {to.string(), 0, 0});
+      if (!entry.is_regular_file(ec) || entry.is_symlink(ec)) continue;
+      std::ifstream in(entry.path(), std::ios::binary);
+      std::ostringstream bytes;
+      bytes << in.rdbuf();
+      if (!in && !in.eof()) return fail("cannot read " + entry.path().string(), {entry.path().string(), 0, 0});
+      if (Result<Done> written = out.writeFile(folder + "/" + entry.path().filename().string(), bytes.str()); !written)
+        return written.failure();
     }
   }
-  if (Result<Done> written = writeClassOutputs(outFolder, merged.records, merged.manifest.rubric, words); !written)
+  merged.notes = removeStaleStudentFolders(out, ids);
+  if (Result<Done> written = writeClassOutputs(out, merged.records, merged.manifest.rubric, words); !written)
     return written.failure();
-  if (Result<Done> written = writeManifest(outFolder, merged.manifest); !written) return written.failure();
+  if (Result<Done> written = writeManifest(out, merged.manifest); !written) return written.failure();
   return merged;
 }
 

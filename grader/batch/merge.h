@@ -13,13 +13,14 @@ namespace grader::batch {
 struct MergeOutcome {
   std::vector<report::StudentRecord> records;  ///< sorted by student id
   RunManifest manifest;                        ///< of the merged folder
+  Diagnostics notes;                           ///< stale folders of earlier runs left in place
 };
 
 /// Reads every shard folder's results.json and run-manifest.json and writes the merged outputs (gradebook,
-/// results, manifest, students/) into `outFolder`. Fails, writing nothing, when the shards were graded with
+/// results, manifest, students/) into `out`, never through a link. Fails, writing nothing, when the shards were graded with
 /// different rubrics or grader versions, when a student appears in two shards, or when shards of one N are
 /// missing or repeated.
-Result<MergeOutcome> mergeShards(const std::filesystem::path& outFolder, const std::vector<std::filesystem::path>& shards,
+Result<MergeOutcome> mergeShards(const OutputFolder& out, const std::vector<std::filesystem::path>& shards,
                                  const SummaryWords& words);
 
 }  // namespace grader::batch

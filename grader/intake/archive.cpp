@@ -3,6 +3,7 @@
 #include <archive.h>
 #include <archive_entry.h>
 #include <fcntl.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -50,6 +51,24 @@ fs::path toPath(const fs::path& root, const std::vector<std::string>& parts) {
   return out;
 }
 
+/// Whether an errno libarchive reports is the system's (the file could not be opened or read) rather than its
+/// own word for a malformed archive (ARCHIVE_ERRNO_FILE_FORMAT, ARCHIVE_ERRNO_MISC).
+bool isSystemError(int error) {
+  switch (error) {
+    case EACCES:
+    case EPERM:
+    case EIO:
+    case ENOENT:
+    case ENOTDIR:
+    case ENOMEM:
+    case ENFILE:
+    case EMFILE:
+    case ELOOP:
+    case EISDIR: return true;
+    default: return false;
+  }
+}
+
 struct ArchiveDeleter {
   void operator()(struct archive* a) const { archive_read_free(a); }
 };
@@ -80,7 +99,7 @@ std::string errorText(struct archive* a) {
   return text ? text : "unknown error";
 }
 
-ArchiveReader openArchive(const fs::path& file, std::string& error) {
+ArchiveReader openArchive(const fs::path& file, std::string& error, int* openError = nullptr) {
   ArchiveReader reader(archive_read_new());
   struct archive* a = reader.get();
   archive_read_support_format_zip(a);
@@ -96,6 +115,7 @@ ArchiveReader openArchive(const fs::path& file, std::string& error) {
   archive_read_support_filter_zstd(a);
   if (archive_read_open_filename(a, file.c_str(), kReadBlockBytes) != ARCHIVE_OK) {
     error = errorText(a);
+    if (openError != nullptr) *openError = archive_errno(a) > 0 && isSystemError(archive_errno(a)) ? archive_errno(a) : 0;
     return nullptr;
   }
   return reader;
@@ -157,7 +177,7 @@ std::optional<std::string> pathRefusal(const EntryPath& path, std::string_view a
   return std::nullopt;
 }
 
-enum class WriteStatus { Written, Skipped, Refused, Damaged };
+enum class WriteStatus { Written, Skipped, Stopped, Damaged };
 
 /// Writes the current entry's data to `file`, counting it against the target's limit as it goes.
 WriteStatus writeEntryData(struct archive* a, struct archive_entry* entry, UnpackTarget& target,
@@ -167,11 +187,15 @@ WriteStatus writeEntryData(struct archive* a, struct archive_entry* entry, Unpac
   if (archive_entry_size_is_set(entry) && archive_entry_size(entry) > 0 &&
       static_cast<std::uint64_t>(archive_entry_size(entry)) > limit - std::min(limit, target.bytes)) {
     target.refusal = overBytesRefusal(subject, target.limits, path.raw);
-    return WriteStatus::Refused;
+    return WriteStatus::Stopped;
   }
   std::error_code ec;
   fs::create_directories(file.parent_path(), ec);
   if (ec) {
+    if (!nameError(ec.value())) {
+      target.problem = workFolderUnwritable(file.parent_path(), ec.value());
+      return WriteStatus::Stopped;
+    }
     target.notes.push_back(warning(archiveName, "skipped the entry " + inQuotes(path.raw) + " in " +
                                                     std::string(archiveName) +
                                                     ": cannot create its folder (" + ec.message() + ")"));
@@ -183,10 +207,13 @@ WriteStatus writeEntryData(struct archive* a, struct archive_entry* entry, Unpac
     if (error == EEXIST) {
       target.notes.push_back(note(archiveName, "skipped the second entry named " + inQuotes(path.raw) +
                                                    " in " + std::string(archiveName)));
-    } else {
+    } else if (nameError(error)) {
       target.notes.push_back(warning(archiveName, "skipped the entry " + inQuotes(path.raw) + " in " +
                                                       std::string(archiveName) + ": " +
                                                       std::strerror(error)));
+    } else {
+      target.problem = workFolderUnwritable(file, error);
+      return WriteStatus::Stopped;
     }
     return WriteStatus::Skipped;
   }
@@ -198,6 +225,11 @@ WriteStatus writeEntryData(struct archive* a, struct archive_entry* entry, Unpac
     const la_ssize_t read = archive_read_data(a, buffer.data(), buffer.size());
     if (read == 0) break;
     if (read < 0) {
+      if (archive_errno(a) == EIO) {
+        target.problem = unreadableInput(std::string(archiveName), EIO);
+        removePartial();
+        return WriteStatus::Stopped;
+      }
       damage = errorText(a);
       removePartial();
       return WriteStatus::Damaged;
@@ -206,27 +238,36 @@ WriteStatus writeEntryData(struct archive* a, struct archive_entry* entry, Unpac
     if (size > limit - std::min(limit, target.bytes)) {
       target.refusal = overBytesRefusal(subject, target.limits, path.raw);
       removePartial();
-      return WriteStatus::Refused;
+      return WriteStatus::Stopped;
+    }
+    if (!takeRoom(target, size, subject)) {
+      removePartial();
+      return WriteStatus::Stopped;
     }
     target.bytes += size;
     for (std::size_t done = 0; done < size;) {
       const ssize_t written = ::write(out.get(), buffer.data() + done, size - done);
       if (written < 0 && errno == EINTR) continue;
       if (written <= 0) {
-        target.refusal = "could not write " + inQuotes(path.raw) + " from " + std::string(archiveName) +
-                         " into the work folder (" + std::strerror(errno) + "); this is the grader's problem";
+        target.problem = workFolderUnwritable(file, written < 0 ? errno : EIO);
         removePartial();
-        return WriteStatus::Refused;
+        return WriteStatus::Stopped;
       }
       done += static_cast<std::size_t>(written);
     }
   }
   if (!out.close()) {
-    target.refusal = "could not write " + inQuotes(path.raw) + " from " + std::string(archiveName) +
-                     " into the work folder; this is the grader's problem";
-    return WriteStatus::Refused;
+    target.problem = workFolderUnwritable(file, errno);
+    fs::remove(file, ec);
+    return WriteStatus::Stopped;
   }
   return WriteStatus::Written;
+}
+
+std::string freeSpaceText(const fs::path& folder) {
+  struct statvfs info {};
+  if (folder.empty() || ::statvfs(folder.c_str(), &info) != 0) return "an unknown amount";
+  return formatByteLimit(static_cast<std::uint64_t>(info.f_bavail) * info.f_frsize / (1024 * 1024) * 1024 * 1024);
 }
 
 }  // namespace
@@ -284,7 +325,7 @@ UnpackOutcome unpackArchive(const fs::path& archive, std::string_view archiveNam
   const ScopedUtf8Locale utf8;
   UnpackOutcome outcome;
   std::string error;
-  ArchiveReader reader = openArchive(archive, error);
+  ArchiveReader reader = openArchive(archive, error, &outcome.openError);
   if (!reader) {
     outcome.damage = error;
     return outcome;
@@ -292,14 +333,17 @@ UnpackOutcome unpackArchive(const fs::path& archive, std::string_view archiveNam
   struct archive* a = reader.get();
   std::vector<char> buffer(kReadBlockBytes);
   const std::string name(archiveName);
+  std::size_t headers = 0;  // entries whose header was read
   for (;;) {
     struct archive_entry* entry = nullptr;
     const int status = archive_read_next_header(a, &entry);
     if (status == ARCHIVE_EOF) break;
     if (status != ARCHIVE_OK && status != ARCHIVE_WARN) {
       outcome.damage = errorText(a);
+      outcome.completeEntries = headers;
       break;
     }
+    ++headers;
     const char* rawName = entryName(entry);
     if (!rawName) {
       Diagnostic unreadable = warning(name, "skipped an entry of " + name + " whose name cannot be read");
@@ -314,7 +358,7 @@ UnpackOutcome unpackArchive(const fs::path& archive, std::string_view archiveNam
       continue;
     }
     UnpackTarget& target = *where.target;
-    if (target.refusal) continue;
+    if (target.stopped()) continue;
     outcome.damagedTarget = &target;
     outcome.damagedEntry = path.raw;
     const std::string subject = classArchive ? target.name + " (in " + name + ")" : name;
@@ -349,7 +393,10 @@ UnpackOutcome unpackArchive(const fs::path& archive, std::string_view archiveNam
       case AE_IFDIR: {
         std::error_code ec;
         fs::create_directories(toPath(target.root, where.path), ec);
-        if (ec) {
+        if (ec && !nameError(ec.value())) {
+          target.problem = workFolderUnwritable(toPath(target.root, where.path), ec.value());
+          if (!classArchive) return outcome;
+        } else if (ec) {
           target.notes.push_back(warning(
               name, "skipped the folder " + inQuotes(path.raw) + " in " + name + ": " + ec.message()));
         }
@@ -383,6 +430,11 @@ UnpackOutcome unpackArchive(const fs::path& archive, std::string_view archiveNam
             name, "refused the socket " + inQuotes(path.raw) + " in " + name + ": sockets are not unpacked"));
         continue;
       case AE_IFREG:
+        if (archive_entry_is_encrypted(entry)) {
+          target.notes.push_back(warning(name, "skipped the encrypted entry " + inQuotes(path.raw) + " in " + name +
+                                                   ": it cannot be read without its password"));
+          continue;
+        }
         break;
       default:
         target.notes.push_back(warning(name, "skipped the entry " + inQuotes(path.raw) + " in " + name +
@@ -399,19 +451,22 @@ UnpackOutcome unpackArchive(const fs::path& archive, std::string_view archiveNam
         break;
       case WriteStatus::Skipped:
         break;
-      case WriteStatus::Refused:
+      case WriteStatus::Stopped:
         if (!classArchive) return outcome;
         break;
       case WriteStatus::Damaged:
         outcome.damage = error;
+        outcome.completeEntries = headers - 1;
         return outcome;
     }
   }
   return outcome;
 }
 
-void unpackInto(const fs::path& archive, std::string_view archiveName, UnpackTarget& target,
-                const std::vector<std::string>& into) {
+bool unpackInto(const fs::path& archive, std::string_view archiveName, UnpackTarget& target,
+                const std::vector<std::string>& into, bool incidental, std::string* damage) {
+  const std::uint64_t bytesBefore = target.bytes, writtenBefore = target.written;
+  const std::size_t entriesBefore = target.entries;
   const UnpackOutcome outcome = unpackArchive(
       archive, archiveName,
       [&](const EntryPath& path) {
@@ -421,20 +476,40 @@ void unpackInto(const fs::path& archive, std::string_view archiveName, UnpackTar
       },
       /*classArchive=*/false);
   target.notes.insert(target.notes.end(), outcome.unrouted.begin(), outcome.unrouted.end());
-  if (target.refusal) return;
+  if (target.stopped()) return false;
+  if (outcome.openError != 0) {
+    target.problem = unreadableInput(archive, outcome.openError);
+    return false;
+  }
   if (outcome.damage) {
-    target.refusal = damagedArchiveRefusal(archiveName, *outcome.damage);
-    return;
+    if (!incidental || into.empty()) {
+      target.refusal = damagedArchiveRefusal(archiveName, *outcome.damage);
+      return false;
+    }
+    // Not the submission itself: left out, and what it had unpacked removed, so nothing half-unpacked is graded.
+    if (damage != nullptr) *damage = *outcome.damage;
+    std::error_code ec;
+    fs::remove_all(toPath(target.root, into), ec);
+    target.bytes = bytesBefore;
+    target.entries = entriesBefore;
+    if (target.budget != nullptr) target.budget->usedBytes -= std::min(target.budget->usedBytes, target.written - writtenBefore);
+    target.written = writtenBefore;
+    target.notes.push_back(warning(archiveName, "could not unpack " + std::string(archiveName) + " (" + *outcome.damage +
+                                                    "): it is left out; if it holds your work, pack it again as a "
+                                                    ".zip and hand it in again"));
+    return false;
   }
   const std::string files = std::to_string(outcome.files) + (outcome.files == 1 ? " file" : " files");
   target.notes.push_back(note(archiveName, "unpacked " + std::string(archiveName) + " (" + files + ")" +
                                                (into.empty() ? "" : " into " + joinParts(into) + "/")));
+  return true;
 }
 
-Result<ArchiveListing> listArchive(const fs::path& archive, std::string_view archiveName) {
+Result<ArchiveListing> listArchive(const fs::path& archive, std::string_view archiveName, int* openError) {
   const ScopedUtf8Locale utf8;
   std::string error;
-  ArchiveReader reader = openArchive(archive, error);
+  if (openError != nullptr) *openError = 0;
+  ArchiveReader reader = openArchive(archive, error, openError);
   if (!reader) return fail(error, {std::string(archiveName), 0, 0});
   ArchiveListing listing;
   for (;;) {
@@ -454,6 +529,51 @@ Result<ArchiveListing> listArchive(const fs::path& archive, std::string_view arc
     }
   }
   return listing;
+}
+
+bool takeRoom(UnpackTarget& target, std::uint64_t size, std::string_view subject) {
+  if (target.budget == nullptr) return true;
+  ClassBudget& budget = *target.budget;
+  if (size > budget.maxBytes - std::min(budget.maxBytes, budget.usedBytes)) {
+    target.problem = classLimitReached(budget, subject);
+    return false;
+  }
+  budget.usedBytes += size;
+  target.written += size;
+  return true;
+}
+
+bool nameError(int error) { return error == ENAMETOOLONG || error == EILSEQ || error == EINVAL; }
+
+OutsideFault unreadableInput(const fs::path& path, int error) {
+  const bool permissions = error == EACCES || error == EPERM;
+  return {permissions ? FaultOrigin::Instructor : FaultOrigin::Machine,
+          "cannot read " + path.string() + " (" + std::strerror(error) + "): " +
+              (permissions ? "give the grader read access to the class's files (chmod -R a+rX), then run again with "
+                             "--resume"
+                           : "check the disk it is on, then run again with --resume"),
+          "the grader could not read your submission: this is a problem of the grading machine, not of your work, "
+          "and it will be graded again"};
+}
+
+OutsideFault workFolderUnwritable(const fs::path& path, int error) {
+  const bool full = error == ENOSPC || error == EDQUOT || error == EFBIG;
+  return {FaultOrigin::Machine,
+          "cannot write " + path.string() + " (" + std::strerror(error) + "): " +
+              (full ? "free some disk space (or give another --out), then run again with --resume"
+                    : "check the output folder's disk and permissions, then run again with --resume"),
+          std::string("the grader could not unpack your submission") + (full ? " (its disk was full)" : "") +
+              ": this is not a problem of your work, and it will be graded again"};
+}
+
+OutsideFault classLimitReached(const ClassBudget& budget, std::string_view subject) {
+  return {FaultOrigin::Instructor,
+          "the class's unpacked files reached the class limit of " + formatByteLimit(budget.maxBytes) +
+              " (--max-class-mib) while taking in " + std::string(subject) + "; the disk of " +
+              budget.workFolder.string() + " has " + freeSpaceText(budget.workFolder) +
+              " free: raise --max-class-mib or grade the class in shards (--shard K/N), then run again with --resume",
+          "the grader ran out of room for the class's files before it took in yours: this is not a problem of your "
+          "work, and it will be graded again"};
 }
 
 ScopedUtf8Locale::ScopedUtf8Locale() {

@@ -19,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "grader/core/outside_fault.h"
 #include "grader/core/result.h"
 #include "grader/intake/intake.h"
 
@@ -39,6 +40,14 @@ struct EntryPath {
 };
 EntryPath parseEntryPath(std::string_view raw);
 
+/// The room the whole class may take in the work folder (IntakeLimits::maxClassBytes), shared by every student's
+/// target: bytes written, less those of students whose folders were removed again.
+struct ClassBudget {
+  std::uint64_t maxBytes = UINT64_MAX;
+  std::uint64_t usedBytes = 0;
+  std::filesystem::path workFolder;  ///< for the free space a message reports
+};
+
 /// One student's destination, shared by every archive and file unpacked for them: what was written so far
 /// and what may still be written (IntakeLimits).
 struct UnpackTarget {
@@ -48,7 +57,13 @@ struct UnpackTarget {
   std::uint64_t bytes = 0;  ///< bytes of the files written into root
   std::size_t entries = 0;  ///< entries unpacked or files copied
   Diagnostics notes;
-  std::optional<std::string> refusal;  ///< once set, nothing more is written for this target
+  std::optional<std::string> refusal;  ///< the student's doing (damaged, over a limit): nothing more is written
+  /// Not the student's doing: the input could not be read, the work folder could not be written, the class
+  /// limit was reached. Once set, nothing more is written for this target.
+  std::optional<OutsideFault> problem;
+  ClassBudget* budget = nullptr;  ///< the class's room, when the target writes into the work folder
+  std::uint64_t written = 0;      ///< bytes this target wrote into the work folder (counted in budget)
+  bool stopped() const { return refusal || problem; }
   bool collectArchives = false;        ///< record the archive files written, to unpack them afterwards
   std::vector<std::string> archives;   ///< generic paths (relative to root) of archive files written
 };
@@ -67,6 +82,10 @@ struct UnpackOutcome {
   std::string damagedEntry;               ///< that entry's name, when known
   Diagnostics unrouted;                   ///< refused entries that no target claims
   std::size_t files = 0;                  ///< regular files written
+  int openError = 0;                      ///< the errno when the archive could not even be opened (EACCES, EIO)
+  /// With damage: how many entries, in the archive's order, were read whole before it (the later ones were
+  /// not, or only in part).
+  std::size_t completeEntries = 0;
 };
 
 /// Unpacks `archive` (named `archiveName` in messages), sending each entry where `route` says. A class
@@ -76,11 +95,15 @@ struct UnpackOutcome {
 UnpackOutcome unpackArchive(const std::filesystem::path& archive, std::string_view archiveName,
                             const EntryRouter& route, bool classArchive);
 
-/// Unpacks every entry of `archive` into target.root / `into` (parts). Refuses the target (refusal set)
-/// when the archive is damaged or over a limit; notes "unpacked ..." otherwise. The caller removes root
-/// when the target is refused.
-void unpackInto(const std::filesystem::path& archive, std::string_view archiveName, UnpackTarget& target,
-                const std::vector<std::string>& into);
+/// Unpacks every entry of `archive` into target.root / `into` (parts); notes "unpacked ..." when done. Over a
+/// limit the target is refused; an archive that cannot be read for a reason outside the student's (permission
+/// denied, an I/O error) or a work folder that cannot be written sets target.problem. A damaged archive
+/// refuses the target, unless `incidental`: an archive the student uploaded among other files (an old zip, a
+/// file merely named .zip) is then left out with a warning, what it had unpacked removed again, and false
+/// returned. The caller removes root when the target is refused or has a problem.
+/// `damage`, when given, gets libarchive's message for a damaged incidental archive.
+bool unpackInto(const std::filesystem::path& archive, std::string_view archiveName, UnpackTarget& target,
+                const std::vector<std::string>& into, bool incidental = false, std::string* damage = nullptr);
 
 /// An archive's entries without their data, to decide the layout of a class archive.
 struct ListedEntry {
@@ -93,7 +116,26 @@ struct ArchiveListing {
   std::string damagedAfter;           ///< the last entry listed before the damage ("" if none)
 };
 /// Fails (with libarchive's message) when the archive cannot be opened or its first entry cannot be read.
-Result<ArchiveListing> listArchive(const std::filesystem::path& archive, std::string_view archiveName);
+/// `openError`, when given, gets the errno of a failed open (0 when the file opened but is not a readable
+/// archive): EACCES is the instructor's permissions, not a damaged archive.
+Result<ArchiveListing> listArchive(const std::filesystem::path& archive, std::string_view archiveName,
+                                   int* openError = nullptr);
+
+/// The outside faults of intake (core/outside_fault.h), for the instructor and the student:
+/// `path` of the input could not be read (the instructor's permissions, or the disk)...
+OutsideFault unreadableInput(const std::filesystem::path& path, int error);
+/// ...`path` in the work folder could not be written (a full disk, most likely)...
+OutsideFault workFolderUnwritable(const std::filesystem::path& path, int error);
+/// ...or the class's room (--max-class-mib) was used up while taking in `subject`.
+OutsideFault classLimitReached(const ClassBudget& budget, std::string_view subject);
+
+/// Counts `size` more bytes that `target` writes into the work folder against the class's room (target.budget);
+/// false, with target.problem set (classLimitReached naming `subject`), when there is no room left.
+bool takeRoom(UnpackTarget& target, std::uint64_t size, std::string_view subject);
+
+/// Whether a failure to create a file or folder named by an archive entry comes from the name itself
+/// (ENAMETOOLONG, EILSEQ, EINVAL: the entry is skipped with a warning) rather than from the disk.
+bool nameError(int error);
 
 /// Refusals over a limit: "<subject> is larger than the 64 MiB limit per submission (stopped at 'x'); ..."
 /// and "<subject> holds more than the 20000 files allowed per submission (stopped at 'x'); ...".

@@ -1,5 +1,6 @@
 #include "grader/intake/intake.h"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -10,8 +11,10 @@
 #include <cstring>
 #include <map>
 #include <set>
+#include <string_view>
 #include <system_error>
 
+#include "grader/core/file_name.h"
 #include "grader/intake/archive.h"
 #include "grader/intake/moodle_name.h"
 
@@ -42,11 +45,12 @@ struct Source {
 };
 
 struct Student {
-  std::string key;  ///< the id before duplicates are told apart
-  std::string name;
+  std::string key;  ///< the id before duplicates are told apart (valid UTF-8)
+  std::string name;  ///< valid UTF-8
   bool moodle = false;
   std::vector<Source> sources;
   Diagnostics notes;
+  std::optional<std::string> identityConflict;
 };
 
 /// A thing at the class level: a folder or a file (`diskPath` set when the input is a folder).
@@ -73,21 +77,38 @@ bool ignoredName(std::string_view name) {
   return name.empty() || name.front() == '.' || name == "__MACOSX";
 }
 
-/// Groups class-level items into students: Moodle's names by participant number (the online text left
-/// out when the student also handed in files), every other folder or archive on its own.
+/// Whether a folder of the input holds a grader's outputs (an earlier run's --out): never a student.
+std::string graderOutputMarker(const Item& item) {
+  if (!item.folder || item.diskPath.empty()) return "";
+  for (const char* marker : {"run-manifest.json", "journal.jsonl", ".grader.lock"}) {
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(item.diskPath / marker, ec))) return marker;
+  }
+  return "";
+}
+
+/// Groups class-level items into students: Moodle's names by participant number and full name (the online
+/// text left out when the student also handed in files), every other folder or archive on its own.
 std::vector<Student> groupStudents(const std::vector<Item>& items, Diagnostics& classNotes) {
   std::vector<Student> students;
   struct MoodleStudent {
     Student student;
     std::vector<Source> onlineText;
   };
-  std::map<std::string, MoodleStudent> moodle;
+  std::map<std::pair<std::string, std::string>, MoodleStudent> moodle;  // (number, full name)
   for (const Item& item : items) {
     if (ignoredName(item.name)) continue;
+    if (const std::string marker = graderOutputMarker(item); !marker.empty()) {
+      classNotes.push_back(makeWarning("skipped " + inQuotes(item.name) + ": it holds " + marker +
+                                       ", so it is the output folder of an earlier grader run, not a student's "
+                                       "submission"));
+      continue;
+    }
     if (std::optional<MoodleName> parsed = parseMoodleName(item.name)) {
-      MoodleStudent& entry = moodle[parsed->participantNumber];
+      const std::string fullName = validUtf8(parsed->fullName);
+      MoodleStudent& entry = moodle[{parsed->participantNumber, fullName}];
       entry.student.key = parsed->participantNumber;
-      entry.student.name = parsed->fullName;
+      entry.student.name = fullName;
       entry.student.moodle = true;
       Source source{item.folder ? SourceKind::Folder : SourceKind::File, item.name, item.diskPath,
                     item.folder ? "" : parsed->fileName};
@@ -97,17 +118,20 @@ std::vector<Student> groupStudents(const std::vector<Item>& items, Diagnostics& 
       continue;
     }
     if (item.folder) {
-      students.push_back(
-          {item.name, item.name, false, {{SourceKind::Folder, item.name, item.diskPath, ""}}, {}});
+      const std::string name = validUtf8(item.name);
+      students.push_back({name, name, false, {{SourceKind::Folder, item.name, item.diskPath, ""}}, {}, {}});
     } else if (isArchiveName(item.name)) {
-      const std::string stem = archiveStem(item.name);
-      students.push_back({stem, stem, false, {{SourceKind::Archive, item.name, item.diskPath, ""}}, {}});
+      const std::string stem = validUtf8(archiveStem(item.name));
+      students.push_back({stem, stem, false, {{SourceKind::Archive, item.name, item.diskPath, ""}}, {}, {}});
     } else {
       classNotes.push_back(makeNote("skipped the loose file " + inQuotes(item.name) +
                                     ": it is neither a student's folder nor an archive"));
     }
   }
-  for (auto& [number, entry] : moodle) {
+  // One participant number under two names: two people (two downloads mixed), each graded on their own files.
+  std::map<std::string, std::vector<std::string>> namesOfNumber;
+  for (const auto& [key, entry] : moodle) namesOfNumber[key.first].push_back(key.second);
+  for (auto& [key, entry] : moodle) {
     if (entry.student.sources.empty()) {
       entry.student.sources = std::move(entry.onlineText);
     } else {
@@ -115,6 +139,21 @@ std::vector<Student> groupStudents(const std::vector<Item>& items, Diagnostics& 
         entry.student.notes.push_back(makeNote("ignored " + ignored.name +
                                                ": the online text, since the student also handed in files"));
       }
+    }
+    if (const std::vector<std::string>& names = namesOfNumber[key.first]; names.size() > 1) {
+      std::string listed;
+      for (std::size_t i = 0; i < names.size(); ++i)
+        listed += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + inQuotes(names[i]);
+      entry.student.identityConflict = "participant number " + key.first + " is on " + std::to_string(names.size()) +
+                                       " students of the download (" + listed +
+                                       "): each is graded on their own files, but Moodle's worksheet cannot tell "
+                                       "them apart, so no grade of theirs goes into the gradebook; check the "
+                                       "download (two assignments mixed?) and enter their grades by hand";
+      // The warning once per number, not once per student.
+      const bool told = std::any_of(classNotes.begin(), classNotes.end(), [&](const Diagnostic& d) {
+        return d.message == *entry.student.identityConflict;
+      });
+      if (!told) classNotes.push_back(makeWarning(*entry.student.identityConflict));
     }
     students.push_back(std::move(entry.student));
   }
@@ -159,6 +198,7 @@ Submission emptySubmission(const NamedStudent& named) {
   submission.name = named.student.name;
   submission.identifier = named.student.moodle ? "Participant " + named.student.key : named.id;
   submission.notes = named.student.notes;
+  submission.identityConflict = named.student.identityConflict;
   return submission;
 }
 
@@ -191,67 +231,117 @@ struct UploadedArchive {
   bool inWorkFolder = false;  ///< a copy in the student's work folder (removed once unpacked)
 };
 
-void unpackUploaded(UnpackTarget& target, const std::vector<UploadedArchive>& uploaded) {
-  for (const UploadedArchive& archive : uploaded) {
-    if (target.refusal) return;
-    std::error_code ec;
-    if (archive.inWorkFolder) {
-      // Its unpacked files replace it: it no longer counts against the limits.
-      const std::uintmax_t size = fs::file_size(archive.file, ec);
-      if (!ec) target.bytes -= std::min<std::uint64_t>(target.bytes, size);
-      if (target.entries > 0) --target.entries;
-    }
-    unpackInto(archive.file, archive.relative, target, unpackFolderFor(target.root, archive.relative));
-    if (archive.inWorkFolder) fs::remove(archive.file, ec);
-  }
+/// Gives back the room of a file intake wrote into the work folder and then removed.
+void releaseRoom(UnpackTarget& target, std::uint64_t size) {
+  size = std::min(size, target.written);
+  target.written -= size;
+  if (target.budget != nullptr) target.budget->usedBytes -= std::min(target.budget->usedBytes, size);
 }
 
-/// Copies a regular file without following links on either side; false (with `error`) on failure.
-bool copyRegularFile(const fs::path& from, const fs::path& to, std::string& error) {
+/// Whether `folder` holds a regular file anywhere below it (links not followed).
+bool holdsAFile(const fs::path& folder) {
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code statusError;
+    if (fs::is_regular_file(it->symlink_status(statusError))) return true;
+  }
+  return false;
+}
+
+/// Unpacks the archives a student uploaded, each into a folder beside it. One that cannot be unpacked is left
+/// out with a warning (unpackInto, incidental), unless nothing else of the student's remains: then that
+/// damaged archive was the submission, and it is refused.
+void unpackUploaded(UnpackTarget& target, const std::vector<UploadedArchive>& uploaded) {
+  std::optional<std::string> damagedRefusal;
+  for (const UploadedArchive& archive : uploaded) {
+    if (target.stopped()) return;
+    std::error_code ec;
+    std::uintmax_t size = 0;
+    if (archive.inWorkFolder) {
+      // Its unpacked files replace it: it no longer counts against the limits.
+      size = fs::file_size(archive.file, ec);
+      if (ec) size = 0;
+      target.bytes -= std::min<std::uint64_t>(target.bytes, size);
+      if (target.entries > 0) --target.entries;
+    }
+    std::string damage;
+    if (!unpackInto(archive.file, archive.relative, target, unpackFolderFor(target.root, archive.relative),
+                    /*incidental=*/true, &damage) &&
+        !damage.empty() && !damagedRefusal) {
+      damagedRefusal = damagedArchiveRefusal(archive.relative, damage);
+    }
+    if (archive.inWorkFolder) {
+      fs::remove(archive.file, ec);
+      releaseRoom(target, size);
+    }
+  }
+  if (damagedRefusal && !target.stopped() && !holdsAFile(target.root)) target.refusal = damagedRefusal;
+}
+
+/// Copies a regular file into the work folder without following links on either side. False when it did
+/// not: a file that is no longer a regular file is skipped with a warning; one the grader cannot read, or a
+/// copy it cannot write, sets target.problem (never skipped: the missing file could be the shader).
+bool copyRegularFile(const fs::path& from, const fs::path& to, UnpackTarget& target, const std::string& shown) {
   std::error_code ec;
   fs::create_directories(to.parent_path(), ec);
   if (ec) {
-    error = ec.message();
+    if (nameError(ec.value())) {
+      target.notes.push_back(makeWarning("could not copy " + inQuotes(shown) + ": " + ec.message()));
+    } else {
+      target.problem = workFolderUnwritable(to.parent_path(), ec.value());
+    }
     return false;
   }
-  const int in = ::open(from.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  const int in = ::open(from.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
   if (in < 0) {
-    error = std::strerror(errno);
+    target.problem = unreadableInput(from, errno);
     return false;
   }
   struct stat info {};
   if (::fstat(in, &info) != 0 || !S_ISREG(info.st_mode)) {
     ::close(in);
-    error = "not a regular file";
+    target.notes.push_back(makeWarning("could not copy " + inQuotes(shown) + ": it is not a regular file"));
+    return false;
+  }
+  if (!takeRoom(target, static_cast<std::uint64_t>(info.st_size), shown)) {
+    ::close(in);
     return false;
   }
   const int out = ::open(to.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (out < 0) {
-    error = std::strerror(errno);
+    const int error = errno;
     ::close(in);
+    if (nameError(error) || error == EEXIST) {
+      target.notes.push_back(makeWarning("could not copy " + inQuotes(shown) + ": " + std::strerror(error)));
+    } else {
+      target.problem = workFolderUnwritable(to, error);
+    }
     return false;
   }
   std::array<char, 64 * 1024> buffer{};
-  bool ok = true;
+  int readError = 0, writeError = 0;
   for (;;) {
     const ssize_t read = ::read(in, buffer.data(), buffer.size());
     if (read < 0 && errno == EINTR) continue;
-    if (read <= 0) {
-      ok = read == 0;
-      break;
-    }
-    for (ssize_t done = 0; ok && done < read;) {
+    if (read < 0) readError = errno;
+    if (read <= 0) break;
+    for (ssize_t done = 0; writeError == 0 && done < read;) {
       const ssize_t written = ::write(out, buffer.data() + done, static_cast<std::size_t>(read - done));
       if (written < 0 && errno == EINTR) continue;
-      ok = written > 0;
-      if (ok) done += written;
+      if (written <= 0) writeError = written < 0 ? errno : EIO;
+      else done += written;
     }
-    if (!ok) break;
+    if (writeError != 0) break;
   }
-  if (!ok) error = std::strerror(errno);
   ::close(in);
-  if (::close(out) != 0) ok = false;
-  return ok;
+  if (::close(out) != 0 && writeError == 0) writeError = errno;
+  if (readError != 0) target.problem = unreadableInput(from, readError);
+  if (writeError != 0) target.problem = workFolderUnwritable(to, writeError);
+  if (target.problem) {
+    fs::remove(to, ec);
+    return false;
+  }
+  return true;
 }
 
 /// A student's folder as found on disk: its files (the archives apart), counted against the limits.
@@ -265,25 +355,49 @@ bool lexicallyWithin(const fs::path& path, const fs::path& folder) {
   return !relative.empty() && *relative.begin() != "..";
 }
 
-/// Scans `folder` (named `name` in messages) without following links. Sets target.refusal when over a
-/// limit or unreadable; notes links and special files, which are ignored.
-FolderScan scanFolder(const fs::path& folder, const std::string& name, UnpackTarget& target) {
-  FolderScan scan;
-  std::error_code ec;
-  fs::recursive_directory_iterator it(folder, fs::directory_options::skip_permission_denied, ec);
-  for (; !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    const fs::path relative = it->path().lexically_relative(folder);
-    const std::string shown = relative.generic_string();
+/// Scans the folder `dir` (`relative` inside the student's `root`, named `name` in messages) without following
+/// links, each folder's names read whole before going deeper. Sets target.refusal when over a limit,
+/// target.problem when a part cannot be read; notes links and special files, which are ignored.
+void scanInto(const fs::path& root, const std::string& relative, const std::string& name, UnpackTarget& target,
+              FolderScan& scan) {
+  const fs::path dirPath = relative.empty() ? root : root / relative;
+  DIR* dir = ::opendir(dirPath.c_str());
+  if (dir == nullptr) {
+    target.problem = unreadableInput(dirPath, errno);
+    return;
+  }
+  std::vector<std::string> names;
+  errno = 0;
+  while (const dirent* entry = ::readdir(dir)) {
+    const std::string entryName = entry->d_name;
+    if (entryName != "." && entryName != "..") names.push_back(entryName);
+    errno = 0;
+  }
+  const int listError = errno;
+  ::closedir(dir);
+  if (listError != 0) {
+    target.problem = unreadableInput(dirPath, listError);
+    return;
+  }
+  std::sort(names.begin(), names.end());
+  for (const std::string& entryName : names) {
+    if (target.stopped()) return;
+    const std::string shown = relative.empty() ? entryName : relative + "/" + entryName;
+    const fs::path full = root / shown;
     if (++target.entries > target.limits.maxEntries) {
       target.refusal = overEntriesRefusal("the folder " + name, target.limits, shown);
-      return scan;
+      return;
     }
-    std::error_code statusError;
-    const fs::file_status status = it->symlink_status(statusError);
-    if (fs::is_symlink(status)) {
-      const fs::path linkTarget = fs::read_symlink(it->path(), statusError);
-      const fs::path resolved = linkTarget.is_absolute() ? linkTarget : it->path().parent_path() / linkTarget;
-      if (lexicallyWithin(resolved, folder)) {
+    struct stat info {};
+    if (::lstat(full.c_str(), &info) != 0) {
+      target.problem = unreadableInput(full, errno);
+      return;
+    }
+    if (S_ISLNK(info.st_mode)) {
+      std::error_code linkError;
+      const fs::path linkTarget = fs::read_symlink(full, linkError);
+      const fs::path resolved = linkTarget.is_absolute() ? linkTarget : full.parent_path() / linkTarget;
+      if (lexicallyWithin(resolved, root)) {
         target.notes.push_back(makeNote("ignored the symbolic link " + inQuotes(shown) + " -> " +
                                         inQuotes(linkTarget.string()) + " in " + name +
                                         " (links are not followed)"));
@@ -294,90 +408,93 @@ FolderScan scanFolder(const fs::path& folder, const std::string& name, UnpackTar
       }
       continue;
     }
-    if (fs::is_directory(status)) continue;
-    if (!fs::is_regular_file(status)) {
+    if (S_ISDIR(info.st_mode)) {
+      scanInto(root, shown, name, target, scan);
+      continue;
+    }
+    if (!S_ISREG(info.st_mode)) {
       target.notes.push_back(makeWarning("ignored " + inQuotes(shown) + " in " + name +
                                          ": it is not a regular file (a device file, FIFO or socket)"));
       continue;
     }
-    const std::string generic = relative.generic_string();
-    if (isArchiveName(relative.filename().string())) {
-      scan.archives.push_back(generic);
+    if (isArchiveName(entryName)) {
+      scan.archives.push_back(shown);
       continue;
     }
-    const std::uintmax_t size = it->file_size(statusError);
-    if (!statusError &&
-        size > target.limits.maxSubmissionBytes - std::min(target.limits.maxSubmissionBytes, target.bytes)) {
+    const auto size = static_cast<std::uint64_t>(info.st_size);
+    if (size > target.limits.maxSubmissionBytes - std::min(target.limits.maxSubmissionBytes, target.bytes)) {
       target.refusal = overBytesRefusal("the folder " + name, target.limits, shown);
-      return scan;
+      return;
     }
-    target.bytes += statusError ? 0 : size;
-    scan.files.push_back(generic);
+    target.bytes += size;
+    scan.files.push_back(shown);
   }
-  if (ec) target.refusal = "cannot read the folder " + name + " (" + ec.message() + ")";
+}
+
+FolderScan scanFolder(const fs::path& folder, const std::string& name, UnpackTarget& target) {
+  FolderScan scan;
+  scanInto(folder, "", name, target, scan);
   return scan;
 }
 
-/// Prepares workFolder/<id> (removing a stale one) as the target of a student's files.
+/// Prepares workFolder/<name> as the target of a student's files.
 UnpackTarget prepareTarget(const fs::path& workFolder, const NamedStudent& named, const IntakeLimits& limits,
-                           std::string& error) {
+                           ClassBudget& budget) {
   UnpackTarget target;
-  target.root = workFolder / named.id;
+  target.root = workFolder / safeFileName(named.id);
   target.name = named.student.sources.front().name;
   target.limits = limits;
+  target.budget = &budget;
   std::error_code ec;
   fs::remove_all(target.root, ec);
   if (!ec) fs::create_directories(target.root, ec);
-  if (ec) error = "cannot create " + target.root.string() + " (" + ec.message() + ")";
+  if (ec) target.problem = workFolderUnwritable(target.root, ec.value());
   return target;
 }
 
 void finish(Submission& submission, UnpackTarget& target) {
   submission.notes.insert(submission.notes.end(), target.notes.begin(), target.notes.end());
-  if (target.refusal) {
-    submission.refusal = target.refusal;
+  if (target.stopped()) {
+    submission.refusal = target.problem ? std::nullopt : target.refusal;
+    submission.problem = target.problem;
     std::error_code ec;
     fs::remove_all(target.root, ec);
+    releaseRoom(target, target.written);
     submission.folder.clear();
   } else {
     submission.folder = target.root;
+    submission.copied = true;
   }
 }
 
 /// A student found in an input folder: their folder as it is when it holds no archive, else a work copy.
-Submission takeInFromDisk(const NamedStudent& named, const fs::path& workFolder, const IntakeLimits& limits) {
+Submission takeInFromDisk(const NamedStudent& named, const fs::path& workFolder, const IntakeLimits& limits,
+                          ClassBudget& budget) {
   Submission submission = emptySubmission(named);
   const std::vector<Source>& sources = named.student.sources;
   if (sources.size() == 1 && sources.front().kind == SourceKind::Folder) {
     UnpackTarget counting;
     counting.limits = limits;
     const FolderScan scan = scanFolder(sources.front().diskPath, sources.front().name, counting);
-    if (counting.refusal || scan.archives.empty()) {
+    if (counting.stopped() || scan.archives.empty()) {
       submission.notes.insert(submission.notes.end(), counting.notes.begin(), counting.notes.end());
-      submission.refusal = counting.refusal;
-      if (!counting.refusal) submission.folder = sources.front().diskPath;
+      submission.refusal = counting.problem ? std::nullopt : counting.refusal;
+      submission.problem = counting.problem;
+      if (!counting.stopped()) submission.folder = sources.front().diskPath;
       return submission;
     }
   }
 
-  std::string error;
-  UnpackTarget target = prepareTarget(workFolder, named, limits, error);
-  if (!error.empty()) {
-    submission.refusal = error;
-    return submission;
-  }
+  UnpackTarget target = prepareTarget(workFolder, named, limits, budget);
   std::vector<UploadedArchive> uploaded;
   for (const Source& source : sources) {
-    if (target.refusal) break;
+    if (target.stopped()) break;
     switch (source.kind) {
       case SourceKind::Folder: {
         const FolderScan scan = scanFolder(source.diskPath, source.name, target);
         for (const std::string& file : scan.files) {
-          if (target.refusal) break;
-          if (!copyRegularFile(source.diskPath / file, target.root / file, error)) {
-            target.notes.push_back(
-                makeWarning("could not copy " + inQuotes(file) + " from " + source.name + ": " + error));
-          }
+          if (target.stopped()) break;
+          copyRegularFile(source.diskPath / file, target.root / file, target, file + " from " + source.name);
         }
         for (const std::string& archive : scan.archives)
           uploaded.push_back({source.diskPath / archive, archive, false});
@@ -404,9 +521,7 @@ Submission takeInFromDisk(const NamedStudent& named, const fs::path& workFolder,
         } else if (!ec &&
                    size > limits.maxSubmissionBytes - std::min(limits.maxSubmissionBytes, target.bytes)) {
           target.refusal = overBytesRefusal(named.student.name + "'s files", limits, source.name);
-        } else if (!copyRegularFile(source.diskPath, target.root / source.fileName, error)) {
-          target.notes.push_back(makeWarning("could not copy " + source.name + ": " + error));
-        } else {
+        } else if (copyRegularFile(source.diskPath, target.root / source.fileName, target, source.name)) {
           target.bytes += ec ? 0 : size;
         }
         break;
@@ -487,11 +602,22 @@ std::string containerFileName(const Source& source) {
   return ".intake-" + source.name;
 }
 
-Result<ClassIntake> takeInClassArchive(const fs::path& input, const fs::path& workFolder,
-                                       const IntakeLimits& limits) {
+/// The students `wanted` keeps (all when it is empty).
+std::vector<NamedStudent> keepWanted(std::vector<NamedStudent> named, const StudentFilter& wanted) {
+  if (wanted) std::erase_if(named, [&](const NamedStudent& n) { return !wanted(n.id); });
+  return named;
+}
+
+Result<ClassIntake> takeInClassArchive(const fs::path& input, const fs::path& workFolder, const IntakeLimits& limits,
+                                       const StudentFilter& wanted, ClassBudget& budget) {
   const std::string archiveName = input.filename().string();
-  Result<ArchiveListing> listing = listArchive(input, archiveName);
+  int openError = 0;
+  Result<ArchiveListing> listing = listArchive(input, archiveName, &openError);
   if (!listing) {
+    if (openError != 0) {
+      return fail("cannot read " + input.string() + ": " + std::strerror(openError), {input.string(), 0, 0},
+                  "give the grader read access to it");
+    }
     return fail("cannot read " + input.string() + ": it is damaged or is not an archive (" +
                     listing.diagnostics().front().message + ")",
                 {input.string(), 0, 0},
@@ -502,10 +628,10 @@ Result<ClassIntake> takeInClassArchive(const fs::path& input, const fs::path& wo
   const ArchiveLayout layout = archiveLayout(*listing);
   std::vector<Student> students;
   if (layout.oneSubmission) {
-    const std::string stem = archiveStem(archiveName).empty() ? archiveName : archiveStem(archiveName);
-    students.push_back({stem, stem, false, {{SourceKind::Archive, archiveName, input, ""}}, {}});
-    std::vector<NamedStudent> named = assignIds(std::move(students));
-    intake.submissions.push_back(takeInFromDisk(named.front(), workFolder, limits));
+    const std::string stem = validUtf8(archiveStem(archiveName).empty() ? archiveName : archiveStem(archiveName));
+    students.push_back({stem, stem, false, {{SourceKind::Archive, archiveName, input, ""}}, {}, {}});
+    for (const NamedStudent& named : keepWanted(assignIds(std::move(students)), wanted))
+      intake.submissions.push_back(takeInFromDisk(named, workFolder, limits, budget));
     return intake;
   }
   students = groupStudents(layout.items, intake.notes);
@@ -518,7 +644,7 @@ Result<ClassIntake> takeInClassArchive(const fs::path& input, const fs::path& wo
     failure.diagnostics.insert(failure.diagnostics.end(), intake.notes.begin(), intake.notes.end());
     return failure;
   }
-  std::vector<NamedStudent> named = assignIds(std::move(students));
+  const std::vector<NamedStudent> named = keepWanted(assignIds(std::move(students)), wanted);
 
   // One target per student; every class-level item routes to its student.
   std::vector<UnpackTarget> targets;
@@ -526,10 +652,8 @@ Result<ClassIntake> takeInClassArchive(const fs::path& input, const fs::path& wo
   targets.reserve(named.size());
   std::map<std::string, ItemRoute> routes;
   for (const NamedStudent& student : named) {
-    std::string error;
-    targets.push_back(prepareTarget(workFolder, student, limits, error));
+    targets.push_back(prepareTarget(workFolder, student, limits, budget));
     submissions.push_back(emptySubmission(student));
-    if (!error.empty()) targets.back().refusal = error;
     targets.back().collectArchives = true;
   }
   for (std::size_t i = 0; i < named.size(); ++i)
@@ -562,9 +686,22 @@ Result<ClassIntake> takeInClassArchive(const fs::path& input, const fs::path& wo
     intake.notes.push_back(makeWarning(archiveName + " is damaged (" + *damage +
                                        "): the submissions after the damage are missing or incomplete; "
                                        "download it again"));
-    if (outcome.damagedTarget && !outcome.damagedTarget->refusal) {
-      outcome.damagedTarget->refusal = archiveName + " is damaged inside " + outcome.damagedTarget->name +
-                                       " (" + *damage + "); download the submissions again.";
+    // The download is damaged, not the students' work: a student with an entry at or after the damage was not
+    // taken in whole, and is not graded on what was.
+    const std::size_t complete = outcome.damage ? outcome.completeEntries : listing->entries.size();
+    std::set<const UnpackTarget*> incomplete;
+    if (outcome.damagedTarget != nullptr) incomplete.insert(outcome.damagedTarget);
+    for (std::size_t e = complete; e < listing->entries.size(); ++e)
+      if (const EntryRoute where = router(listing->entries[e].path); where.target) incomplete.insert(where.target);
+    for (UnpackTarget& target : targets) {
+      if (!incomplete.count(&target) || target.problem) continue;
+      target.refusal.reset();
+      target.problem = OutsideFault{
+          FaultOrigin::Instructor,
+          "the class archive " + input.string() + " is damaged (" + *damage + ") inside " + target.name +
+              ": download the submissions again, then run again with --resume",
+          "the grader could not read your submission from the instructor's download: this is not a problem of your "
+          "work, and it will be graded again"};
     }
   }
 
@@ -573,7 +710,7 @@ Result<ClassIntake> takeInClassArchive(const fs::path& input, const fs::path& wo
     std::vector<UploadedArchive> uploaded;
     // A student's own archive first (unpacked into their folder), then the archives they uploaded.
     for (const Source& source : named[i].student.sources) {
-      if (source.kind != SourceKind::Archive || target.refusal) continue;
+      if (source.kind != SourceKind::Archive || target.stopped()) continue;
       const std::string container = containerFileName(source);
       std::erase(target.archives, container);
       const fs::path file = target.root / container;
@@ -584,6 +721,7 @@ Result<ClassIntake> takeInClassArchive(const fs::path& input, const fs::path& wo
       if (target.entries > 0) --target.entries;
       unpackInto(file, source.name, target, {});
       fs::remove(file, ec);
+      releaseRoom(target, size);
     }
     target.collectArchives = false;
     for (const std::string& archive : target.archives)
@@ -617,8 +755,8 @@ bool sameOrWithin(const fs::path& path, const fs::path& folder) {
 }
 
 /// `workItem`: the name of the input's entry that holds the work folder ("" if none); it is left out.
-Result<ClassIntake> takeInFolder(const fs::path& input, const fs::path& workFolder,
-                                 const std::string& workItem, const IntakeLimits& limits) {
+Result<ClassIntake> takeInFolder(const fs::path& input, const fs::path& workFolder, const std::string& workItem,
+                                 const IntakeLimits& limits, const StudentFilter& wanted, ClassBudget& budget) {
   ClassIntake intake;
   std::vector<Item> items;
   std::error_code ec;
@@ -668,8 +806,8 @@ Result<ClassIntake> takeInFolder(const fs::path& input, const fs::path& workFold
     failure.diagnostics.insert(failure.diagnostics.end(), intake.notes.begin(), intake.notes.end());
     return failure;
   }
-  for (const NamedStudent& named : assignIds(std::move(students)))
-    intake.submissions.push_back(takeInFromDisk(named, workFolder, limits));
+  for (const NamedStudent& named : keepWanted(assignIds(std::move(students)), wanted))
+    intake.submissions.push_back(takeInFromDisk(named, workFolder, limits, budget));
   return intake;
 }
 
@@ -682,9 +820,14 @@ std::string formatByteLimit(std::uint64_t bytes) {
   return std::to_string(bytes) + (bytes == 1 ? " byte" : " bytes");
 }
 
-Result<ClassIntake> takeIn(const fs::path& input, const fs::path& workFolder, const IntakeLimits& limits) {
+Result<ClassIntake> takeIn(const fs::path& input, const fs::path& workFolder, const IntakeLimits& limits,
+                           const StudentFilter& wanted) {
   std::error_code ec;
   const fs::file_status status = fs::status(input, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) {
+    return fail("cannot read " + input.string() + ": " + ec.message(), {input.string(), 0, 0},
+                "give the grader read access to it");
+  }
   if (!fs::exists(status)) {
     return fail("no such file or folder: " + input.string(), {input.string(), 0, 0},
                 "give the folder of submissions or the archive downloaded from Moodle");
@@ -699,15 +842,31 @@ Result<ClassIntake> takeIn(const fs::path& input, const fs::path& workFolder, co
     return fail("cannot create the work folder " + workFolder.string() + ": " + ec.message(),
                 {workFolder.string(), 0, 0});
   }
+  // The work folder is intake's alone: what an earlier run left there (students who have left the class
+  // included) goes. remove_all removes links, never what they point to.
+  for (fs::directory_iterator it(workFolder, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code removeError;
+    fs::remove_all(it->path(), removeError);
+  }
+  ClassBudget budget{limits.maxClassBytes, 0, workFolder};
   Result<ClassIntake> intake =
-      fs::is_directory(status) ? takeInFolder(input, workFolder, firstPartWithin(workFolder, input), limits)
+      fs::is_directory(status)
+          ? takeInFolder(input, workFolder, firstPartWithin(workFolder, input), limits, wanted, budget)
       : fs::is_regular_file(status)
-          ? takeInClassArchive(input, workFolder, limits)
+          ? takeInClassArchive(input, workFolder, limits, wanted, budget)
           : Result<ClassIntake>(
                 fail(input.string() + " is neither a folder nor an archive", {input.string(), 0, 0}));
   if (intake) {
     std::sort(intake->submissions.begin(), intake->submissions.end(),
               [](const Submission& a, const Submission& b) { return a.id < b.id; });
+    intake->workBytes = budget.usedBytes;
+    for (const Submission& s : intake->submissions) {
+      if (const std::string folder = safeFileName(s.id); folder != s.id) {
+        intake->notes.push_back(makeNote(inQuotes(s.id) + " is not a safe folder name (too long, or it holds '/', "
+                                         "'\\', control characters or a leading '.'): its folders are named " +
+                                         inQuotes(folder)));
+      }
+    }
   }
   return intake;
 }

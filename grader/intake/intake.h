@@ -7,10 +7,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "grader/core/outside_fault.h"
 #include "grader/core/result.h"
 #include "grader/intake/submission_hash.h"
 
@@ -21,6 +23,10 @@ namespace grader::intake {
 struct IntakeLimits {
   std::uint64_t maxSubmissionBytes = 64ull << 20;  ///< unpacked bytes per student
   std::size_t maxEntries = 20000;                  ///< files per student (archive entries or folder files)
+  /// Bytes the whole class may write into the work folder (unpacked archives, copies). A student whose files
+  /// do not fit is not refused (it is not their doing): they get Submission::problem, and a later run with a
+  /// higher limit (or in shards) takes them in.
+  std::uint64_t maxClassBytes = UINT64_MAX;
 };
 
 /// One student's submission.
@@ -40,15 +46,31 @@ struct Submission {
   /// What intake did or refused: unpacked archives (Note), refused entries (Warning: absolute path, '..',
   /// link pointing outside, device file), each naming the archive and the entry.
   Diagnostics notes;
-  /// Set when the submission cannot be graded (damaged or unreadable archive, over a limit): a sentence
-  /// for the instructor and the student, naming the file and the limit.
+  /// Set when the submission cannot be graded for a reason of the student's (a damaged archive that is the
+  /// submission itself, over a limit): a sentence for the instructor and the student, naming the file and the
+  /// limit.
   std::optional<std::string> refusal;
+  /// Set when the submission could not be taken in for a reason outside the student's work: a file of the
+  /// input the grader may not read, a work folder it cannot write (a full disk), the class limit. Never a
+  /// refusal: the student is not graded, and a later run takes them in.
+  std::optional<OutsideFault> problem;
+  /// Set when the download holds another student with the same participant number (and another name): both
+  /// are graded on their own files under their own ids, but Moodle's worksheet cannot tell them apart. For the
+  /// instructor: names both.
+  std::optional<std::string> identityConflict;
+  /// Whether `folder` is intake's copy in the work folder (removable once the student is graded), rather than
+  /// the input's own folder.
+  bool copied = false;
 };
 
 struct ClassIntake {
   std::vector<Submission> submissions;  ///< sorted by id; ids are unique
   Diagnostics notes;                    ///< about the input as a whole (e.g. skipped loose files)
+  std::uint64_t workBytes = 0;          ///< bytes written into the work folder
 };
+
+/// Which students to take in, by id (a shard's); empty: all.
+using StudentFilter = std::function<bool(const std::string& id)>;
 
 /// Takes in a class.
 ///
@@ -64,16 +86,28 @@ struct ClassIntake {
 ///   without extension).
 ///
 /// Inside a student's submission, archives the student uploaded (lab3.zip) are unpacked once, not
-/// recursively, each into a folder beside it named after it (lab3/); the archive itself is left out.
+/// recursively, each into a folder beside it named after it (lab3/); the archive itself is left out. An
+/// uploaded archive that cannot be unpacked (damaged, a file merely named .zip) is left out with a warning
+/// when the student handed in other files; it refuses the submission only when it is all of it. Encrypted
+/// entries are skipped with a warning.
 ///
-/// Writes only inside `workFolder` (created): workFolder/<id>/ for each student whose submission is an
-/// archive, comes from a class archive, or holds archives (a stale workFolder/<id> is replaced). Symbolic
-/// links in the input are never followed. A work folder inside the input folder is allowed: the input's
-/// entry holding it is left out (with a note). Fails only when `input` does not exist or is unreadable, when
-/// it holds no submission at all, when `input` is (inside) `workFolder`, or when `workFolder` cannot be
-/// created.
+/// Names are made valid UTF-8 once, here (grader::validUtf8), for every output. Moodle folders with one
+/// participant number and different names are two students (ids "N" and "N-2"), each with
+/// identityConflict. A folder holding a grader's outputs (run-manifest.json, journal.jsonl or .grader.lock)
+/// is not a student: it is left out with a warning.
+///
+/// Parts of the input that cannot be read (permission denied) are never skipped: the student gets
+/// Submission::problem naming them, as when the work folder cannot be written or the class limit is reached.
+///
+/// Writes only inside `workFolder` (created, and emptied first: it is intake's alone): workFolder/<name>/
+/// for each student whose submission is an archive, comes from a class archive, or holds archives, <name>
+/// being grader::safeFileName(id). Symbolic links in the input are never followed. A work folder inside the
+/// input folder is allowed: the input's entry holding it is left out (with a note). Only the students
+/// `wanted` are taken in (the others are not unpacked). Fails only when `input` does not exist or is
+/// unreadable, when it holds no submission at all, when `input` is (inside) `workFolder`, or when
+/// `workFolder` cannot be created.
 Result<ClassIntake> takeIn(const std::filesystem::path& input, const std::filesystem::path& workFolder,
-                           const IntakeLimits& limits = {});
+                           const IntakeLimits& limits = {}, const StudentFilter& wanted = {});
 
 /// "64 MiB", "512 KiB", "1000 bytes": a limit as refusals show it.
 std::string formatByteLimit(std::uint64_t bytes);

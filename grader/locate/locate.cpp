@@ -1,8 +1,14 @@
 #include "grader/locate/locate.h"
 
+#include <dirent.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cctype>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <system_error>
@@ -405,43 +411,122 @@ std::vector<ShaderReference> shaderReferencesInQrc(std::string_view qrc) {
   return references;
 }
 
-Result<LocatedShader> locateVertexShader(const fs::path& submission, const std::vector<std::string>& globs) {
-  std::error_code ec;
-  const fs::file_status status = fs::status(submission, ec);
-  if (ec || !fs::exists(status)) {
-    return fail("no such file or folder: " + submission.string(), {submission.string(), 0, 0},
-                "give the path of your .vert file or of your submission folder");
-  }
-  if (fs::is_regular_file(status)) return LocatedShader{submission, submission.filename().string(), {}};
-  if (!fs::is_directory(status)) {
-    return fail(submission.string() + " is neither a file nor a folder", {submission.string(), 0, 0});
-  }
+namespace {
 
-  std::vector<std::string> files;
-  Diagnostics skipped;  // links and special files a glob matches: never read, but the student is told
-  fs::recursive_directory_iterator it(submission, fs::directory_options::skip_permission_denied, ec);
-  for (; !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    const fs::path relative = it->path().lexically_relative(submission);
-    if (relative.empty() || macMetadata(relative)) continue;
-    const bool link = it->is_symlink(ec);
-    if (link || !it->is_regular_file(ec)) {
-      const std::string path = relative.generic_string();
-      if (it->is_directory(ec) && !link) continue;
-      if (std::none_of(globs.begin(), globs.end(), [&](const std::string& g) { return globMatch(g, path); })) continue;
-      std::error_code linkError;
-      const std::string reason =
-          link ? "it is a symbolic link (to '" + fs::read_symlink(it->path(), linkError).string() + "'): links are not followed"
-               : "it is not a regular file (a device file, FIFO or socket)";
-      skipped.push_back({Severity::Warning, {path, 0, 0}, "ignored '" + path + "': " + reason,
-                         "hand in the shader file itself"});
+/// One walk of a submission folder: its regular files, what a glob matches but cannot be graded (links, special
+/// files), and what could not be read.
+struct FolderWalk {
+  std::vector<std::string> files;  ///< relative, generic
+  Diagnostics skipped;
+  struct Unreadable {
+    std::string path;  ///< relative, generic; a folder ends with '/'
+    int error = 0;
+  };
+  std::vector<Unreadable> unreadable;
+};
+
+bool matchesAny(const std::vector<std::string>& globs, const std::string& path) {
+  return std::any_of(globs.begin(), globs.end(), [&](const std::string& g) { return globMatch(g, path); });
+}
+
+/// Walks `folder` (relative path `relative` inside the submission) without following links. Each folder's
+/// names are read whole before going deeper, so a deep tree never holds many folders open.
+void walkFolder(const fs::path& folder, const std::string& relative, const std::vector<std::string>& globs,
+                FolderWalk& walk) {
+  DIR* dir = ::opendir(folder.c_str());
+  if (dir == nullptr) {
+    walk.unreadable.push_back({relative.empty() ? "./" : relative + "/", errno});
+    return;
+  }
+  std::vector<std::string> names;
+  errno = 0;
+  while (const dirent* entry = ::readdir(dir)) {
+    const std::string name = entry->d_name;
+    if (name != "." && name != "..") names.push_back(name);
+    errno = 0;
+  }
+  const int listError = errno;
+  ::closedir(dir);
+  if (listError != 0) walk.unreadable.push_back({relative.empty() ? "./" : relative + "/", listError});
+  std::sort(names.begin(), names.end());
+  for (const std::string& name : names) {
+    const std::string path = relative.empty() ? name : relative + "/" + name;
+    if (macMetadata(fs::path(path))) continue;
+    const fs::path full = folder / name;
+    struct stat info {};
+    if (::lstat(full.c_str(), &info) != 0) {
+      walk.unreadable.push_back({path, errno});
       continue;
     }
-    files.push_back(relative.generic_string());
+    if (S_ISDIR(info.st_mode)) {
+      walkFolder(full, path, globs, walk);
+    } else if (S_ISREG(info.st_mode)) {
+      // A file the locator may read (a candidate, or a source naming one) must be readable; others do not matter.
+      if ((matchesAny(globs, path) || isSourceFile(path)) && ::access(full.c_str(), R_OK) != 0 && errno != ENOENT) {
+        walk.unreadable.push_back({path, errno});
+        continue;
+      }
+      walk.files.push_back(path);
+    } else if (matchesAny(globs, path)) {
+      std::error_code linkError;
+      const std::string reason =
+          S_ISLNK(info.st_mode)
+              ? "it is a symbolic link (to '" + fs::read_symlink(full, linkError).string() + "'): links are not followed"
+              : "it is not a regular file (a device file, FIFO or socket)";
+      walk.skipped.push_back({Severity::Warning, {path, 0, 0}, "ignored '" + path + "': " + reason,
+                              "hand in the shader file itself"});
+    }
   }
-  if (ec) {
-    return fail("cannot read the folder " + submission.string() + ": " + ec.message(),
-                {submission.string(), 0, 0});
+}
+
+OutsideFault unreadableFault(const fs::path& submission, const std::vector<FolderWalk::Unreadable>& unreadable) {
+  const FolderWalk::Unreadable& first = unreadable.front();
+  const fs::path full = first.path == "./" ? submission : submission / first.path;
+  std::string more;
+  if (unreadable.size() > 1)
+    more = " and " + std::to_string(unreadable.size() - 1) + (unreadable.size() == 2 ? " other path" : " other paths");
+  return {FaultOrigin::Instructor,
+          "cannot read " + full.string() + " (" + std::strerror(first.error) + ")" + more +
+              ": the grader reads all of a submission to choose the shader it grades; give it read access (chmod -R "
+              "a+rX '" + submission.string() + "'), then run again with --resume",
+          "the grader could not read all of your files ('" + (first.path == "./" ? std::string(".") : first.path) +
+              "'): this is a problem of the grading machine, not of your work, and it will be graded again"};
+}
+
+}  // namespace
+
+Location findVertexShader(const fs::path& submission, const std::vector<std::string>& globs) {
+  Location location;
+  std::error_code ec;
+  const fs::file_status status = fs::status(submission, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory) {
+    location.unreadable = unreadableFault(submission, {{"./", ec.value()}});
+    return location;
   }
+  if (!fs::exists(status)) {
+    location.notFound = fail("no such file or folder: " + submission.string(), {submission.string(), 0, 0},
+                             "give the path of your .vert file or of your submission folder")
+                            .diagnostics;
+    return location;
+  }
+  if (fs::is_regular_file(status)) {
+    location.shader = LocatedShader{submission, submission.filename().string(), {}};
+    return location;
+  }
+  if (!fs::is_directory(status)) {
+    location.notFound =
+        fail(submission.string() + " is neither a file nor a folder", {submission.string(), 0, 0}).diagnostics;
+    return location;
+  }
+
+  FolderWalk walk;
+  walkFolder(submission, "", globs, walk);
+  if (!walk.unreadable.empty()) {
+    location.unreadable = unreadableFault(submission, walk.unreadable);
+    return location;
+  }
+  std::vector<std::string>& files = walk.files;
+  Diagnostics& skipped = walk.skipped;
   const auto depth = [](const std::string& p) { return std::count(p.begin(), p.end(), '/'); };
   std::sort(files.begin(), files.end(), [&](const std::string& a, const std::string& b) {
     return depth(a) != depth(b) ? depth(a) < depth(b) : a < b;
@@ -452,9 +537,9 @@ Result<LocatedShader> locateVertexShader(const fs::path& submission, const std::
     for (const std::string& file : files)
       if (globMatch(glob, file)) candidates.push_back(makeCandidate(file));
     if (candidates.empty()) continue;
-    if (candidates.size() == 1) return LocatedShader{submission / candidates[0].path, candidates[0].path, skipped};
-    skipped.push_back(chooseAmong(candidates, glob, projectReferences(submission, files)));
-    return LocatedShader{submission / candidates[0].path, candidates[0].path, skipped};
+    if (candidates.size() > 1) skipped.push_back(chooseAmong(candidates, glob, projectReferences(submission, files)));
+    location.shader = LocatedShader{submission / candidates[0].path, candidates[0].path, skipped};
+    return location;
   }
   std::string tried;
   for (const std::string& glob : globs) tried += (tried.empty() ? "" : ", ") + glob;
@@ -462,7 +547,16 @@ Result<LocatedShader> locateVertexShader(const fs::path& submission, const std::
                       {submission.string(), 0, 0}, "hand in your vertex shader, e.g. shaders/basicLlumShader.vert");
   if (!skipped.empty()) none.diagnostics.front().message += "; " + skipped.front().message;
   none.diagnostics.insert(none.diagnostics.end(), skipped.begin(), skipped.end());
-  return none;
+  location.notFound = std::move(none.diagnostics);
+  return location;
+}
+
+Result<LocatedShader> locateVertexShader(const fs::path& submission, const std::vector<std::string>& globs) {
+  Location location = findVertexShader(submission, globs);
+  if (location.shader) return std::move(*location.shader);
+  if (location.unreadable)
+    return fail(location.unreadable->forInstructor, {submission.string(), 0, 0});
+  return Failure{std::move(location.notFound)};
 }
 
 }  // namespace grader::locate

@@ -4,10 +4,12 @@
 /// project's own sources load.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "grader/core/outside_fault.h"
 #include "grader/core/result.h"
 
 namespace grader::locate {
@@ -20,6 +22,16 @@ struct LocatedShader {
   std::filesystem::path file;  ///< the file to read
   std::string displayPath;     ///< relative to the submission folder (or the file's name): for messages
   Diagnostics notes;           ///< e.g. which of several candidates was taken and why
+};
+
+/// Where the vertex shader of a submission is, or why none was chosen: the student's doing (no file matches:
+/// `notFound`), or not (a part of the submission could not be read: `unreadable`, the instructor's
+/// permissions or the machine, never skipped into another file, since the part not read may hold the shader to
+/// grade or the project source that names it).
+struct Location {
+  std::optional<LocatedShader> shader;
+  Diagnostics notFound;                    ///< when neither shader nor unreadable: why, naming the globs
+  std::optional<OutsideFault> unreadable;  ///< the paths that could not be read, first of all
 };
 
 /// Finds the vertex shader in `submission`. A regular file is taken as it is. In a folder:
@@ -35,8 +47,12 @@ struct LocatedShader {
 ///    release, .git, .qtc_clangd, CMakeFiles; files moc_*), then the shallowest, then the alphabetically
 ///    first.
 /// With several candidates a note names the one taken, why, and the others. Symbolic links, macOS "._*"
-/// files and __MACOSX folders are never candidates. Fails with a message naming the folder and the globs
-/// tried.
+/// files and __MACOSX folders are never candidates. Without a match, `notFound` names the folder and the globs
+/// tried. A folder (or the submission itself) that cannot be listed, or a file that a glob matches or that
+/// rule 2 would read (.cpp, .h, .qrc) that cannot be read, makes the answer `unreadable`.
+Location findVertexShader(const std::filesystem::path& submission, const std::vector<std::string>& globs);
+
+/// findVertexShader as a Result: the shader, or the reason there is none (an unreadable part included).
 Result<LocatedShader> locateVertexShader(const std::filesystem::path& submission,
                                          const std::vector<std::string>& globs);
 

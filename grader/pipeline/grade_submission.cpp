@@ -1,10 +1,13 @@
 #include "grader/pipeline/grade_submission.h"
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstring>
 #include <fstream>
+
+#include <unistd.h>
 
 #include "grader/compare/compare.h"
 #include "grader/diagnose/source_pointers.h"
@@ -65,6 +68,44 @@ void finishNotRun(SubmissionResult& result, const rubric::Rubric& rubric, Verdic
   result.verdict = verdict;
   result.summary = std::move(summary);
   result.score = score::scoreNotRun(rubric, result.summary, reached);
+}
+
+/// Makes `result` not graded for a reason outside the student's work (the error model, grade_submission.h):
+/// what the student reads becomes its summary and an error of the report; the instructor's reason is kept in
+/// `result.outsideFault`, for the class outputs and the terminal, never for the student.
+void markNotGraded(SubmissionResult& result, const rubric::Rubric& rubric, OutsideFault fault) {
+  if (result.attempts > 1) fault.forInstructor += " (it was run twice, the second time alone on an idle worker)";
+  result.diagnostics.push_back({Severity::Error, {result.shaderPath, 0, 0}, fault.forStudent, ""});
+  finishNotRun(result, rubric, Verdict::InternalError, fault.forStudent);
+  result.outsideFault = std::move(fault);
+}
+
+/// A worker that died of a signal from outside (run.exit Killed): the machine's doing.
+OutsideFault killedFromOutside(const sandbox::WorkerRun& run) {
+  const std::string signal = strsignal(run.signal);
+  return {FaultOrigin::Machine,
+          "the worker grading this submission was ended from outside by " + signal + " (signal " +
+              std::to_string(run.signal) + ") " + stageText(run.lastStage) +
+              "; the grader sends no such signal. The kernel's out-of-memory killer sends SIGKILL when the machine "
+              "runs out of memory (see `dmesg`): grade with fewer --workers or a lower --memory-mib, then run "
+              "again with --resume",
+          "the grading machine stopped the grader while it ran your shader: this is not a problem of your shader, "
+          "and it will be graded again"};
+}
+
+/// The worker's own answer that it could not do the job (WorkerStatus::InternalError, DrawFailed): an unreadable
+/// shader file is the instructor's permissions, anything else the grader's or the GL's.
+OutsideFault workerFailed(const SubmissionResult& result, const std::string& error) {
+  if (::access(result.shaderFile.c_str(), R_OK) != 0 && errno == EACCES) {
+    return {FaultOrigin::Instructor,
+            "cannot read " + result.shaderFile.string() + " (" + std::strerror(EACCES) +
+                "): give the grader read access to the submissions (chmod -R a+rX), then run again with --resume",
+            "the grader could not read your shader " + result.shaderPath + ": this is a problem of the grading "
+            "machine, not of your work, and it will be graded again"};
+  }
+  return {FaultOrigin::Grader, "the grader's worker failed on this submission: " + error + "; run again with --resume",
+          "the grader failed on your submission (" + error + "): this is a problem of the grader, not of your "
+          "shader, and it will be graded again"};
 }
 
 }  // namespace
@@ -167,13 +208,23 @@ GradingSetup makeGradingSetup(rubric::Rubric rubric, std::string workerExecutabl
   return setup;
 }
 
-SubmissionResult submissionNotRun(const GradingSetup& setup, const std::string& submission, Verdict verdict,
-                                  const std::string& reason, const Diagnostics& notes) {
+SubmissionResult submissionRefused(const GradingSetup& setup, const std::string& submission, const std::string& reason,
+                                   const Diagnostics& notes) {
   SubmissionResult result;
   result.submission = submission;
   result.diagnostics = notes;
   result.diagnostics.push_back({Severity::Error, {submission, 0, 0}, reason, ""});
-  finishNotRun(result, setup.rubric, verdict, reason);
+  finishNotRun(result, setup.rubric, Verdict::Refused, reason);
+  return result;
+}
+
+SubmissionResult notGraded(const GradingSetup& setup, const std::string& submission, OutsideFault fault,
+                           const Diagnostics& notes, int attempt) {
+  SubmissionResult result;
+  result.submission = submission;
+  result.attempts = attempt;
+  result.diagnostics = notes;
+  markNotGraded(result, setup.rubric, std::move(fault));
   return result;
 }
 
@@ -196,13 +247,13 @@ sandbox::WorkerLimits workerLimits(const GradingSetup& setup) {
 }
 
 bool deservesRetry(const SubmissionResult& result) {
-  return result.attempts == 1 && (result.verdict == Verdict::TimedOut || result.machineFault);
+  return result.attempts == 1 && (result.verdict == Verdict::TimedOut || result.outsideFault);
 }
 
 SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesystem::path& submission) {
   sandbox::WorkerProcess worker(setup.workerExecutable, workerLimits(setup), setup.scene.vertexCount());
   SubmissionResult result = gradeSubmission(setup, submission, worker);
-  if (result.attempts == 1 && result.machineFault) {
+  if (result.attempts == 1 && result.outsideFault) {
     const double firstSeconds = result.seconds;
     result = gradeSubmission(setup, submission, worker, 2);
     result.seconds += firstSeconds;
@@ -219,13 +270,19 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
   result.submission = submission.string();
   result.attempts = attempt;
 
-  Result<locate::LocatedShader> located = locate::locateVertexShader(submission, rubric.vertexShaderGlobs);
-  if (!located) {
-    result.diagnostics = located.diagnostics();
-    finishNotRun(result, rubric, Verdict::NoShader, located.diagnostics().front().message);
+  locate::Location location = locate::findVertexShader(submission, rubric.vertexShaderGlobs);
+  if (location.unreadable) {
+    markNotGraded(result, rubric, std::move(*location.unreadable));
     result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;
   }
+  if (!location.shader) {
+    result.diagnostics = location.notFound;
+    finishNotRun(result, rubric, Verdict::NoShader, location.notFound.front().message);
+    result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return result;
+  }
+  const locate::LocatedShader* located = &*location.shader;
   result.shaderPath = located->displayPath;
   result.shaderFile = located->file;
   result.diagnostics = located->notes;
@@ -243,15 +300,31 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
                        stageText(run.lastStage) + retried + ": look for loops that run very long, huge local arrays "
                        "or macros that expand without end");
       break;
-    case sandbox::WorkerExit::Starved:
-      result.machineFault = true;
-      finishNotRun(result, rubric, Verdict::InternalError,
-                   "the grading machine was too busy: after " + secondsText(std::round(run.seconds)) +
-                       " s your shader had had only " + secondsText(std::round(run.cpuSeconds * 10.0) / 10.0) +
-                       " s of the " + secondsText(rubric.limits.timeoutSeconds) + " s of processor time it may use" +
-                       retried + ": this is not a problem of your shader, and it will be graded again");
+    case sandbox::WorkerExit::Starved: {
+      const std::string starved = "after " + secondsText(std::round(run.seconds)) + " s the shader had had only " +
+                                  secondsText(std::round(run.cpuSeconds * 10.0) / 10.0) + " s of the " +
+                                  secondsText(rubric.limits.timeoutSeconds) + " s of processor time it may use";
+      markNotGraded(result, rubric,
+                    {FaultOrigin::Machine,
+                     "the grading machine was too busy: " + starved +
+                         "; grade with fewer --workers or on a less loaded machine, then run again with --resume",
+                     "the grading machine was too busy: " + starved + retried +
+                         ": this is not a problem of your shader, and it will be graded again"});
       break;
+    }
+    case sandbox::WorkerExit::Killed: markNotGraded(result, rubric, killedFromOutside(run)); break;
     case sandbox::WorkerExit::Crashed:
+      if (run.lastStage.empty()) {
+        // It crashed before it began the job (its start-up, the request): nothing of the student's had run.
+        markNotGraded(result, rubric,
+                      {FaultOrigin::Grader,
+                       "the grader's worker crashed before it began this submission" +
+                           (run.signal != 0 ? std::string(" (") + strsignal(run.signal) + ")" : std::string()) +
+                           (run.detail.empty() ? std::string() : ": " + run.detail) + "; run again with --resume",
+                       "the grader failed before it looked at your shader: this is a problem of the grader, not of "
+                       "your shader, and it will be graded again"});
+        break;
+      }
       finishNotRun(result, rubric, Verdict::Crashed,
                    crasherText(run.lastStage) + " crashed on your shader " + stageText(run.lastStage) +
                        (run.signal != 0 ? std::string(" (") + strsignal(run.signal) + ")" : std::string()) +
@@ -259,10 +332,13 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
       break;
     case sandbox::WorkerExit::FailedToStart:
     case sandbox::WorkerExit::BadResponse:
-      result.machineFault = true;
-      finishNotRun(result, rubric, Verdict::InternalError,
-                   "the grader could not run its worker (" + run.detail + "): this is a problem of the grader, "
-                   "not of your shader");
+      markNotGraded(result, rubric,
+                    {FaultOrigin::Grader,
+                     "the grader could not run its worker " + setup.workerExecutable + " (" + run.detail +
+                         "): check that grader-worker is installed beside grader (or set $GRADER_WORKER), then run "
+                         "again with --resume",
+                     "the grader could not run its worker (" + run.detail +
+                         "): this is a problem of the grader, not of your shader, and it will be graded again"});
       break;
     case sandbox::WorkerExit::Finished: break;
   }
@@ -294,11 +370,12 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
                    score::Reached::Compiled);
       break;
     case sandbox::WorkerStatus::DrawFailed:
-    case sandbox::WorkerStatus::InternalError:
-      result.machineFault = true;
-      finishNotRun(result, rubric, Verdict::InternalError,
-                   firstError(job.diagnostics));
+    case sandbox::WorkerStatus::InternalError: {
+      const std::string error = firstError(job.diagnostics);
+      std::erase_if(result.diagnostics, [](const Diagnostic& d) { return d.severity == Severity::Error; });
+      markNotGraded(result, rubric, workerFailed(result, error));
       break;
+    }
   }
   return result;
 }

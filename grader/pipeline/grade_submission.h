@@ -1,6 +1,14 @@
 #pragma once
 /// Grading one submission, start to end: locate -> (worker: validate -> bind -> run) -> compare -> score.
 /// The one function the CLI's check and the batch scheduler call.
+///
+/// The error model (DESIGN.md: a grade is written only from the student's own work). Every result is either
+/// the student's doing, a grade or a verdict about their work (a compile error, a shader that used up its
+/// processor time or crashed the GL, no shader in their files, an archive they damaged), or not graded for a
+/// reason outside it (core/outside_fault.h: the instructor's input, the machine, the grader), with verdict
+/// InternalError and `outsideFault` saying whose it is and why, once for the instructor and once for the
+/// student. Every path that cannot grade for such a reason (intake, locate, the worker, the scheduler) makes its
+/// result with notGraded(); nothing else makes an InternalError.
 
 #include <filesystem>
 #include <map>
@@ -9,6 +17,7 @@
 
 #include "grader/sandbox/worker_process.h"
 #include "grader/core/diagnostic.h"
+#include "grader/core/outside_fault.h"
 #include "grader/core/scenario.h"
 #include "grader/diagnose/fault_matching.h"
 #include "grader/diagnose/metamorphic.h"
@@ -30,7 +39,7 @@ enum class Verdict {
   Crashed,         ///< the shader crashed the compiler (glslang or the GL's)
   NoShader,        ///< no shader found at the given path
   Refused,         ///< the submission could not be taken in: a damaged archive, over the size limit
-  InternalError,   ///< the grader could not do its job (worker missing, GL context failed, ...)
+  InternalError,   ///< not graded for a reason outside the student's work: see SubmissionResult::outsideFault
 };
 const char* verdictName(Verdict verdict);
 /// True for the verdicts where the student's work was graded (even with 0 points) rather than not reached.
@@ -76,9 +85,10 @@ struct SubmissionResult {
   std::vector<VertexOutputs> outputs;
   std::optional<model::ReferenceSettings> reference;
   std::string glDescription;
-  /// Not graded for a reason of the machine or the grader, never of the student's work (the worker was
-  /// starved by a busy machine, could not start, answered badly): grading it again may succeed.
-  bool machineFault = false;
+  /// Set (with verdict InternalError) when the submission was not graded for a reason outside the student's
+  /// work: the worker was starved by a busy machine or killed from outside, could not start or answered badly,
+  /// a file could not be read or written. Grading it again may succeed. `summary` is then its forStudent.
+  std::optional<OutsideFault> outsideFault;
   /// Times the worker ran this submission: 2 when a first timed-out or machine-fault run was retried.
   int attempts = 1;
   // What varies from run to run: never part of a per-student result's content.
@@ -101,13 +111,18 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
 SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesystem::path& submission);
 
 /// Whether a result should be graded again, alone on an idle worker, before it is written: a first run that
-/// timed out, or that the machine or the grader stopped.
+/// timed out, or that was not graded for a reason outside the student's work.
 bool deservesRetry(const SubmissionResult& result);
 
-/// The result of a submission that never reached a worker: `verdict` (Refused by intake, or InternalError),
-/// `reason` as its summary and error, after `notes`.
-SubmissionResult submissionNotRun(const GradingSetup& setup, const std::string& submission, Verdict verdict,
-                                  const std::string& reason, const Diagnostics& notes);
+/// The result of a submission intake refused for a reason of the student's (a damaged archive, over the size
+/// limit): verdict Refused, `reason` as its summary and error, after `notes`.
+SubmissionResult submissionRefused(const GradingSetup& setup, const std::string& submission, const std::string& reason,
+                                   const Diagnostics& notes);
+
+/// The result of a submission not graded for a reason outside the student's work: verdict InternalError,
+/// `fault` kept, its forStudent as the summary and error, after `notes`. `attempt` as for gradeSubmission.
+SubmissionResult notGraded(const GradingSetup& setup, const std::string& submission, OutsideFault fault,
+                           const Diagnostics& notes, int attempt = 1);
 
 /// The graded shader's text without CRs, for quoting its lines in reports (at most the size glslang accepts);
 /// empty when none was graded or it is binary. The parent reads it; it never parses it.

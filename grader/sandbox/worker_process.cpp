@@ -153,12 +153,28 @@ ssize_t writeWithoutSigpipe(int fd, const char* data, std::size_t size) {
 
 double wallGuardSeconds(double cpuSeconds) { return kWallGuardFactor * cpuSeconds + kWallGuardSlackSeconds; }
 
+bool raisedByItself(int signal) {
+  switch (signal) {
+    case SIGSEGV:
+    case SIGBUS:
+    case SIGFPE:
+    case SIGILL:
+    case SIGABRT:
+    case SIGTRAP:
+    case SIGSYS:
+    case SIGXCPU:
+    case SIGXFSZ: return true;
+    default: return false;
+  }
+}
+
 const char* workerExitName(WorkerExit exit) {
   switch (exit) {
     case WorkerExit::Finished: return "finished";
     case WorkerExit::TimedOut: return "timed-out";
     case WorkerExit::Starved: return "starved";
     case WorkerExit::Crashed: return "crashed";
+    case WorkerExit::Killed: return "killed";
     case WorkerExit::FailedToStart: return "failed-to-start";
     case WorkerExit::BadResponse: return "bad-response";
   }
@@ -261,7 +277,8 @@ WorkerRun WorkerProcess::run(const WorkerRequest& request, bool lastJob) {
   if (pid_ >= 0 && jobs_ >= recycleAfterJobs) stop();
   const bool reused = pid_ >= 0;
   WorkerRun first = runOnce(request, lastJob);
-  const bool diedIdle = (first.exit == WorkerExit::Crashed || first.exit == WorkerExit::BadResponse) &&
+  const bool diedIdle = (first.exit == WorkerExit::Crashed || first.exit == WorkerExit::Killed ||
+                         first.exit == WorkerExit::BadResponse) &&
                         first.lastStage.empty();
   if (!reused || !diedIdle) return first;
   WorkerRun retried = runOnce(request, lastJob);
@@ -408,8 +425,8 @@ WorkerRun WorkerProcess::runOnce(const WorkerRequest& request, bool lastJob) {
   }
   pid_ = -1;
   if (WIFSIGNALED(status)) {
-    run.exit = WorkerExit::Crashed;
     run.signal = WTERMSIG(status);
+    run.exit = raisedByItself(run.signal) ? WorkerExit::Crashed : WorkerExit::Killed;
     run.detail = errors;
   } else if (WIFEXITED(status) && WEXITSTATUS(status) == 127 && response.empty()) {
     run.exit = WorkerExit::FailedToStart;

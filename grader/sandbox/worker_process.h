@@ -36,7 +36,10 @@ enum class WorkerExit {
   Finished,       ///< answered with a complete response
   TimedOut,       ///< killed once the job had used its processor time (the shader hangs or is far too slow)
   Starved,        ///< killed by the wall-clock guard with processor time left: the machine, not the shader
-  Crashed,        ///< died by a signal or exited non-zero (e.g. a stack overflow in the GL compiler)
+  Crashed,        ///< died by a signal it raised itself (SIGSEGV, SIGABRT, ...) or exited non-zero (e.g. a stack
+                  ///< overflow in the GL compiler)
+  Killed,         ///< ended by a signal from outside that the grader did not send (SIGKILL from the kernel's OOM
+                  ///< killer, SIGTERM from an administrator): the machine, never the shader
   FailedToStart,  ///< the worker executable could not be started
   BadResponse,    ///< its response was incomplete or malformed
 };
@@ -46,7 +49,7 @@ struct WorkerRun {
   WorkerExit exit = WorkerExit::FailedToStart;
   std::optional<WorkerResult> result;  ///< when Finished
   std::string lastStage;               ///< the step the worker was in when it stopped ("validate", "run", ...)
-  int signal = 0;                      ///< the signal that ended it, when Crashed by a signal
+  int signal = 0;                      ///< the signal that ended it, when Crashed or Killed by a signal
   int exitCode = 0;
   std::string detail;       ///< what went wrong, for FailedToStart / BadResponse / Crashed
   double seconds = 0.0;     ///< wall clock of the job, including a worker start when one was needed
@@ -91,6 +94,12 @@ class WorkerProcess {
   std::size_t starts_ = 0;
   std::size_t jobs_ = 0;  ///< served by the current process
 };
+
+/// Whether a worker that died by `signal` (the grader having sent none) raised it itself: a fault of the code it
+/// ran (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTRAP, SIGSYS, SIGXCPU, SIGXFSZ). Any other signal came
+/// from outside: SIGKILL is what the kernel's out-of-memory killer sends, SIGTERM and SIGINT what people and
+/// service managers send; the code a shader makes can raise none of them.
+bool raisedByItself(int signal);
 
 /// Starts a worker for one job and ends it afterwards (`grader check`, tests).
 WorkerRun runWorker(const std::string& workerExecutable, const WorkerRequest& request, const WorkerLimits& limits,

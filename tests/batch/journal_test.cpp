@@ -4,7 +4,12 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
+#include <optional>
 
 #include <filesystem>
 #include <fstream>
@@ -40,20 +45,28 @@ class JournalTest : public testing::Test {
   void SetUp() override {
     dir = fs::temp_directory_path() / ("journal-test-" + std::to_string(::getpid()));
     fs::create_directories(dir);
+    Result<OutputFolder> opened = OutputFolder::open(dir);
+    ASSERT_TRUE(opened.ok());
+    out.emplace(std::move(opened).value());
   }
-  void TearDown() override { fs::remove_all(dir); }
+  void TearDown() override {
+    out.reset();
+    fs::remove_all(dir);
+  }
+  Result<Journal> open(bool resume) { return Journal::open(*out, "journal.jsonl", resume); }
   fs::path dir;
+  std::optional<OutputFolder> out;
   fs::path path() const { return dir / "journal.jsonl"; }
 };
 
 TEST_F(JournalTest, ResumingKeepsWhatWasAppended) {
   {
-    Result<Journal> journal = Journal::open(path(), false);
+    Result<Journal> journal = open(false);
     ASSERT_TRUE(journal.ok());
     ASSERT_TRUE(journal->append(record("a", "k1")).ok());
     ASSERT_TRUE(journal->append(record("b", "k2")).ok());
   }
-  Result<Journal> resumed = Journal::open(path(), true);
+  Result<Journal> resumed = open(true);
   ASSERT_TRUE(resumed.ok());
   EXPECT_EQ(resumed->size(), 2u);
   ASSERT_NE(resumed->find("a", "k1"), nullptr);
@@ -65,12 +78,12 @@ TEST_F(JournalTest, ResumingKeepsWhatWasAppended) {
 
 TEST_F(JournalTest, ATornLastLineIsCutOffAndGradedAgain) {
   {
-    Result<Journal> journal = Journal::open(path(), false);
+    Result<Journal> journal = open(false);
     ASSERT_TRUE(journal->append(record("a", "k1")).ok());
   }
   const std::string whole = readAll(path());
   std::ofstream(path(), std::ios::app) << report::encodeRecord(record("b", "k2")).substr(0, 40);  // killed mid-write
-  Result<Journal> resumed = Journal::open(path(), true);
+  Result<Journal> resumed = open(true);
   ASSERT_TRUE(resumed.ok());
   EXPECT_EQ(resumed->size(), 1u);
   EXPECT_EQ(resumed->find("b", "k2"), nullptr);
@@ -78,14 +91,14 @@ TEST_F(JournalTest, ATornLastLineIsCutOffAndGradedAgain) {
   EXPECT_THAT(resumed->notes().front().message, HasSubstr("last line was cut off"));
   EXPECT_EQ(readAll(path()), whole);  // the torn bytes are gone before anything is appended
   ASSERT_TRUE(resumed->append(record("b", "k2")).ok());
-  Result<Journal> again = Journal::open(path(), true);
+  Result<Journal> again = open(true);
   EXPECT_EQ(again->size(), 2u);
   EXPECT_TRUE(again->notes().empty());
 }
 
 TEST_F(JournalTest, AnUnreadableLineIsSkippedWithItsLineNumber) {
   std::ofstream(path()) << report::encodeRecord(record("a", "k1")) << "\n{\"garbage\": 1}\n";
-  Result<Journal> resumed = Journal::open(path(), true);
+  Result<Journal> resumed = open(true);
   ASSERT_TRUE(resumed.ok());
   EXPECT_EQ(resumed->size(), 1u);
   ASSERT_EQ(resumed->notes().size(), 1u);
@@ -95,20 +108,100 @@ TEST_F(JournalTest, AnUnreadableLineIsSkippedWithItsLineNumber) {
 
 TEST_F(JournalTest, AFreshRunStartsAnEmptyJournal) {
   {
-    Result<Journal> journal = Journal::open(path(), false);
+    Result<Journal> journal = open(false);
     ASSERT_TRUE(journal->append(record("a", "k1")).ok());
   }
-  Result<Journal> fresh = Journal::open(path(), false);
+  Result<Journal> fresh = open(false);
   ASSERT_TRUE(fresh.ok());
   EXPECT_EQ(fresh->size(), 0u);
   EXPECT_EQ(readAll(path()), "");
 }
 
 TEST_F(JournalTest, AnUnwritableJournalSaysWhere) {
-  Result<Journal> journal = Journal::open(dir / "no-such-folder" / "journal.jsonl", false);
+  fs::create_directories(path());  // a folder where the journal goes
+  Result<Journal> journal = open(false);
   ASSERT_FALSE(journal.ok());
-  EXPECT_THAT(journal.diagnostics().front().message, HasSubstr("cannot open the journal"));
-  EXPECT_THAT(journal.diagnostics().front().message, HasSubstr("no-such-folder"));
+  EXPECT_THAT(journal.diagnostics().front().message, HasSubstr("cannot write " + path().string()));
+}
+
+TEST_F(JournalTest, AJournalThatIsALinkIsRefusedAndWhatItPointsToIsLeftAlone) {
+  const fs::path victim = dir / "victim.txt";
+  std::ofstream(victim) << "precious\n";
+  fs::create_symlink(victim, path());
+  for (const bool resume : {false, true}) {
+    Result<Journal> journal = open(resume);
+    ASSERT_FALSE(journal.ok());
+    EXPECT_THAT(journal.diagnostics().front().message, HasSubstr(path().string() + " is a symbolic link"));
+  }
+  EXPECT_EQ(readAll(victim), "precious\n");
+}
+
+TEST_F(JournalTest, ARecordNotGradedForAReasonOutsideTheStudentsWorkIsGradedAgain) {
+  {
+    Result<Journal> journal = open(false);
+    report::StudentRecord failed = record("a", "k1");
+    failed.verdict = "internal-error";
+    failed.graded = false;
+    failed.points.reset();
+    ASSERT_TRUE(journal->append(failed).ok());
+    report::StudentRecord timedOut = record("b", "k2");
+    timedOut.verdict = "timed-out";
+    timedOut.graded = false;
+    ASSERT_TRUE(journal->append(timedOut).ok());
+  }
+  Result<Journal> resumed = open(true);
+  ASSERT_TRUE(resumed.ok());
+  EXPECT_EQ(resumed->find("a", "k1"), nullptr) << "the machine's or the grader's failure is retried";
+  ASSERT_NE(resumed->find("b", "k2"), nullptr) << "a timed-out shader used its own processor time: kept";
+  EXPECT_TRUE(recordIsTheStudents(record("x", "k")));
+}
+
+TEST_F(JournalTest, AppendGivesTheRecordAsAResumedRunReadsIt) {
+  Result<Journal> journal = open(false);
+  report::StudentRecord raw = record("a", "k1");
+  raw.student.name = "Jos\xe9";  // Latin-1, not UTF-8
+  Result<report::StudentRecord> held = journal->append(raw);
+  ASSERT_TRUE(held.ok());
+  EXPECT_EQ(held->student.name, "Jos\xEF\xBF\xBD");
+  Result<Journal> resumed = open(true);
+  ASSERT_NE(resumed->find("a", "k1"), nullptr);
+  EXPECT_EQ(report::encodeRecord(*resumed->find("a", "k1")), report::encodeRecord(*held));
+}
+
+TEST_F(JournalTest, AFailedAppendLeavesNoPartOfItsLine) {
+  {
+    Result<Journal> journal = open(false);
+    ASSERT_TRUE(journal->append(record("a", "k1")).ok());
+  }
+  const std::string before = readAll(path());
+  // A child whose files may not grow past 1000 bytes more (what a full disk does to a write: EFBIG here).
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlim_t limit = static_cast<rlim_t>(before.size() + 1000);
+    const rlimit size{limit, limit};
+    ::setrlimit(RLIMIT_FSIZE, &size);
+    Result<Journal> journal = open(true);
+    if (!journal.ok()) ::_exit(10);
+    report::StudentRecord big = record("b", "k2");
+    big.feedback = std::string(4000, 'x');
+    const Result<report::StudentRecord> appended = journal->append(big);
+    if (appended.ok()) ::_exit(11);
+    if (appended.diagnostics().front().message.find("cannot write") == std::string::npos) ::_exit(12);
+    if (!journal->append(record("c", "k3")).ok()) ::_exit(13);  // a short one still fits, on its own line
+    ::_exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  Result<Journal> resumed = open(true);
+  ASSERT_TRUE(resumed.ok());
+  EXPECT_TRUE(resumed->notes().empty()) << "no torn or glued line";
+  EXPECT_NE(resumed->find("a", "k1"), nullptr);
+  EXPECT_EQ(resumed->find("b", "k2"), nullptr);
+  EXPECT_NE(resumed->find("c", "k3"), nullptr);
 }
 
 }  // namespace

@@ -493,9 +493,18 @@ TEST_F(IntakeTest, ADamagedClassArchiveKeepsTheStudentsBeforeTheDamage) {
   const ClassIntake intake = takeInOk(classTar);
   EXPECT_THAT(ids(intake), ElementsAre("23456", "45678"));
   EXPECT_FALSE(byId(intake, "23456").refusal);
-  ASSERT_TRUE(byId(intake, "45678").refusal);
-  EXPECT_THAT(*byId(intake, "45678").refusal,
-              HasSubstr("class.tar.gz is damaged inside Jordi Mas_45678_assignsubmission_file_"));
+  EXPECT_FALSE(byId(intake, "23456").problem);
+  // The download is damaged, not Jordi's work: not refused, not graded on a part of it, taken in again later.
+  const Submission& jordi = byId(intake, "45678");
+  EXPECT_FALSE(jordi.refusal);
+  ASSERT_TRUE(jordi.problem);
+  EXPECT_EQ(jordi.problem->origin, FaultOrigin::Instructor);
+  EXPECT_THAT(jordi.problem->forInstructor,
+              HasSubstr("class.tar.gz is damaged (" ));
+  EXPECT_THAT(jordi.problem->forInstructor,
+              HasSubstr(") inside Jordi Mas_45678_assignsubmission_file_: download the submissions again"));
+  EXPECT_THAT(jordi.problem->forStudent, HasSubstr("this is not a problem of your work"));
+  EXPECT_TRUE(jordi.folder.empty());
   EXPECT_THAT(text(intake.notes), HasSubstr("warning: class.tar.gz is damaged"));
 }
 

@@ -72,6 +72,25 @@ TEST_F(WorkerProcessTest, AWorkerKilledByASignalHasCrashed) {
   EXPECT_EQ(run.lastStage, "gl-compile");
 }
 
+TEST_F(WorkerProcessTest, AWorkerKilledFromOutsideWasKilledNotCrashed) {
+  // SIGKILL is what the kernel's out-of-memory killer sends; SIGTERM what an administrator does. Neither is raised
+  // by the code a shader makes, so neither is the shader's crash.
+  for (const auto& [name, signal] : {std::pair{"KILL", SIGKILL}, {"TERM", SIGTERM}, {"INT", SIGINT}}) {
+    const WorkerRun run = runWorker(
+        script(std::string("killed-") + name, std::string("printf 'S\\007\\000\\000\\000gl-draw'\nkill -") + name + " $$"),
+        request,
+        {10.0, 2048}, 0);
+    EXPECT_EQ(run.exit, WorkerExit::Killed) << name;
+    EXPECT_EQ(run.signal, signal) << name;
+    EXPECT_EQ(run.lastStage, "gl-draw") << name;
+  }
+}
+
+TEST(RaisedByItself, TellsTheShadersFaultsFromSignalsSentFromOutside) {
+  for (const int signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) EXPECT_TRUE(raisedByItself(signal)) << signal;
+  for (const int signal : {SIGKILL, SIGTERM, SIGINT, SIGHUP, SIGQUIT, SIGUSR1}) EXPECT_FALSE(raisedByItself(signal)) << signal;
+}
+
 TEST_F(WorkerProcessTest, AWorkerThatExitsWithAnErrorHasCrashed) {
   const WorkerRun run = runWorker(script("fail", "echo 'out of memory' >&2\nexit 3"), request, {10.0, 2048}, 0);
   EXPECT_EQ(run.exit, WorkerExit::Crashed);
