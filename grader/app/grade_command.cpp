@@ -144,10 +144,7 @@ int runGrade(const GradeOptions& options) {
     std::cerr << "grader: " << nested
               << ": the grader would take its own outputs for a student's submission, or clear the input with its "
                  "work folder\n  hint: give --out a folder outside the input, e.g. --out "
-              << (fs::path(options.input).parent_path().empty() ? fs::path("..")
-                                                                : fs::path(options.input).parent_path()) /
-                     "grader-results"
-              << "\n";
+              << (resolved(options.input).parent_path() / "grader-results").string() << "\n";
     return toInt(ExitCode::UsageError);
   }
   // One run at a time in an output folder: the lock is held until this function returns.

@@ -174,7 +174,8 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
       const std::size_t n = next.fetch_add(1);
       if (n >= pending.size()) break;
       auto [result, graded] = gradeAndRecord(setup, context, jobs[pending[n]], worker, 1);
-      if (pipeline::deservesRetry(result)) {
+      // A job intake could not take in is not retried within the run: nothing about it changes before the next.
+      if (pipeline::deservesRetry(result) && !jobs[pending[n]].problem) {
         const std::lock_guard<std::mutex> lock(shared.mutex);
         retries.push_back(pending[n]);
         continue;

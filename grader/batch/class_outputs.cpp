@@ -184,6 +184,7 @@ Result<RunManifest> readManifest(const fs::path& outFolder) {
     m.seconds = j.at("seconds").get<double>();
     m.peakWorkerResidentKiB = j.at("peakWorkerResidentKiB").get<std::uint64_t>();
     m.peakParentResidentKiB = j.at("peakParentResidentKiB").get<std::uint64_t>();
+    m.options = j.value("options", std::string());
     return m;
   } catch (const std::exception& e) {
     return fail(path.string() + " is not a grader run manifest: " + e.what(), {path.string(), 0, 0},

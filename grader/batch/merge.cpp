@@ -37,6 +37,10 @@ Result<MergeOutcome> mergeShards(const OutputFolder& out, const std::vector<fs::
     } else if (manifest->graderVersion != merged.manifest.graderVersion) {
       return fail(where + " was graded by grader " + manifest->graderVersion + ", the first shard by " +
                       merged.manifest.graderVersion, {where, 0, 0}, "grade every shard with the same grader");
+    } else if (manifest->options != merged.manifest.options) {
+      return fail(where + " was graded with other options (" + manifest->options + ") than the first shard (" +
+                      merged.manifest.options + ")",
+                  {where, 0, 0}, "grade every shard with the same --timeout, --memory-mib, --lang and --html");
     } else if (manifest->rubric.hash != merged.manifest.rubric.hash) {
       return fail(where + " was graded with another rubric (" + manifest->rubric.id + ", " + manifest->rubric.hash +
                       ") than the first shard (" + merged.manifest.rubric.id + ", " + merged.manifest.rubric.hash + ")",

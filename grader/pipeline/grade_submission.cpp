@@ -74,7 +74,8 @@ void finishNotRun(SubmissionResult& result, const rubric::Rubric& rubric, Verdic
 /// what the student reads becomes its summary and an error of the report; the instructor's reason is kept in
 /// `result.outsideFault`, for the class outputs and the terminal, never for the student.
 void markNotGraded(SubmissionResult& result, const rubric::Rubric& rubric, OutsideFault fault) {
-  if (result.attempts > 1) fault.forInstructor += " (it was run twice, the second time alone on an idle worker)";
+  if (result.attempts > 1 && fault.origin != FaultOrigin::Instructor)
+    fault.forInstructor += " (it was run twice, the second time alone on an idle worker)";
   result.diagnostics.push_back({Severity::Error, {result.shaderPath, 0, 0}, fault.forStudent, ""});
   finishNotRun(result, rubric, Verdict::InternalError, fault.forStudent);
   result.outsideFault = std::move(fault);
