@@ -12,6 +12,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "grader/intake/archive.h"
 
@@ -19,25 +20,30 @@ namespace grader::intake::fixtures {
 namespace fs = std::filesystem;
 
 TestEntry file(std::string path, std::string content) {
-  return {TestEntry::Kind::File, std::move(path), std::move(content), 0, ""};
+  return {TestEntry::Kind::File, std::move(path), std::move(content), 0, "", false};
+}
+TestEntry encryptedFile(std::string path, std::string content) {
+  TestEntry entry = file(std::move(path), std::move(content));
+  entry.encrypted = true;
+  return entry;
 }
 TestEntry zeroFile(std::string path, std::uint64_t zeros) {
-  return {TestEntry::Kind::File, std::move(path), "", zeros, ""};
+  return {TestEntry::Kind::File, std::move(path), "", zeros, "", false};
 }
 TestEntry folder(std::string path) {
-  return {TestEntry::Kind::Folder, std::move(path), "", 0, ""};
+  return {TestEntry::Kind::Folder, std::move(path), "", 0, "", false};
 }
 TestEntry symlink(std::string path, std::string target) {
-  return {TestEntry::Kind::Symlink, std::move(path), "", 0, std::move(target)};
+  return {TestEntry::Kind::Symlink, std::move(path), "", 0, std::move(target), false};
 }
 TestEntry hardlink(std::string path, std::string target) {
-  return {TestEntry::Kind::Hardlink, std::move(path), "", 0, std::move(target)};
+  return {TestEntry::Kind::Hardlink, std::move(path), "", 0, std::move(target), false};
 }
 TestEntry fifo(std::string path) {
-  return {TestEntry::Kind::Fifo, std::move(path), "", 0, ""};
+  return {TestEntry::Kind::Fifo, std::move(path), "", 0, "", false};
 }
 TestEntry charDevice(std::string path) {
-  return {TestEntry::Kind::CharDevice, std::move(path), "", 0, ""};
+  return {TestEntry::Kind::CharDevice, std::move(path), "", 0, "", false};
 }
 
 namespace {
@@ -53,6 +59,41 @@ void check(int status, struct archive* a, const std::string& what) {
   if (status < ARCHIVE_WARN) {
     throw std::runtime_error(what + ": " + (archive_error_string(a) ? archive_error_string(a) : "?"));
   }
+}
+
+}  // namespace
+
+namespace {
+
+/// Sets the "encrypted" bit of the zip entries marked so, in their local headers and the central directory:
+/// what a reader sees of an encrypted entry (libarchive writes encryption for a whole archive or none).
+void markEncrypted(const fs::path& file, const std::vector<TestEntry>& entries) {
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    bytes = text.str();
+  }
+  const auto u16 = [&](std::size_t at) {
+    return static_cast<std::size_t>(static_cast<unsigned char>(bytes[at])) |
+           static_cast<std::size_t>(static_cast<unsigned char>(bytes[at + 1])) << 8;
+  };
+  for (const TestEntry& spec : entries) {
+    if (!spec.encrypted) continue;
+    // Local header: signature, version (2), flags (2) at 6, ..., name length at 26, name at 30.
+    // Central header: signature, made by (2), version (2), flags (2) at 8, ..., name length at 28, name at 46.
+    for (const auto& [signature, flags, nameLength, name] :
+         {std::tuple{std::string("PK\x03\x04", 4), 6u, 26u, 30u}, {std::string("PK\x01\x02", 4), 8u, 28u, 46u}}) {
+      for (std::size_t at = bytes.find(signature); at != std::string::npos; at = bytes.find(signature, at + 4)) {
+        if (at + name > bytes.size() || bytes.compare(at + name, u16(at + nameLength), spec.path) != 0 ||
+            u16(at + nameLength) != spec.path.size())
+          continue;
+        bytes[at + flags] = static_cast<char>(bytes[at + flags] | 1);
+      }
+    }
+  }
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
 }
 
 }  // namespace
@@ -116,6 +157,8 @@ void writeArchive(const fs::path& file, ArchiveFormat format, const std::vector<
     }
   }
   check(archive_write_close(a), a, "close");
+  writer.reset();
+  if (format == ArchiveFormat::Zip) markEncrypted(file, entries);
 }
 
 std::string randomBytes(std::size_t size, std::uint32_t seed) {

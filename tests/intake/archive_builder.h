@@ -19,9 +19,12 @@ struct TestEntry {
   std::string content;      ///< File: its bytes
   std::uint64_t zeros = 0;  ///< File: this many zero bytes after `content` (declared in the header)
   std::string linkTarget;   ///< Symlink, Hardlink
+  bool encrypted = false;   ///< File in a zip: marked encrypted (its data is not: no reader may read it anyway)
 };
 
 TestEntry file(std::string path, std::string content);
+/// A zip entry marked encrypted (the other entries stay plain).
+TestEntry encryptedFile(std::string path, std::string content);
 TestEntry zeroFile(std::string path, std::uint64_t zeros);
 TestEntry folder(std::string path);
 TestEntry symlink(std::string path, std::string target);

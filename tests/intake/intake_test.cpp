@@ -3,9 +3,20 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <algorithm>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <csignal>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "grader/core/file_name.h"
 #include "tests/intake/archive_builder.h"
+#include "tests/unprivileged.h"
 
 namespace grader::intake {
 namespace {
@@ -554,6 +565,227 @@ TEST_F(IntakeTest, AWorkFolderInsideTheInputIsLeftOut) {
   ASSERT_TRUE(again);
   EXPECT_THAT(ids(*again), ElementsAre("anna", "bernat"))
       << "a second run does not take in the first's output";
+}
+
+// --- Not the student's doing ---------------------------------------------------------------------------
+
+/// takeIn run as a user the permissions apply to (tests/unprivileged.h); each submission as a line
+/// "id<TAB>refused|problem|ok<TAB>the problem's origin and forInstructor, or the refusal".
+std::map<std::string, std::string> takeInUnprivileged(const fs::path& input, const fs::path& work,
+                                                      const fs::path& report) {
+  const int code = testing_support::runUnprivileged([&] {
+    Result<ClassIntake> intake = takeIn(input, work, {});
+    std::ofstream out(report);
+    if (!intake) {
+      out << "failed\t" << text(intake.diagnostics());
+      return 1;
+    }
+    for (const Submission& s : intake->submissions) {
+      out << s.id << "\t"
+          << (s.problem ? std::string("problem\t") + faultOriginName(s.problem->origin) + ": " +
+                              s.problem->forInstructor + " | " + s.problem->forStudent
+              : s.refusal ? "refused\t" + *s.refusal
+                          : "ok\t" + s.folder.string())
+          << "\n";
+    }
+    return 0;
+  });
+  EXPECT_EQ(code, 0) << readFile(report);
+  std::map<std::string, std::string> lines;
+  std::istringstream in(readFile(report));
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t tab = line.find('\t');
+    lines[line.substr(0, tab)] = line.substr(tab + 1);
+  }
+  return lines;
+}
+
+TEST_F(IntakeTest, UnreadablePartsOfTheInputAreTheInstructorsProblemNeverSkipped) {
+  writeFile(input() / "anna/Lab/shaders/x.vert", kShader);
+  writeFile(input() / "anna/old/stale.vert", "stale");
+  writeFile(input() / "bernat/shaders/x.vert", kShader);
+  writeArchive(input() / "bernat/lab3.zip", ArchiveFormat::Zip, {fixtures::file("notes.txt", "notes")});
+  writeFile(input() / "carla/x.vert", kShader);
+  writeArchive(input() / "dani.zip", ArchiveFormat::Zip, {fixtures::file("x.vert", kShader)});
+  writeFile(input() / "Eva Puig_777_assignsubmission_file_x.vert", kShader);
+  writeFile(input() / "ferran/x.vert", kShader);
+  fs::create_directories(work());
+  testing_support::handOver(root());
+  const std::vector<fs::path> revoked = {input() / "anna/Lab/shaders", input() / "bernat/shaders", input() / "carla",
+                                         input() / "dani.zip", input() / "Eva Puig_777_assignsubmission_file_x.vert"};
+  for (const fs::path& path : revoked) fs::permissions(path, fs::perms::none);
+  const std::map<std::string, std::string> taken = takeInUnprivileged(input(), work(), root() / "report.txt");
+  for (const fs::path& path : revoked) fs::permissions(path, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read);
+
+  EXPECT_THAT(taken.at("ferran"), HasSubstr("ok\t"));
+  for (const auto& [id, path] : std::vector<std::pair<std::string, fs::path>>{
+           {"anna", input() / "anna/Lab/shaders"}, {"bernat", input() / "bernat/shaders"}, {"carla", input() / "carla"},
+           {"dani", input() / "dani.zip"}, {"777", input() / "Eva Puig_777_assignsubmission_file_x.vert"}}) {
+    EXPECT_THAT(taken.at(id), HasSubstr("problem\tinstructor: cannot read " + path.string() + " (Permission denied)"))
+        << id;
+    EXPECT_THAT(taken.at(id), HasSubstr("then run again with --resume")) << id;
+    EXPECT_THAT(taken.at(id), HasSubstr("| the grader could not read your submission: this is a problem of the "
+                                        "grading machine, not of your work"))
+        << id;
+  }
+}
+
+TEST_F(IntakeTest, AnIncidentalArchiveThatCannotBeUnpackedIsAWarningNotARefusal) {
+  writeFile(input() / "anna/shaders/x.vert", kShader);
+  writeFile(input() / "anna/empty.zip", "");
+  writeFile(input() / "anna/notes.zip", "these are my notes, not a zip");
+  const fs::path old = input() / "anna/old.tar.gz";
+  writeArchive(old, ArchiveFormat::TarGz, {fixtures::file("big.bin", fixtures::randomBytes(200000))});
+  fs::resize_file(old, fs::file_size(old) / 2);
+  writeFile(input() / "Pau Soler_555_assignsubmission_file_shader.vert", kShader);
+  writeFile(input() / "Pau Soler_555_assignsubmission_file_old.zip", fixtures::randomBytes(3000, 4));
+  const ClassIntake intake = takeInOk(input());
+  const Submission& anna = byId(intake, "anna");
+  EXPECT_FALSE(anna.refusal);
+  EXPECT_FALSE(anna.problem);
+  EXPECT_EQ(readFile(anna.folder / "shaders/x.vert"), kShader);
+  for (const char* name : {"empty.zip", "notes.zip", "old.tar.gz"})
+    EXPECT_THAT(text(anna.notes), HasSubstr("warning: could not unpack " + std::string(name) + " (")) << name;
+  EXPECT_THAT(text(anna.notes), HasSubstr("it is left out; if it holds your work, pack it again"));
+  EXPECT_FALSE(fs::exists(anna.folder / "old")) << "nothing half-unpacked is left to grade";
+  const Submission& pau = byId(intake, "555");
+  EXPECT_FALSE(pau.refusal);
+  EXPECT_EQ(readFile(pau.folder / "shader.vert"), kShader);
+}
+
+TEST_F(IntakeTest, AnEncryptedEntryIsSkippedNotTheWholeSubmission) {
+  fs::create_directories(input());
+  writeArchive(input() / "anna.zip", ArchiveFormat::Zip,
+               {fixtures::file("shaders/x.vert", kShader), fixtures::encryptedFile("notes.txt", "private")});
+  const ClassIntake intake = takeInOk(input());
+  const Submission& anna = byId(intake, "anna");
+  ASSERT_FALSE(anna.refusal) << *anna.refusal;
+  EXPECT_EQ(readFile(anna.folder / "shaders/x.vert"), kShader);
+  EXPECT_FALSE(fs::exists(anna.folder / "notes.txt"));
+  EXPECT_THAT(text(anna.notes),
+              HasSubstr("skipped the encrypted entry 'notes.txt' in anna.zip: it cannot be read without its password"));
+}
+
+TEST_F(IntakeTest, OneParticipantNumberUnderTwoNamesIsTwoStudentsEachOnTheirOwnFiles) {
+  writeFile(input() / "Anna Puig_123_assignsubmission_file_/anna.vert", "anna's");
+  writeFile(input() / "Bernat Soler_123_assignsubmission_file_/bernat.vert", "bernat's");
+  writeFile(input() / "Carla Mas_124_assignsubmission_file_/carla.vert", "carla's");
+  const ClassIntake intake = takeInOk(input());
+  EXPECT_THAT(ids(intake), ElementsAre("123", "123-2", "124"));
+  const Submission& anna = byId(intake, "123");
+  const Submission& bernat = byId(intake, "123-2");
+  EXPECT_EQ(anna.name, "Anna Puig");
+  EXPECT_EQ(bernat.name, "Bernat Soler");
+  EXPECT_EQ(readFile(anna.folder / "anna.vert"), "anna's");
+  EXPECT_FALSE(fs::exists(anna.folder / "bernat.vert"));
+  EXPECT_EQ(readFile(bernat.folder / "bernat.vert"), "bernat's");
+  for (const Submission* s : {&anna, &bernat}) {
+    ASSERT_TRUE(s->identityConflict);
+    EXPECT_THAT(*s->identityConflict,
+                HasSubstr("participant number 123 is on 2 students of the download ('Anna Puig' and 'Bernat Soler')"));
+  }
+  EXPECT_FALSE(byId(intake, "124").identityConflict);
+  const std::string notes = text(intake.notes);
+  EXPECT_EQ(notes.find("participant number 123"), notes.rfind("participant number 123")) << "told once:\n" << notes;
+}
+
+TEST_F(IntakeTest, AnEarlierRunsOutputFolderIsNotAStudent) {
+  writeFile(input() / "anna/x.vert", kShader);
+  writeFile(input() / "grader-results/run-manifest.json", "{}");
+  writeFile(input() / "grader-results/students/anna/report.txt", "10/10");
+  const ClassIntake intake = takeInOk(input());
+  EXPECT_THAT(ids(intake), ElementsAre("anna"));
+  EXPECT_THAT(text(intake.notes), HasSubstr("skipped 'grader-results': it holds run-manifest.json, so it is the "
+                                            "output folder of an earlier grader run"));
+}
+
+TEST_F(IntakeTest, NamesAreMadeValidUtf8Once) {
+  writeFile(input() / "Jos\xe9 Puig_12345_assignsubmission_file_/x.vert", kShader);
+  writeFile(input() / "caf\xe9/x.vert", kShader);
+  const ClassIntake intake = takeInOk(input());
+  EXPECT_EQ(byId(intake, "12345").name, "Jos\xEF\xBF\xBD Puig");
+  EXPECT_EQ(readFile(byId(intake, "caf\xEF\xBF\xBD").folder / "x.vert"), kShader);
+}
+
+TEST_F(IntakeTest, TheClassLimitStopsTakingInWithoutRefusingAnyone) {
+  fs::create_directories(input());
+  for (const char* name : {"anna.zip", "bernat.zip"})
+    writeArchive(input() / name, ArchiveFormat::Zip,
+                 {fixtures::file("x.vert", kShader), fixtures::file("data.bin", fixtures::randomBytes(700 << 10))});
+  const ClassIntake intake = takeInOk(input(), {.maxClassBytes = 1 << 20});
+  EXPECT_FALSE(byId(intake, "anna").problem);
+  const Submission& bernat = byId(intake, "bernat");
+  EXPECT_FALSE(bernat.refusal);
+  ASSERT_TRUE(bernat.problem);
+  EXPECT_EQ(bernat.problem->origin, FaultOrigin::Instructor);
+  EXPECT_THAT(bernat.problem->forInstructor,
+              HasSubstr("the class's unpacked files reached the class limit of 1 MiB (--max-class-mib)"));
+  EXPECT_THAT(bernat.problem->forInstructor, HasSubstr("raise --max-class-mib or grade the class in shards"));
+  EXPECT_FALSE(fs::exists(work() / "bernat"));
+  EXPECT_LE(intake.workBytes, 1u << 20);
+}
+
+TEST_F(IntakeTest, AWorkFolderThatCannotBeWrittenIsTheMachinesProblemNotARefusal) {
+  fs::create_directories(input());
+  writeArchive(input() / "anna.zip", ArchiveFormat::Zip,
+               {fixtures::file("x.vert", kShader), fixtures::file("data.bin", fixtures::randomBytes(2 << 20))});
+  // A child whose files may not grow past 1 MiB: writes fail as on a full disk (EFBIG here).
+  const fs::path report = root() / "report.txt";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit size{1 << 20, 1 << 20};
+    ::setrlimit(RLIMIT_FSIZE, &size);
+    Result<ClassIntake> intake = takeIn(input(), work(), {});
+    std::ofstream out(report);
+    if (!intake || intake->submissions.size() != 1) ::_exit(2);
+    const Submission& anna = intake->submissions.front();
+    out << (anna.refusal ? "refused: " + *anna.refusal : "") << "\n"
+        << (anna.problem ? std::string(faultOriginName(anna.problem->origin)) + ": " + anna.problem->forInstructor +
+                               " | " + anna.problem->forStudent
+                         : "no problem");
+    out.close();
+    ::_exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  const std::string told = readFile(report);
+  EXPECT_THAT(told, testing::StartsWith("\nmachine: cannot write "));
+  EXPECT_THAT(told, HasSubstr("(File too large): free some disk space (or give another --out), then run again"));
+  EXPECT_THAT(told, HasSubstr("| the grader could not unpack your submission (its disk was full): this is not a "
+                              "problem of your work"));
+  EXPECT_FALSE(fs::exists(work() / "anna"));
+}
+
+TEST_F(IntakeTest, TheWorkFolderIsEmptiedFirst) {
+  writeFile(work() / "left-the-class/x.vert", kShader);
+  writeFile(input() / "anna/x.vert", kShader);
+  (void)takeInOk(input());
+  EXPECT_FALSE(fs::exists(work() / "left-the-class"));
+}
+
+TEST_F(IntakeTest, OnlyTheWantedStudentsAreTakenIn) {
+  fs::create_directories(input());
+  for (const char* name : {"anna.zip", "bernat.zip"})
+    writeArchive(input() / name, ArchiveFormat::Zip, {fixtures::file("x.vert", kShader)});
+  Result<ClassIntake> intake = takeIn(input(), work(), {}, [](const std::string& id) { return id == "anna"; });
+  ASSERT_TRUE(intake.ok());
+  EXPECT_THAT(ids(*intake), ElementsAre("anna"));
+  EXPECT_FALSE(fs::exists(work() / "bernat"));
+}
+
+TEST_F(IntakeTest, AnOverLongNameGetsABoundedFolderAndANote) {
+  const std::string longName(200, 'n');
+  writeFile(input() / longName / "x.vert", kShader);
+  writeArchive(input() / longName / "lab3.zip", ArchiveFormat::Zip, {fixtures::file("y.vert", kShader)});
+  const ClassIntake intake = takeInOk(input());
+  const Submission& student = byId(intake, longName);
+  EXPECT_EQ(student.folder, work() / safeFileName(longName));
+  EXPECT_LE(student.folder.filename().string().size(), kMaxFileNameBytes);
+  EXPECT_TRUE(fs::exists(student.folder / "lab3/y.vert"));
+  EXPECT_THAT(text(intake.notes), HasSubstr("is not a safe folder name (too long"));
 }
 
 // --- Hashing what intake made ---------------------------------------------------------------------------

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
+
+#include "tests/unprivileged.h"
 
 namespace grader::locate {
 namespace {
@@ -94,6 +97,66 @@ TEST_F(LocateTest, AMissingPathIsAClearError) {
   Result<LocatedShader> r = locateVertexShader(root / "nope", globs);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.diagnostics()[0].message, "no such file or folder: " + (root / "nope").string());
+}
+
+/// findVertexShader run as a user the permissions apply to (tests/unprivileged.h): what it answered, as text.
+std::string findUnprivileged(const fs::path& submission, const std::vector<std::string>& globs) {
+  const fs::path report = submission.parent_path() / (submission.filename().string() + "-report.txt");
+  const int code = testing_support::runUnprivileged([&] {
+    const Location location = findVertexShader(submission, globs);
+    std::ofstream out(report);
+    if (location.unreadable)
+      out << "unreadable: " << faultOriginName(location.unreadable->origin) << ": " << location.unreadable->forInstructor
+          << " | " << location.unreadable->forStudent;
+    else if (location.shader)
+      out << "found: " << location.shader->displayPath;
+    else
+      out << "not found";
+    return 0;
+  });
+  EXPECT_EQ(code, 0);
+  std::ifstream in(report);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return text;
+}
+
+TEST_F(LocateTest, AnUnreadableFolderIsNeverSkippedIntoAnotherShader) {
+  touch("Lab3/shaders/basicLlumShader.vert");
+  touch("old/stale.vert");
+  testing_support::handOver(root);
+  fs::permissions(root / "Lab3/shaders", fs::perms::none);
+  const std::string answer = findUnprivileged(root, globs);
+  fs::permissions(root / "Lab3/shaders", fs::perms::owner_all);
+  EXPECT_THAT(answer, HasSubstr("unreadable: instructor: cannot read " + (root / "Lab3/shaders/").string() +
+                                " (Permission denied): the grader reads all of a submission to choose the shader"));
+  EXPECT_THAT(answer, HasSubstr("| the grader could not read all of your files ('Lab3/shaders/'): this is a problem "
+                                "of the grading machine, not of your work"));
+}
+
+TEST_F(LocateTest, AnUnreadableCandidateOrProjectSourceIsNeverSkipped) {
+  touch("Lab3/shaders/basicLlumShader.vert");
+  write("Lab3/MyGLWidget.cpp", widgetLoading("shaders/basicLlumShader.vert"));
+  testing_support::handOver(root);
+  for (const char* unreadable : {"Lab3/shaders/basicLlumShader.vert", "Lab3/MyGLWidget.cpp"}) {
+    fs::permissions(root / unreadable, fs::perms::none);
+    const std::string answer = findUnprivileged(root, globs);
+    fs::permissions(root / unreadable, fs::perms::owner_read | fs::perms::owner_write | fs::perms::others_read);
+    EXPECT_THAT(answer, HasSubstr("unreadable: instructor: cannot read " + (root / unreadable).string())) << unreadable;
+  }
+  // A file the locator never reads does not matter.
+  write("Lab3/build/moc_x.o", "object");
+  testing_support::handOver(root);
+  fs::permissions(root / "Lab3/build/moc_x.o", fs::perms::none);
+  EXPECT_EQ(findUnprivileged(root, globs), "found: Lab3/shaders/basicLlumShader.vert");
+}
+
+TEST_F(LocateTest, AnUnreadableSubmissionIsNotMissing) {
+  touch("Lab3/shaders/basicLlumShader.vert");
+  testing_support::handOver(root);
+  fs::permissions(root, fs::perms::none);
+  const std::string answer = findUnprivileged(root, globs);
+  fs::permissions(root, fs::perms::owner_all | fs::perms::others_read | fs::perms::others_exec);
+  EXPECT_THAT(answer, HasSubstr("unreadable: instructor: cannot read " + root.string()));
 }
 
 // --- What the project's sources name ---------------------------------------------------------------------
