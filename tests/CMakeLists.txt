@@ -4,8 +4,9 @@ include(GoogleTest)
 # Tests read data from the source tree through GRADER_SOURCE_DIR; nothing is copied into build/.
 # grader_test(NAME SOURCES... DEPS... [TIMEOUT seconds]): TIMEOUT replaces ctest's default per-test limit
 # (the presets' 300 s) for tests whose own hang guards are longer.
+# LABELS: ctest labels of its tests (ctest -L / -LE).
 function(grader_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -13,6 +14,9 @@ function(grader_test name)
   set(properties ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;LP_NUM_THREADS=0")
   if(ARG_TIMEOUT)
     list(APPEND properties TIMEOUT ${ARG_TIMEOUT})
+  endif()
+  if(ARG_LABELS)
+    list(APPEND properties LABELS "${ARG_LABELS}")
   endif()
   gtest_discover_tests(${name} PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -8,6 +8,14 @@ target_compile_definitions(e2e_test PRIVATE GRADER_EXE="$<TARGET_FILE:grader>")
 target_include_directories(e2e_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(e2e_test grader grader-worker)
 
+# Faults struck at random moments of a class run, then resumed (issue 13). Root only (it mounts a tmpfs, and runs
+# the grader as nobody): label fault-injection, about 2 minutes on the 2-core build machine.
+grader_test(fault_injection_test SOURCES fault_injection_test.cpp ${PROJECT_SOURCE_DIR}/tests/intake/archive_builder.cpp
+  DEPS grader_intake TIMEOUT 1800 LABELS fault-injection)
+target_compile_definitions(fault_injection_test PRIVATE GRADER_EXE="$<TARGET_FILE:grader>")
+target_include_directories(fault_injection_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(fault_injection_test grader grader-worker)
+
 # The HTML reports in a real headless browser (Debian's chromium, installed by scripts/install-deps.sh).
 grader_test(browser_test SOURCES browser_test.cpp ${PROJECT_SOURCE_DIR}/tests/intake/archive_builder.cpp
   DEPS grader_intake PkgConfig::OIIO)
