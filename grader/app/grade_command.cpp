@@ -246,6 +246,14 @@ int runGrade(const GradeOptions& options) {
     std::cout << report::classResultsJson(records, stamp);
   } else {
     std::cout << report::classTable(records) << "\n" << report::classSummaryText(summary, context);
+    std::vector<std::string> renamed;
+    for (const report::StudentRecord& r : records)
+      if (report::safeFileName(r.student.id) != r.student.id)
+        renamed.push_back(r.student.id + ": " + batch::studentFolder(r.student.id) + "/");
+    if (!renamed.empty()) {
+      std::cout << "\nreport folders not named as their student (the id is not a safe folder name):\n";
+      for (const std::string& item : renamed) std::cout << "  " << item << "\n";
+    }
     if (!attention.empty()) {
       std::cout << "\nneeds your attention (" << attention.size() << "):\n";
       for (const std::string& item : attention) std::cout << "  " << item << "\n";

@@ -234,13 +234,22 @@ TEST_F(OutsideFaults, AResumeWithOtherOptionsGradesAgainAsAFreshRunWould) {
   EXPECT_EQ(readFile(out() / "gradebook.csv"), readFile(out("fresh-ca") / "gradebook.csv"));
   ASSERT_EQ(grader.run(grade(classFolder(), out(), "--resume --lang ca")).exitCode, 0);
   EXPECT_EQ(manifestNumber(out(), "resumed"), 2);
+  // Each other option: nothing taken from the journal, and the outputs a fresh run with it gives.
   for (const std::string option : {"--timeout 30", "--memory-mib 1024"}) {
     ASSERT_EQ(grader.run(grade(classFolder(), out(), "--resume --lang ca " + option)).exitCode, 0) << option;
     EXPECT_EQ(manifestNumber(out(), "resumed"), 0) << option;
+    ASSERT_EQ(grader.run(grade(classFolder(), out("fresh"), "--lang ca " + option)).exitCode, 0) << option;
+    EXPECT_EQ(readFile(out() / "gradebook.csv"), readFile(out("fresh") / "gradebook.csv")) << option;
+    EXPECT_EQ(readFile(out() / "results.json"), readFile(out("fresh") / "results.json")) << option;
   }
-  const std::string withHtml = "grade " + shellQuote(classFolder().string()) + " -q --out " + shellQuote(out().string());
-  ASSERT_EQ(grader.run(withHtml + " --resume --lang ca").exitCode, 0);
+  const auto withHtml = [&](const fs::path& folder) {
+    return "grade " + shellQuote(classFolder().string()) + " -q --lang ca --out " + shellQuote(folder.string());
+  };
+  ASSERT_EQ(grader.run(withHtml(out()) + " --resume").exitCode, 0);
   EXPECT_EQ(manifestNumber(out(), "resumed"), 0) << "report.html is written: a report changes";
+  EXPECT_TRUE(fs::exists(out() / "students" / "anna" / "report.html"));
+  ASSERT_EQ(grader.run(withHtml(out("fresh"))).exitCode, 0);
+  EXPECT_EQ(readFile(out() / "results.json"), readFile(out("fresh") / "results.json"));
   EXPECT_THAT(readFile(out() / "run-manifest.json"),
               HasSubstr("\"options\": \"timeout=20 memory-mib=2048 lang=ca html=yes\""));
 }
@@ -301,6 +310,8 @@ TEST_F(OutsideFaults, NamesThatCollideOnceMadeSafeOrAreTooLongGetFoldersOfTheirO
   EXPECT_THAT(readFile(out() / "students" / "eva_x" / "report.txt"), HasSubstr("L is not normalised"));
   EXPECT_THAT(readFile(out() / "students" / safeFileName("eva\\x") / "report.txt"), HasSubstr("verdict: passed"));
   EXPECT_THAT(readFile(out() / "students" / safeFileName(longName) / "report.txt"), HasSubstr("verdict: passed"));
+  EXPECT_THAT(run.out, HasSubstr("report folders not named as their student (the id is not a safe folder name):\n"
+                                 "  eva\\x: students/" + safeFileName("eva\\x") + "/\n"));
   EXPECT_THAT(readFile(out() / "gradebook.csv"), HasSubstr("\r\n" + longName + "," + longName + ",10,10,"));
 }
 
