@@ -138,7 +138,7 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
     // writes the same bytes.
     Result<Done> written =
         writeStudentReports(out, studentFolder(job.student.id), setup, result, context, options.html);
-    const std::lock_guard<std::mutex> lock(shared.mutex);
+    std::unique_lock<std::mutex> lock(shared.mutex);
     if (!written) {
       if (!shared.failure) shared.failure = written.failure();
       return false;
@@ -149,7 +149,6 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
       return false;
     }
     graded = std::move(held).value();  // as --resume will read it: the same bytes either way
-    removeIntakeCopy(job, options);
     ++shared.gradedNow;
     shared.peakWorkerKiB = std::max(shared.peakWorkerKiB, result.workerEnvironment.peakResidentKiB);
     if (!result.workerEnvironment.glslangVersion.empty()) shared.glslangVersion = result.workerEnvironment.glslangVersion;
@@ -161,6 +160,8 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
     shared.progress.last = &*shared.records[index];
     if (onProgress) onProgress(shared.progress);
     shared.progress.last = nullptr;
+    lock.unlock();
+    removeIntakeCopy(job, options);  // journaled: the copy is no longer needed (outside the lock: it may be large)
     return true;
   };
 

@@ -690,7 +690,8 @@ Result<ClassIntake> takeInClassArchive(const fs::path& input, const fs::path& wo
     // taken in whole, and is not graded on what was.
     const std::size_t complete = outcome.damage ? outcome.completeEntries : listing->entries.size();
     std::set<const UnpackTarget*> incomplete;
-    if (outcome.damagedTarget != nullptr) incomplete.insert(outcome.damagedTarget);
+    // A listing cut short by the damage does not show the later entries: the student it was at may have had more.
+    if (listing->damage && outcome.damagedTarget != nullptr) incomplete.insert(outcome.damagedTarget);
     for (std::size_t e = complete; e < listing->entries.size(); ++e)
       if (const EntryRoute where = router(listing->entries[e].path); where.target) incomplete.insert(where.target);
     for (UnpackTarget& target : targets) {
