@@ -11,7 +11,10 @@ function(grader_test name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   grader_default_options(${name})
-  set(properties ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;LP_NUM_THREADS=0")
+  # One variable only: gtest_discover_tests splits a list value ("A=1;B=2") into separate arguments, which shifts
+  # every property after it (TIMEOUT, LABELS) out of place, so that ctest drops them. (LP_NUM_THREADS=0, once
+  # listed here too, never reached a test for that reason.)
+  set(properties ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
   if(ARG_TIMEOUT)
     list(APPEND properties TIMEOUT ${ARG_TIMEOUT})
   endif()
