@@ -96,6 +96,9 @@ Result<Done> writeStudentReports(const OutputFolder& out, const std::string& fol
     return written;
   if (!html) return out.removeFile(folder + "/report.html");
   Result<std::string> page = report::htmlReport(result, context, source, report::makePictures(setup, result));
+  // Pictures that could not be encoded are the grader's trouble, not a reason to stop the class: the page says
+  // everything else (as `check` does).
+  if (!page) page = report::htmlReport(result, context, source, {});
   if (!page) return page.failure();
   return out.writeFile(folder + "/report.html", *page);
 }

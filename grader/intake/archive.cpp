@@ -1,5 +1,7 @@
 #include "grader/intake/archive.h"
 
+#include "grader/core/file_name.h"
+
 #include <archive.h>
 #include <archive_entry.h>
 #include <fcntl.h>
@@ -351,7 +353,10 @@ UnpackOutcome unpackArchive(const fs::path& archive, std::string_view archiveNam
       continue;
     }
     const EntryPath path = parseEntryPath(rawName);
-    const EntryRoute where = route(path);
+    EntryRoute where = route(path);
+    // Every name written is valid UTF-8: a name in a legacy code page ("Iluminaci\xa2", from an old Windows zip
+    // tool) would not survive the way to the worker (its request is JSON).
+    for (std::string& part : where.path) part = validUtf8(part);
     if (!where.target) {
       if (std::optional<std::string> refused = pathRefusal(path, name))
         outcome.unrouted.push_back(warning(name, *refused));

@@ -212,6 +212,7 @@ std::vector<std::string> splitGeneric(const std::string& path) {
 /// A folder name beside an archive for its contents: its stem, or the stem with "-unpacked" when taken.
 std::vector<std::string> unpackFolderFor(const fs::path& root, const std::string& archiveRelative) {
   std::vector<std::string> parts = splitGeneric(archiveRelative);
+  for (std::string& part : parts) part = validUtf8(part);
   const std::string stem = archiveStem(parts.back());
   parts.back() = stem.empty() ? "unpacked" : stem;
   for (int attempt = 1;; ++attempt) {
@@ -348,7 +349,15 @@ bool copyRegularFile(const fs::path& from, const fs::path& to, UnpackTarget& tar
 struct FolderScan {
   std::vector<std::string> files;     ///< generic paths relative to the folder
   std::vector<std::string> archives;  ///< archives among them
+  bool validNames = true;             ///< every name in it is valid UTF-8
 };
+
+/// `relative` (generic) with each part made valid UTF-8: the name intake gives a copy.
+std::string utf8Path(const std::string& relative) {
+  std::string out;
+  for (const std::string& part : parseEntryPath(relative).parts) out += (out.empty() ? "" : "/") + validUtf8(part);
+  return out;
+}
 
 bool lexicallyWithin(const fs::path& path, const fs::path& folder) {
   const fs::path relative = path.lexically_normal().lexically_relative(folder.lexically_normal());
@@ -384,6 +393,7 @@ void scanInto(const fs::path& root, const std::string& relative, const std::stri
     if (target.stopped()) return;
     const std::string shown = relative.empty() ? entryName : relative + "/" + entryName;
     const fs::path full = root / shown;
+    scan.validNames = scan.validNames && isValidUtf8(entryName);
     if (++target.entries > target.limits.maxEntries) {
       target.refusal = overEntriesRefusal("the folder " + name, target.limits, shown);
       return;
@@ -476,7 +486,8 @@ Submission takeInFromDisk(const NamedStudent& named, const fs::path& workFolder,
     UnpackTarget counting;
     counting.limits = limits;
     const FolderScan scan = scanFolder(sources.front().diskPath, sources.front().name, counting);
-    if (counting.stopped() || scan.archives.empty()) {
+    // Taken as it is unless it holds archives to unpack, or names that are not UTF-8 (a copy gets valid ones).
+    if (counting.stopped() || (scan.archives.empty() && scan.validNames)) {
       submission.notes.insert(submission.notes.end(), counting.notes.begin(), counting.notes.end());
       submission.refusal = counting.problem ? std::nullopt : counting.refusal;
       submission.problem = counting.problem;
@@ -494,7 +505,7 @@ Submission takeInFromDisk(const NamedStudent& named, const fs::path& workFolder,
         const FolderScan scan = scanFolder(source.diskPath, source.name, target);
         for (const std::string& file : scan.files) {
           if (target.stopped()) break;
-          copyRegularFile(source.diskPath / file, target.root / file, target, file + " from " + source.name);
+          copyRegularFile(source.diskPath / file, target.root / utf8Path(file), target, file + " from " + source.name);
         }
         for (const std::string& archive : scan.archives)
           uploaded.push_back({source.diskPath / archive, archive, false});
@@ -521,7 +532,7 @@ Submission takeInFromDisk(const NamedStudent& named, const fs::path& workFolder,
         } else if (!ec &&
                    size > limits.maxSubmissionBytes - std::min(limits.maxSubmissionBytes, target.bytes)) {
           target.refusal = overBytesRefusal(named.student.name + "'s files", limits, source.name);
-        } else if (copyRegularFile(source.diskPath, target.root / source.fileName, target, source.name)) {
+        } else if (copyRegularFile(source.diskPath, target.root / utf8Path(source.fileName), target, source.name)) {
           target.bytes += ec ? 0 : size;
         }
         break;
@@ -598,8 +609,9 @@ struct ItemRoute {
   const Source* source = nullptr;
 };
 
+/// As unpackArchive writes it: valid UTF-8.
 std::string containerFileName(const Source& source) {
-  return ".intake-" + source.name;
+  return validUtf8(".intake-" + source.name);
 }
 
 /// The students `wanted` keeps (all when it is empty).

@@ -707,6 +707,34 @@ TEST_F(IntakeTest, NamesAreMadeValidUtf8Once) {
   EXPECT_EQ(readFile(byId(intake, "caf\xEF\xBF\xBD").folder / "x.vert"), kShader);
 }
 
+TEST_F(IntakeTest, FileNamesThatAreNotUtf8AreGivenValidOnesInACopy) {
+  // A zip made by an old Windows tool names "Iluminació" in code page 437 (0xA2), without the UTF-8 flag; a
+  // folder copied from a Latin-1 system names "Il·luminació" in Latin-1. The worker gets paths as JSON, where such
+  // bytes do not survive: intake's copy gives every name valid UTF-8.
+  fs::create_directories(input());
+  writeArchive(input() / "anna.zip", ArchiveFormat::Zip, {fixtures::file("IluminaciX/shaders/x.vert", kShader)});
+  std::string zip = readFile(input() / "anna.zip");
+  for (std::size_t at = zip.find("IluminaciX"); at != std::string::npos; at = zip.find("IluminaciX", at))
+    zip.replace(at, 10, "Iluminaci\xa2");
+  writeFile(input() / "anna.zip", zip);
+  writeFile(input() / "bernat" / "Il\xb7luminaci\xf3" / "shaders" / "x.vert", kShader);
+  writeFile(input() / "Carla Mas_5_assignsubmission_file_" / "caf\xe9.zip", "");  // an archive to leave out
+  writeFile(input() / "Carla Mas_5_assignsubmission_file_" / "x.vert", kShader);
+  fs::create_directories(input() / "Dani Roca_6_assignsubmission_file_");
+  writeArchive(input() / "Dani Roca_6_assignsubmission_file_" / "lab \xe9t\xe9.zip", ArchiveFormat::Zip,
+               {fixtures::file("shaders/x.vert", kShader)});
+  const ClassIntake intake = takeInOk(input());
+  for (const Submission& s : intake.submissions) {
+    EXPECT_FALSE(s.refusal) << s.id;
+    EXPECT_FALSE(s.problem) << s.id;
+    for (const std::string& path : listTree(s.folder)) EXPECT_TRUE(isValidUtf8(path)) << s.id << ": " << path;
+  }
+  EXPECT_EQ(readFile(byId(intake, "anna").folder / "Iluminaci\xEF\xBF\xBD/shaders/x.vert"), kShader);
+  EXPECT_TRUE(byId(intake, "bernat").copied);
+  EXPECT_EQ(readFile(byId(intake, "bernat").folder / "Il\xEF\xBF\xBDluminaci\xEF\xBF\xBD/shaders/x.vert"), kShader);
+  EXPECT_EQ(readFile(byId(intake, "6").folder / "lab \xEF\xBF\xBDt\xEF\xBF\xBD/shaders/x.vert"), kShader);
+}
+
 TEST_F(IntakeTest, TheClassLimitStopsTakingInWithoutRefusingAnyone) {
   fs::create_directories(input());
   for (const char* name : {"anna.zip", "bernat.zip"})
