@@ -1,5 +1,6 @@
 # One library per pipeline stage (DESIGN.md). Each depends only on core and on stages before it:
 # core -> scene -> model -> rubric -> intake -> locate -> glsl -> bind -> gl -> run -> compare -> diagnose -> score
+#      -> program (the program path: jail, project, build, run, observe, judge)
 #      -> sandbox (worker protocol, worker processes) -> pipeline (one submission) -> report -> batch (a class) -> app
 add_subdirectory(core)
 add_subdirectory(scene)
@@ -14,6 +15,7 @@ add_subdirectory(run)
 add_subdirectory(compare)
 add_subdirectory(diagnose)
 add_subdirectory(score)
+add_subdirectory(program)
 add_subdirectory(sandbox)
 add_subdirectory(pipeline)
 add_subdirectory(report)

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "grader/app/exit_codes.h"
-#include "grader/pipeline/grade_submission.h"
+#include "grader/pipeline/grade_program.h"
 #include "grader/report/formats.h"
 #include "grader/report/html_report.h"
 #include "grader/report/report.h"
@@ -54,7 +54,7 @@ int runCheck(const CheckOptions& options) {
   std::variant<Grading, ExitCode> prepared = prepareGrading(options.rubric);
   if (const ExitCode* failed = std::get_if<ExitCode>(&prepared)) return toInt(*failed);
   const Grading& grading = std::get<Grading>(prepared);
-  const pipeline::SubmissionResult result = pipeline::gradeSubmission(grading.setup, options.path);
+  const pipeline::SubmissionResult result = pipeline::gradeLab(grading.setup, options.path);
 
   const report::ReportContext context{grading.setup.rubric, grading.catalogue,
                                       reportLanguage(options.output, grading.setup.rubric)};

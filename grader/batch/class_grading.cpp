@@ -9,6 +9,7 @@
 #include "grader/batch/class_outputs.h"
 #include "grader/core/version.h"
 #include "grader/intake/submission_hash.h"
+#include "grader/pipeline/grade_program.h"
 
 namespace grader::batch {
 namespace {
@@ -31,7 +32,7 @@ pipeline::SubmissionResult gradeJob(const pipeline::GradingSetup& setup, const C
                                     sandbox::WorkerProcess& worker, int attempt) {
   if (job.refusal)
     return pipeline::submissionNotRun(setup, job.student.id, pipeline::Verdict::Refused, *job.refusal, job.notes);
-  pipeline::SubmissionResult result = pipeline::gradeSubmission(setup, job.folder, worker, attempt);
+  pipeline::SubmissionResult result = pipeline::gradeLab(setup, job.folder, worker, attempt);
   result.diagnostics.insert(result.diagnostics.begin(), job.notes.begin(), job.notes.end());
   return result;
 }

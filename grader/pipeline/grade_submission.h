@@ -13,6 +13,7 @@
 #include "grader/diagnose/fault_matching.h"
 #include "grader/diagnose/metamorphic.h"
 #include "grader/diagnose/terms.h"
+#include "grader/program/judge/outcome.h"
 #include "grader/rubric/rubric.h"
 #include "grader/scene/harness_scene.h"
 #include "grader/score/score.h"
@@ -81,6 +82,8 @@ struct SubmissionResult {
   bool machineFault = false;
   /// Times the worker ran this submission: 2 when a first timed-out or machine-fault run was retried.
   int attempts = 1;
+  /// When the rubric has [program]: what the program path did (grade_program.h).
+  std::optional<program::ProgramOutcome> program;
   // What varies from run to run: never part of a per-student result's content.
   double seconds = 0.0;           ///< wall clock for this submission
   sandbox::WorkerTimings workerTimings;

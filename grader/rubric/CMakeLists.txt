@@ -7,5 +7,5 @@ grader_embed_files(
         lab-3.1-lambert=${PROJECT_SOURCE_DIR}/rubrics/lab-3.1-lambert.toml)
 
 grader_stage(rubric
-  SOURCES rubric.cpp load.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_rubrics.cpp
+  SOURCES rubric.cpp load.cpp program_section.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_rubrics.cpp
   DEPS grader_core grader_model grader_scene tomlplusplus::tomlplusplus)

@@ -1,6 +1,7 @@
 #include "grader/rubric/load.h"
 
 #include "grader/rubric/builtin.h"
+#include "grader/rubric/program_section_load.h"
 #include "grader/scene/scenarios.h"
 
 #include <algorithm>
@@ -482,7 +483,7 @@ Result<Rubric> parseRubric(std::string_view text, const std::string& origin) {
   Rubric rubric;
   rubric.origin = origin;
   rubric.text = std::string(text);
-  r.onlyKeys(root, "", {"assignment", "files", "interface", "light", "scenarios", "criteria", "tolerances", "limits"});
+  r.onlyKeys(root, "", {"assignment", "files", "interface", "light", "scenarios", "criteria", "tolerances", "limits", "program"});
   readAssignment(r, root, rubric);
   readFiles(r, root, rubric);
   readInterface(r, root, rubric);
@@ -491,7 +492,10 @@ Result<Rubric> parseRubric(std::string_view text, const std::string& origin) {
   readCriteria(r, root, rubric);
   readTolerances(r, root, rubric);
   readLimits(r, root, rubric);
-  if (r.failed()) return Failure{r.take()};
+  Diagnostics diagnostics = r.take();
+  const Diagnostics program = readProgramSection(root, origin, rubric.program);
+  diagnostics.insert(diagnostics.end(), program.begin(), program.end());
+  if (hasErrors(diagnostics)) return Failure{std::move(diagnostics)};
   return rubric;
 }
 

@@ -57,6 +57,7 @@ const char* criterionCheckName(CriterionCheck check) {
     case CriterionCheck::Term: return "term";
     case CriterionCheck::FaultAbsent: return "fault-absent";
     case CriterionCheck::LightUniforms: return "light-uniforms";
+    case CriterionCheck::Program: return "program";
   }
   return "compiles";
 }

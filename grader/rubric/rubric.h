@@ -10,6 +10,7 @@
 #include "grader/core/scenario.h"
 #include "grader/core/tolerances.h"
 #include "grader/model/lighting_model.h"
+#include "grader/rubric/program_section.h"
 #include "grader/scene/harness_scene.h"
 #include "grader/scene/scenarios.h"
 
@@ -62,6 +63,7 @@ enum class CriterionCheck {
   Term,              ///< one lighting term (ambient, diffuse or specular) is right, on its own
   FaultAbsent,       ///< a named catalogue fault is not diagnosed
   LightUniforms,     ///< the light position and colour are uniforms the program sets, not constants
+  Program,           ///< a [program] criterion (rubric.program): judged by the program path, never by score
 };
 const char* criterionCheckName(CriterionCheck check);
 
@@ -122,6 +124,8 @@ struct Rubric {
   std::vector<Criterion> criteria;
   Tolerances tolerances;
   Limits limits;
+  /// [program]: the lab's C++ tasks, graded by building and running the student's Qt program (optional).
+  std::optional<ProgramSpec> program;
 
   const RoleSpec& spec(Role role) const { return roles[static_cast<std::size_t>(role)]; }
 };

@@ -87,6 +87,7 @@ CriterionResult evaluate(const rubric::Criterion& c, const Tolerances& tolerance
                          const Evidence& evidence) {
   CriterionResult r{c.id, c.title, c.check, 0.0, c.points, false, 0, 0, std::nullopt, "", {}};
   switch (c.check) {
+    case CriterionCheck::Program: return passOrFail(c, false, "judged by the program path");
     case CriterionCheck::Compiles: return passOrFail(c, true, "the shader compiles and links");
     case CriterionCheck::Interface:
       return passOrFail(c, true, "the shader has every input, uniform and output the harness needs");

@@ -1,0 +1,359 @@
+#include "grader/pipeline/grade_program.h"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <mutex>
+#include <sstream>
+
+#include "grader/program/build/build.h"
+#include "grader/program/jail/jail.h"
+#include "grader/program/judge/judge.h"
+#include "grader/program/observe/observation.h"
+#include "grader/program/project/project.h"
+#include "grader/program/run/run.h"
+
+namespace grader::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::size_t kMaxShaderFiles = 64;
+constexpr std::uintmax_t kMaxShaderFileBytes = 1u << 20;
+
+std::string readFile(const fs::path& file, std::uintmax_t limit) {
+  std::ifstream in(file, std::ios::binary);
+  std::string text(static_cast<std::size_t>(limit), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(limit));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return text;
+}
+
+std::string executableFolder() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string(".") : self.parent_path().string();
+}
+
+bool onPath(const char* tool) {
+  for (const char* dir : {"/usr/bin", "/bin", "/usr/local/bin"})
+    if (access((std::string(dir) + "/" + tool).c_str(), X_OK) == 0) return true;
+  return false;
+}
+
+ProgramTools findTools() {
+  ProgramTools tools;
+  const char* spy = std::getenv("GRADER_GL_SPY");
+  tools.spyLibrary = spy != nullptr && *spy != '\0' ? spy : executableFolder() + "/gl_spy.so";
+  std::vector<std::string> missing;
+  if (!onPath("qmake") || (!fs::exists("/usr/include/x86_64-linux-gnu/qt5/QtWidgets") && !fs::exists("/usr/include/qt5/QtWidgets")))
+    missing.emplace_back("Qt 5 (qtbase5-dev)");
+  if (!fs::exists("/usr/lib/x86_64-linux-gnu/libQt5OpenGL.so") && !fs::exists("/usr/lib/libQt5OpenGL.so"))
+    missing.emplace_back("Qt 5 OpenGL (libqt5opengl5-dev)");
+  if (!onPath("Xvfb")) missing.emplace_back("Xvfb (xvfb)");
+  if (!onPath("make") || !onPath("g++")) missing.emplace_back("make and g++ (build-essential)");
+  if (!fs::exists(tools.spyLibrary)) missing.push_back("the grader's GL spy (" + tools.spyLibrary + ")");
+  if (!missing.empty()) {
+    std::string list;
+    for (const std::string& m : missing) list += (list.empty() ? "" : ", ") + m;
+    tools.problem = "this machine lacks what the program criteria need: " + list +
+                    " (scripts/install-deps.sh installs them)";
+    return tools;
+  }
+  Result<program::Jail> jail = program::findJail();
+  if (!jail) tools.problem = jail.diagnostics().front().message;
+  return tools;
+}
+
+/// Every shader-like file of the submission, for knowing which one the program loaded.
+std::vector<std::pair<fs::path, std::string>> shaderFiles(const fs::path& submission) {
+  std::vector<std::pair<fs::path, std::string>> out;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(submission, fs::directory_options::none, ec), end; it != end && out.size() < kMaxShaderFiles;
+       it.increment(ec)) {
+    if (ec) break;
+    if (!it->is_regular_file() || it->is_symlink()) continue;
+    const std::string ext = it->path().extension().string();
+    if (ext != ".vert" && ext != ".frag" && ext != ".glsl" && ext != ".vs" && ext != ".fs" && ext != ".vsh" && ext != ".fsh") continue;
+    if (it->file_size(ec) > kMaxShaderFileBytes) continue;
+    out.emplace_back(it->path(), readFile(it->path(), kMaxShaderFileBytes));
+  }
+  return out;
+}
+
+std::vector<glm::dvec3> skeletonModelVertices(const fs::path& skeleton) {
+  std::vector<glm::dvec3> out;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(skeleton, ec), end; it != end; it.increment(ec)) {
+    if (ec || it->path().extension() != ".obj" || !it->is_regular_file()) continue;
+    std::istringstream in(readFile(it->path(), 64u << 20));
+    std::string line;
+    while (std::getline(in, line) && out.size() < 2000000) {
+      if (line.rfind("v ", 0) != 0) continue;
+      std::istringstream v(line.substr(2));
+      glm::dvec3 p;
+      if (v >> p.x >> p.y >> p.z) out.push_back(p);
+    }
+  }
+  return out;
+}
+
+/// A temporary work folder, removed with its object.
+struct WorkFolder {
+  fs::path path;
+  WorkFolder() {
+    std::error_code ec;
+    const fs::path base = fs::temp_directory_path(ec);
+    std::string pattern = ((ec ? fs::path("/tmp") : base) / "grader-program-XXXXXX").string();
+    if (mkdtemp(pattern.data()) != nullptr) path = pattern;
+  }
+  ~WorkFolder() {
+    std::error_code ec;
+    if (!path.empty()) fs::remove_all(path, ec);
+  }
+  WorkFolder(const WorkFolder&) = delete;
+  WorkFolder& operator=(const WorkFolder&) = delete;
+};
+
+/// "the program does not build: 3 errors, the first at MyGLWidget.cpp:42".
+std::string buildErrorSummary(const Diagnostics& diagnostics) {
+  std::size_t errors = 0;
+  std::string first;
+  for (const Diagnostic& d : diagnostics) {
+    if (d.severity != Severity::Error) continue;
+    if (errors++ == 0 && !d.where.file.empty())
+      first = d.where.file + (d.where.line > 0 ? ":" + std::to_string(d.where.line) : std::string());
+  }
+  std::string out = "the program does not build: " + std::to_string(errors) + (errors == 1 ? " error" : " errors");
+  if (!first.empty()) out += std::string(errors == 1 ? ", at " : ", the first at ") + first;
+  return out;
+}
+
+/// Joins the program criteria to the shader's result and settles the verdict and summary.
+void mergeProgram(SubmissionResult& result, std::vector<score::CriterionResult> criteria, const rubric::ProgramSpec& spec,
+                  std::optional<Verdict> notGraded, const std::string& reason) {
+  for (score::CriterionResult& c : criteria) {
+    result.score.points += c.points;
+    result.score.criteria.push_back(std::move(c));
+  }
+  result.score.maxPoints += spec.total;
+  std::size_t failed = 0;
+  for (const score::CriterionResult& c : result.score.criteria) failed += c.passed ? 0 : 1;
+  if (notGraded) {
+    if (isGraded(result.verdict)) {
+      result.verdict = *notGraded;
+      result.summary = reason;
+    } else {
+      result.summary += "; " + reason;
+    }
+    return;
+  }
+  if (result.verdict == Verdict::Passed || result.verdict == Verdict::Failed) {
+    result.verdict = failed == 0 ? Verdict::Passed : Verdict::Failed;
+    result.summary = failed == 0 ? "every criterion passed"
+                                 : std::to_string(failed) + " of " + std::to_string(result.score.criteria.size()) + " criteria failed";
+  }
+  if (!reason.empty()) result.summary += "; " + reason;
+}
+
+/// The shader graded as the program loaded it: its file when it is one of the submission's, else the globs'.
+SubmissionResult gradeShader(const GradingSetup& setup, const fs::path& submission, const fs::path& loadedFile,
+                             sandbox::WorkerProcess& worker, int attempt) {
+  SubmissionResult result = gradeSubmission(setup, loadedFile.empty() ? submission : loadedFile, worker, attempt);
+  if (!loadedFile.empty()) {
+    result.submission = submission.string();
+    result.shaderPath = loadedFile.lexically_relative(submission).generic_string();
+  }
+  return result;
+}
+
+bool diagnosedLightNotInEyeSpace(const SubmissionResult& result) {
+  if (!result.diagnosis || result.diagnosis->colour.matches.empty()) return false;
+  for (model::FaultId f : result.diagnosis->colour.matches.front().faults.list())
+    if (f == model::FaultId::LightNotInEyeSpace) return true;
+  return false;
+}
+
+}  // namespace
+
+const ProgramTools& programTools() {
+  static const ProgramTools tools = findTools();
+  return tools;
+}
+
+SubmissionResult gradeLab(const GradingSetup& setup, const fs::path& submission) {
+  sandbox::WorkerProcess worker(setup.workerExecutable, workerLimits(setup), setup.scene.vertexCount());
+  SubmissionResult result = gradeLab(setup, submission, worker);
+  if (result.attempts == 1 && result.machineFault) {
+    const double firstSeconds = result.seconds;
+    result = gradeLab(setup, submission, worker, 2);
+    result.seconds += firstSeconds;
+  }
+  worker.stop();
+  return result;
+}
+
+SubmissionResult gradeLab(const GradingSetup& setup, const fs::path& submission, sandbox::WorkerProcess& worker, int attempt) {
+  if (!setup.rubric.program) return gradeSubmission(setup, submission, worker, attempt);
+  const rubric::ProgramSpec& spec = *setup.rubric.program;
+  program::ProgramOutcome outcome;
+  const auto finish = [&](SubmissionResult result, std::vector<score::CriterionResult> criteria, std::optional<Verdict> notGraded,
+                          const std::string& reason) {
+    if (!outcome.reason.empty() && outcome.status != "graded")
+      result.diagnostics.push_back({notGraded ? Severity::Error : Severity::Error, {}, "program: " + outcome.reason, ""});
+    mergeProgram(result, std::move(criteria), spec, notGraded, reason);
+    result.program = std::move(outcome);
+    return result;
+  };
+
+  const ProgramTools& tools = programTools();
+  if (!tools.problem.empty()) {
+    outcome.status = "not-run";
+    outcome.reason = "the program criteria could not run: " + tools.problem;
+    return finish(gradeSubmission(setup, submission, worker, attempt), program::programNotRun(spec, "not run: " + tools.problem, false),
+                  Verdict::InternalError, outcome.reason);
+  }
+  Result<program::StudentProject> project = program::findStudentProject(submission);
+  if (!project) {
+    outcome.status = "no-project";
+    outcome.reason = project.diagnostics().front().message;
+    SubmissionResult result = gradeSubmission(setup, submission, worker, attempt);
+    result.diagnostics.insert(result.diagnostics.end(), project.diagnostics().begin(), project.diagnostics().end());
+    outcome.reason.clear();
+    return finish(std::move(result), program::programNotRun(spec, project.diagnostics().front().message, false), std::nullopt,
+                  "the program was not built");
+  }
+  const WorkFolder work;
+  if (work.path.empty()) {
+    outcome.status = "not-run";
+    outcome.reason = "the grader could not make a work folder for the program";
+    return finish(gradeSubmission(setup, submission, worker, attempt), program::programNotRun(spec, "not run: " + outcome.reason, false),
+                  Verdict::InternalError, outcome.reason);
+  }
+  Result<program::BuildTree> tree =
+      program::layOutBuildTree(*project, spec.skeleton, program::harnessMainSource(), tools.spyLibrary, work.path);
+  Result<program::Jail> jail = program::findJail();
+  if (!tree || !jail) {
+    outcome.status = "not-run";
+    outcome.reason = (!tree ? tree.diagnostics() : jail.diagnostics()).front().message;
+    return finish(gradeSubmission(setup, submission, worker, attempt), program::programNotRun(spec, "not run: " + outcome.reason, false),
+                  Verdict::InternalError, outcome.reason);
+  }
+  Result<program::BuildOutcome> built = program::buildProject(*jail, *tree, {spec.buildTimeoutSeconds, spec.memoryMiB, 2});
+  if (!built) {
+    outcome.status = "not-run";
+    outcome.reason = built.diagnostics().front().message;
+    return finish(gradeSubmission(setup, submission, worker, attempt), program::programNotRun(spec, "not run: " + outcome.reason, false),
+                  Verdict::InternalError, outcome.reason);
+  }
+  outcome.buildSeconds = built->seconds;
+  if (built->status != program::BuildStatus::Built) {
+    SubmissionResult result = gradeSubmission(setup, submission, worker, attempt);
+    result.diagnostics.insert(result.diagnostics.end(), project->notes.begin(), project->notes.end());
+    result.diagnostics.insert(result.diagnostics.end(), built->diagnostics.begin(), built->diagnostics.end());
+    if (built->status == program::BuildStatus::TimedOut) {
+      outcome.status = "build-timed-out";
+      char seconds[32];
+      std::snprintf(seconds, sizeof seconds, "%g", spec.buildTimeoutSeconds);
+      outcome.reason = std::string("your program took longer than ") + seconds + " s to build";
+      return finish(std::move(result), program::programNotRun(spec, outcome.reason, false), Verdict::TimedOut, outcome.reason);
+    }
+    outcome.status = "build-error";
+    const std::string summary = buildErrorSummary(built->diagnostics);
+    return finish(std::move(result), program::programNotRun(spec, summary, false), std::nullopt, summary);
+  }
+
+  program::RunOptions runOptions;
+  runOptions.timeoutSeconds = spec.runTimeoutSeconds;
+  runOptions.memoryMiB = spec.memoryMiB;
+  for (const auto& [grab, argument] : program::harnessScript(spec))
+    runOptions.script.push_back({grab ? program::ScriptStep::Kind::Grab : program::ScriptStep::Kind::Key, argument});
+  Result<program::RunOutcome> ran = program::runProgram(*jail, *tree, built->executable, runOptions);
+  if (!ran) {
+    outcome.status = "not-run";
+    outcome.reason = ran.diagnostics().front().message;
+    return finish(gradeSubmission(setup, submission, worker, attempt), program::programNotRun(spec, "not run: " + outcome.reason, true),
+                  Verdict::InternalError, outcome.reason);
+  }
+  outcome.runSeconds = ran->process.seconds;
+  const program::ProgramObservation observation = program::readObservation(ran->eventsFile, ran->spyLog);
+  for (const auto& [name, caption] :
+       std::vector<std::pair<std::string, std::string>>{{"initial", "as the program starts"},
+                                                        {"after-minus-x", "after " + spec.lightMinusXKey + " (the light towards -X)"},
+                                                        {"after-plus-x", "after " + spec.lightPlusXKey + " twice (the light towards +X)"},
+                                                        {"after-camera", "after the camera moved"}}) {
+    const fs::path png = ran->framesFolder / (name + ".png");
+    std::error_code ec;
+    if (fs::is_regular_file(png, ec) && fs::file_size(png, ec) < (8u << 20)) outcome.frames.push_back({name, caption, readFile(png, 8u << 20)});
+  }
+
+  // The vertex shader the program loaded, when it is a file of the submission.
+  program::JudgeContext context{setup.rubric, {}, skeletonModelVertices(spec.skeleton), std::nullopt, program::LightConvention::Unknown};
+  const std::vector<std::pair<fs::path, std::string>> files = shaderFiles(submission);
+  for (const auto& [path, text] : files) context.studentShaderSources.push_back(text);
+  fs::path loadedFile;
+  const std::vector<int> programs = program::studentPrograms(observation, context);
+  for (const program::LoadedProgram& p : observation.programs) {
+    if (std::find(programs.begin(), programs.end(), p.id) == programs.end()) continue;
+    for (const auto& [path, text] : files) {
+      program::JudgeContext one{setup.rubric, {text}, {}, std::nullopt, program::LightConvention::Unknown};
+      program::ProgramObservation single;
+      single.programs.push_back(p);
+      if (!program::studentPrograms(single, one).empty() && loadedFile.empty()) loadedFile = path;
+    }
+  }
+  outcome.loadedShader = loadedFile.empty() ? "" : loadedFile.lexically_relative(submission).generic_string();
+
+  if (!observation.events.done) {
+    SubmissionResult result = gradeShader(setup, submission, loadedFile, worker, attempt);
+    const std::string after = observation.events.lastStep.empty() ? "" : " (after " + observation.events.lastStep + ")";
+    std::string output = ran->process.output.size() > 2000 ? ran->process.output.substr(ran->process.output.size() - 2000) : ran->process.output;
+    if (!output.empty()) result.diagnostics.push_back({Severity::Note, {}, "the program's output: " + output, ""});
+    if (observation.events.noGlWidget) {
+      outcome.status = "no-gl-widget";
+      outcome.reason = "the program's MyForm has no QOpenGLWidget for the grader to look at";
+      return finish(std::move(result), program::programNotRun(spec, outcome.reason, true), std::nullopt, outcome.reason);
+    }
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%g", spec.runTimeoutSeconds);
+    if (ran->process.exit == program::JailExit::TimedOut || observation.events.noFirstFrame) {
+      outcome.status = "timed-out";
+      outcome.reason = !observation.events.firstFrame
+                           ? std::string("your program showed no frame within ") + (observation.events.noFirstFrame ? "15" : seconds) + " s"
+                           : std::string("your program stopped responding") + after + " and was stopped after " + seconds + " s";
+      return finish(std::move(result), program::programNotRun(spec, outcome.reason, true), Verdict::TimedOut, outcome.reason);
+    }
+    outcome.status = "crashed";
+    outcome.reason = "your program crashed" + after + ": " + program::describeJailExit(ran->process, spec.runTimeoutSeconds);
+    return finish(std::move(result), program::programNotRun(spec, outcome.reason, true), Verdict::Crashed, outcome.reason);
+  }
+
+  // The shader, graded as the program gives it its light.
+  SubmissionResult result = gradeShader(setup, submission, loadedFile, worker, attempt);
+  result.diagnostics.insert(result.diagnostics.begin(), project->notes.begin(), project->notes.end());
+  if (result.reference && result.reference->constants.position) context.shaderLightConstant = result.reference->constants.position;
+  if (isGraded(result.verdict) && result.diagnosis)
+    context.shaderSaysEye = diagnosedLightNotInEyeSpace(result) ? program::LightConvention::Eye : program::LightConvention::World;
+  const program::LightConvention convention = program::lightConvention(observation, context);
+  if (convention == program::LightConvention::Eye && setup.rubric.lightSpace == LightSpace::World) {
+    // The program gives the shader its light in eye space: the shader is graded for an eye-space light.
+    rubric::Rubric eye = setup.rubric;
+    eye.lightSpace = LightSpace::Eye;
+    const GradingSetup eyeSetup = makeGradingSetup(std::move(eye), setup.workerExecutable);
+    result = gradeShader(eyeSetup, submission, loadedFile, worker, attempt);
+    result.diagnostics.insert(result.diagnostics.begin(), project->notes.begin(), project->notes.end());
+    result.diagnostics.push_back({Severity::Note, {result.shaderPath, 0, 0},
+                                  "your program gives the shader the light in eye space (SCO): the shader was graded for a light "
+                                  "in eye space",
+                                  ""});
+  }
+  Diagnostics notes;
+  std::vector<score::CriterionResult> criteria = program::judgeProgram(observation, context, convention, notes);
+  result.diagnostics.insert(result.diagnostics.end(), notes.begin(), notes.end());
+  if (!outcome.loadedShader.empty() && outcome.loadedShader != result.shaderPath) {
+    result.diagnostics.push_back({Severity::Note, {outcome.loadedShader, 0, 0}, "this is the vertex shader your program loads", ""});
+  }
+  return finish(std::move(result), std::move(criteria), std::nullopt, "");
+}
+
+}  // namespace grader::pipeline
