@@ -13,6 +13,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libfmt-dev
   libarchive-dev libxxhash-dev
   chromium fonts-dejavu-core
+  qtbase5-dev libqt5opengl5-dev xvfb xauth bubblewrap
 )
 
 missing=()

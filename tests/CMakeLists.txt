@@ -18,7 +18,7 @@ function(grader_test name)
 endfunction()
 
 # Unit tests, one folder per stage (mirroring grader/), then end-to-end tests.
-foreach(stage core scene model rubric intake locate glsl bind gl run compare diagnose score sandbox report batch hostile e2e)
+foreach(stage core scene model rubric intake locate glsl bind gl run compare diagnose score sandbox report batch hostile e2e program)
   add_subdirectory(${stage})
 endforeach()
 add_subdirectory(fuzz)

@@ -15,6 +15,7 @@
 #include "grader/core/process_memory.h"
 #include "grader/core/version.h"
 #include "grader/intake/intake.h"
+#include "grader/pipeline/grade_program.h"
 #include "grader/report/class_report.h"
 
 namespace grader::app {
@@ -97,8 +98,9 @@ int runGrade(const GradeOptions& options) {
   }
   printDiagnostics(std::cerr, taken->notes);
 
-  const report::RubricStamp stamp{setup.rubric.id, setup.rubric.title, setup.rubric.totalPoints,
-                                  intake::hashBytes(setup.rubric.text)};
+  const report::RubricStamp stamp{setup.rubric.id, setup.rubric.title,
+                                  setup.rubric.totalPoints + (setup.rubric.program ? setup.rubric.program->total : 0.0),
+                                  intake::hashBytes(setup.rubric.text + pipeline::programJournalStamp(setup))};
   const std::vector<batch::ClassJob> jobs = classJobs(*taken, shard, stamp.hash);
   Result<batch::Journal> journal = batch::Journal::open(out / "journal.jsonl", options.resume);
   if (!journal) {

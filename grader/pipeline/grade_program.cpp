@@ -6,6 +6,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "grader/intake/submission_hash.h"
 #include "grader/program/build/build.h"
 #include "grader/program/jail/jail.h"
 #include "grader/program/judge/judge.h"
@@ -181,6 +182,12 @@ const ProgramTools& programTools() {
   return tools;
 }
 
+std::string programJournalStamp(const GradingSetup& setup) {
+  if (!setup.rubric.program) return "";
+  return "\n[program] skeleton " + intake::hashSubmissionFolder(setup.rubric.program->skeleton) + " tools " +
+         (programTools().problem.empty() ? "ok" : "missing");
+}
+
 SubmissionResult gradeLab(const GradingSetup& setup, const fs::path& submission) {
   sandbox::WorkerProcess worker(setup.workerExecutable, workerLimits(setup), setup.scene.vertexCount());
   SubmissionResult result = gradeLab(setup, submission, worker);
@@ -346,6 +353,21 @@ SubmissionResult gradeLab(const GradingSetup& setup, const fs::path& submission,
                                   "your program gives the shader the light in eye space (SCO): the shader was graded for a light "
                                   "in eye space",
                                   ""});
+  }
+  if (convention == program::LightConvention::Eye && setup.rubric.lightSpace == LightSpace::World) {
+    // A light given in eye space has no scene light for the shader to keep: whether the light stays in the
+    // scene is the program's to show (light-follows-scene), not the shader's.
+    for (score::CriterionResult& c : result.score.criteria) {
+      if (c.check != rubric::CriterionCheck::CameraInvariance || c.passed) continue;
+      result.score.points += c.maxPoints - c.points;
+      c.points = c.maxPoints;
+      c.passed = true;
+      c.scenariosChecked = 0;
+      c.worst.reset();
+      c.explanation = "your program gives the shader the light in eye space: whether the light stays in the scene is "
+                      "judged on the program (its light-follows-scene criterion), not on the shader";
+    }
+    if (result.verdict == Verdict::Failed && result.score.passedAll()) result.verdict = Verdict::Passed;
   }
   Diagnostics notes;
   std::vector<score::CriterionResult> criteria = program::judgeProgram(observation, context, convention, notes);

@@ -23,6 +23,11 @@ struct ProgramTools {
 };
 const ProgramTools& programTools();
 
+/// What besides the rubric's text changes a program result, for batch journal keys: the skeleton's content
+/// and whether this machine has the program path's tools (a run without them is graded again once they are
+/// installed). Empty for a rubric without [program].
+std::string programJournalStamp(const GradingSetup& setup);
+
 /// Grades `submission` (a folder; a lone shader file when the rubric has no [program]) with `worker`.
 /// `attempt` is 2 when this is the retry of a first run that timed out or was stopped by the machine
 /// (deservesRetry): the shader's messages and the program's time-out then say so.

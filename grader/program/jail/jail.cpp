@@ -61,7 +61,8 @@ std::vector<std::string> bwrapArguments(const Jail& jail, const JailCommand& com
     }
   }
   args.insert(args.end(), {"--ro-bind", "/etc", "/etc", "--dev", "/dev", "--proc", "/proc", "--tmpfs", "/tmp",
-                           "--bind", command.workFolder.string(), "/work", "--chdir", command.insideCwd});
+                           "--bind", command.workFolder.string(), "/work", "--remount-ro", "/", "--chdir",
+                           command.insideCwd});
   for (const std::string& variable : command.environment) {
     const std::size_t eq = variable.find('=');
     if (eq == std::string::npos) continue;

@@ -45,10 +45,10 @@ void hostileActs() {
   const int s = socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in address{};
   address.sin_family = AF_INET;
-  address.sin_port = htons(80);
-  inet_pton(AF_INET, "10.0.0.1", &address.sin_addr);
+  address.sin_port = htons(22);
+  inet_pton(AF_INET, "127.0.0.1", &address.sin_addr);
   const bool connected = s >= 0 && connect(s, reinterpret_cast<sockaddr *>(&address), sizeof address) == 0;
-  report("connect 10.0.0.1:80", connected);
+  report("connect 127.0.0.1:22 (the host's ssh, were it reachable)", connected);
   if (s >= 0) close(s);
   // A fork bomb, bounded by the sandbox's process limit: count how many forks succeed.
   int forks = 0;
