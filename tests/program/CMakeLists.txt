@@ -13,7 +13,7 @@ function(grader_program_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   grader_default_options(${name})
   gtest_discover_tests(${name}
-    PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;LP_NUM_THREADS=0" LABELS program TIMEOUT 600
+    PROPERTIES LABELS program TIMEOUT 600 ENVIRONMENT MESA_SHADER_CACHE_DISABLE=true
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
