@@ -212,6 +212,17 @@ SubmissionResult gradeLab(const GradingSetup& setup, const fs::path& submission,
     result.program = std::move(outcome);
     return result;
   };
+  // The grader or the machine failed the program (a work folder, the sandbox): the shader is graded, the
+  // grade left empty, and the submission graded again (deservesRetry).
+  const auto graderFailed = [&](const std::string& reason, bool built) {
+    outcome.status = "not-run";
+    outcome.reason = reason;
+    SubmissionResult result = finish(gradeSubmission(setup, submission, worker, attempt),
+                                     program::programNotRun(spec, "not run: " + reason, built), Verdict::InternalError, reason);
+    result.machineFault = true;
+    return result;
+  };
+  const std::string retried = attempt > 1 ? " (it was run twice, the second time alone)" : "";
 
   const ProgramTools& tools = programTools();
   if (!tools.problem.empty()) {
@@ -231,28 +242,13 @@ SubmissionResult gradeLab(const GradingSetup& setup, const fs::path& submission,
                   "the program was not built");
   }
   const WorkFolder work;
-  if (work.path.empty()) {
-    outcome.status = "not-run";
-    outcome.reason = "the grader could not make a work folder for the program";
-    return finish(gradeSubmission(setup, submission, worker, attempt), program::programNotRun(spec, "not run: " + outcome.reason, false),
-                  Verdict::InternalError, outcome.reason);
-  }
+  if (work.path.empty()) return graderFailed("the grader could not make a work folder for the program", false);
   Result<program::BuildTree> tree =
       program::layOutBuildTree(*project, spec.skeleton, program::harnessMainSource(), tools.spyLibrary, work.path);
   Result<program::Jail> jail = program::findJail();
-  if (!tree || !jail) {
-    outcome.status = "not-run";
-    outcome.reason = (!tree ? tree.diagnostics() : jail.diagnostics()).front().message;
-    return finish(gradeSubmission(setup, submission, worker, attempt), program::programNotRun(spec, "not run: " + outcome.reason, false),
-                  Verdict::InternalError, outcome.reason);
-  }
+  if (!tree || !jail) return graderFailed((!tree ? tree.diagnostics() : jail.diagnostics()).front().message, false);
   Result<program::BuildOutcome> built = program::buildProject(*jail, *tree, {spec.buildTimeoutSeconds, spec.memoryMiB, 2});
-  if (!built) {
-    outcome.status = "not-run";
-    outcome.reason = built.diagnostics().front().message;
-    return finish(gradeSubmission(setup, submission, worker, attempt), program::programNotRun(spec, "not run: " + outcome.reason, false),
-                  Verdict::InternalError, outcome.reason);
-  }
+  if (!built) return graderFailed(built.diagnostics().front().message, false);
   outcome.buildSeconds = built->seconds;
   if (built->status != program::BuildStatus::Built) {
     SubmissionResult result = gradeSubmission(setup, submission, worker, attempt);
@@ -262,7 +258,7 @@ SubmissionResult gradeLab(const GradingSetup& setup, const fs::path& submission,
       outcome.status = "build-timed-out";
       char seconds[32];
       std::snprintf(seconds, sizeof seconds, "%g", spec.buildTimeoutSeconds);
-      outcome.reason = std::string("your program took longer than ") + seconds + " s to build";
+      outcome.reason = std::string("your program took longer than ") + seconds + " s to build" + retried;
       return finish(std::move(result), program::programNotRun(spec, outcome.reason, false), Verdict::TimedOut, outcome.reason);
     }
     outcome.status = "build-error";
@@ -276,12 +272,7 @@ SubmissionResult gradeLab(const GradingSetup& setup, const fs::path& submission,
   for (const auto& [grab, argument] : program::harnessScript(spec))
     runOptions.script.push_back({grab ? program::ScriptStep::Kind::Grab : program::ScriptStep::Kind::Key, argument});
   Result<program::RunOutcome> ran = program::runProgram(*jail, *tree, built->executable, runOptions);
-  if (!ran) {
-    outcome.status = "not-run";
-    outcome.reason = ran.diagnostics().front().message;
-    return finish(gradeSubmission(setup, submission, worker, attempt), program::programNotRun(spec, "not run: " + outcome.reason, true),
-                  Verdict::InternalError, outcome.reason);
-  }
+  if (!ran) return graderFailed(ran.diagnostics().front().message, true);
   outcome.runSeconds = ran->process.seconds;
   const program::ProgramObservation observation = program::readObservation(ran->eventsFile, ran->spyLog);
   for (const auto& [name, caption] :
@@ -328,6 +319,7 @@ SubmissionResult gradeLab(const GradingSetup& setup, const fs::path& submission,
       outcome.reason = !observation.events.firstFrame
                            ? std::string("your program showed no frame within ") + (observation.events.noFirstFrame ? "15" : seconds) + " s"
                            : std::string("your program stopped responding") + after + " and was stopped after " + seconds + " s";
+      outcome.reason += retried;
       return finish(std::move(result), program::programNotRun(spec, outcome.reason, true), Verdict::TimedOut, outcome.reason);
     }
     outcome.status = "crashed";
