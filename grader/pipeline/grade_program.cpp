@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
+#include <regex>
 #include <mutex>
 #include <sstream>
 
@@ -66,18 +68,49 @@ ProgramTools findTools() {
   return tools;
 }
 
-/// Every shader-like file of the submission, for knowing which one the program loaded.
+/// The files a Qt resource file (.qrc) lists, as paths on disk (relative to the .qrc's folder, as rcc reads
+/// them); those outside the submission are left out.
+std::vector<fs::path> qrcFiles(const fs::path& qrc, const fs::path& submission) {
+  static const std::regex entry(R"(<file(?:\s+[^>]*)?>\s*([^<]+?)\s*</file>)");
+  const std::string text = readFile(qrc, kMaxShaderFileBytes);
+  std::vector<fs::path> out;
+  const fs::path root = fs::weakly_canonical(submission);
+  for (std::sregex_iterator it(text.begin(), text.end(), entry), end; it != end; ++it) {
+    std::error_code ec;
+    const fs::path file = fs::weakly_canonical(qrc.parent_path() / (*it)[1].str(), ec);
+    if (ec) continue;
+    const std::string relative = file.lexically_relative(root).generic_string();
+    if (relative.empty() || relative.rfind("..", 0) == 0) continue;
+    out.push_back(file);
+  }
+  return out;
+}
+
+/// Every shader-like file of the submission, for knowing which one the program loaded: the files with a
+/// shader's extension, and every file a .qrc lists (a resource is loaded by its name, whatever its extension).
 std::vector<std::pair<fs::path, std::string>> shaderFiles(const fs::path& submission) {
-  std::vector<std::pair<fs::path, std::string>> out;
+  std::vector<fs::path> candidates;
   std::error_code ec;
-  for (fs::recursive_directory_iterator it(submission, fs::directory_options::none, ec), end; it != end && out.size() < kMaxShaderFiles;
-       it.increment(ec)) {
+  for (fs::recursive_directory_iterator it(submission, fs::directory_options::none, ec), end; it != end; it.increment(ec)) {
     if (ec) break;
     if (!it->is_regular_file() || it->is_symlink()) continue;
     const std::string ext = it->path().extension().string();
-    if (ext != ".vert" && ext != ".frag" && ext != ".glsl" && ext != ".vs" && ext != ".fs" && ext != ".vsh" && ext != ".fsh") continue;
-    if (it->file_size(ec) > kMaxShaderFileBytes) continue;
-    out.emplace_back(it->path(), readFile(it->path(), kMaxShaderFileBytes));
+    if (ext == ".qrc") {
+      for (const fs::path& listed : qrcFiles(it->path(), submission)) candidates.push_back(listed);
+    } else if (ext == ".vert" || ext == ".frag" || ext == ".glsl" || ext == ".vs" || ext == ".fs" || ext == ".vsh" || ext == ".fsh") {
+      candidates.push_back(fs::weakly_canonical(it->path(), ec));
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  std::vector<std::pair<fs::path, std::string>> out;
+  const fs::path root = fs::weakly_canonical(submission, ec);
+  for (const fs::path& file : candidates) {
+    if (out.size() >= kMaxShaderFiles) break;
+    const fs::file_status status = fs::symlink_status(file, ec);
+    if (ec || !fs::is_regular_file(status) || fs::file_size(file, ec) > kMaxShaderFileBytes) continue;
+    // As the submission names it (the loaded file's path is reported relative to the submission).
+    out.emplace_back(submission / file.lexically_relative(root), readFile(file, kMaxShaderFileBytes));
   }
   return out;
 }
@@ -231,7 +264,7 @@ SubmissionResult gradeLab(const GradingSetup& setup, const fs::path& submission,
     return finish(gradeSubmission(setup, submission, worker, attempt), program::programNotRun(spec, "not run: " + tools.problem, false),
                   Verdict::InternalError, outcome.reason);
   }
-  Result<program::StudentProject> project = program::findStudentProject(submission);
+  Result<program::StudentProject> project = program::findStudentProject(submission, spec.skeleton);
   if (!project) {
     outcome.status = "no-project";
     outcome.reason = project.diagnostics().front().message;
@@ -244,12 +277,21 @@ SubmissionResult gradeLab(const GradingSetup& setup, const fs::path& submission,
   const WorkFolder work;
   if (work.path.empty()) return graderFailed("the grader could not make a work folder for the program", false);
   Result<program::BuildTree> tree =
-      program::layOutBuildTree(*project, spec.skeleton, program::harnessMainSource(), tools.spyLibrary, work.path);
+      program::layOutBuildTree(*project, spec.skeleton, program::harnessSource(), tools.spyLibrary, work.path);
   Result<program::Jail> jail = program::findJail();
   if (!tree || !jail) return graderFailed((!tree ? tree.diagnostics() : jail.diagnostics()).front().message, false);
   Result<program::BuildOutcome> built = program::buildProject(*jail, *tree, {spec.buildTimeoutSeconds, spec.memoryMiB, 2});
   if (!built) return graderFailed(built.diagnostics().front().message, false);
   outcome.buildSeconds = built->seconds;
+  if (built->status == program::BuildStatus::GraderFailed) {
+    SubmissionResult result = finish(gradeSubmission(setup, submission, worker, attempt),
+                                     program::programNotRun(spec, "not run: the grader's harness did not build with the project", false),
+                                     Verdict::InternalError,
+                                     "the grader's own sources did not build with the project (a problem of the grader, not of "
+                                     "the student's work): " + formatDiagnostic(built->diagnostics.front()));
+    result.diagnostics.insert(result.diagnostics.end(), built->diagnostics.begin(), built->diagnostics.end());
+    return result;
+  }
   if (built->status != program::BuildStatus::Built) {
     SubmissionResult result = gradeSubmission(setup, submission, worker, attempt);
     result.diagnostics.insert(result.diagnostics.end(), project->notes.begin(), project->notes.end());
@@ -309,7 +351,10 @@ SubmissionResult gradeLab(const GradingSetup& setup, const fs::path& submission,
     if (!output.empty()) result.diagnostics.push_back({Severity::Note, {}, "the program's output: " + output, ""});
     if (observation.events.noGlWidget) {
       outcome.status = "no-gl-widget";
-      outcome.reason = "the program's MyForm has no QOpenGLWidget for the grader to look at";
+      outcome.reason = observation.events.windows.empty()
+                           ? "the program showed no window within 15 s"
+                           : "the program showed no window with a QOpenGLWidget in it (it showed " + observation.events.windows.front() +
+                                 "): the grader drives the GL widget";
       return finish(std::move(result), program::programNotRun(spec, outcome.reason, true), std::nullopt, outcome.reason);
     }
     char seconds[32];
@@ -323,7 +368,13 @@ SubmissionResult gradeLab(const GradingSetup& setup, const fs::path& submission,
       return finish(std::move(result), program::programNotRun(spec, outcome.reason, true), Verdict::TimedOut, outcome.reason);
     }
     outcome.status = "crashed";
-    outcome.reason = "your program crashed" + after + ": " + program::describeJailExit(ran->process, spec.runTimeoutSeconds);
+    const std::string how = program::describeJailExit(ran->process, spec.runTimeoutSeconds);
+    if (ran->process.exit == program::JailExit::Exited)
+      outcome.reason = (observation.events.started ? "your program ended before the grader's keys were done" + after
+                                                   : std::string("your program ended before it made its QApplication")) +
+                       " (" + how + ")";
+    else
+      outcome.reason = "your program crashed" + after + ": " + how;
     return finish(std::move(result), program::programNotRun(spec, outcome.reason, true), Verdict::Crashed, outcome.reason);
   }
 

@@ -1,7 +1,8 @@
 # The program path (DESIGN.md): the student's Qt program built and run in a sandbox, its GL calls observed,
 # the lab's C++ tasks judged. One library per stage: project -> build -> run -> observe -> judge, over jail
-# (the bubblewrap sandbox). harness/ holds what goes into the student's program: the harness main (built into
-# the grader as text) and the GL spy (a preloaded shared object, gl_spy.so beside the grader).
+# (the bubblewrap sandbox). harness/ holds what goes into the student's program: the harness (a source built
+# into the grader as text and compiled into the student's program beside their own sources) and the GL spy (a
+# preloaded shared object, gl_spy.so beside the grader).
 
 grader_stage(program_jail SOURCES jail/jail.cpp DEPS grader_core)
 
@@ -9,7 +10,7 @@ grader_embed_files(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/harness_files.cpp
   HEADER grader/program/project/harness_source.h
   FUNCTION grader::program::harnessFiles
-  FILES harness_main.cpp=${CMAKE_CURRENT_SOURCE_DIR}/harness/harness_main.cpp)
+  FILES grader_harness.cpp=${CMAKE_CURRENT_SOURCE_DIR}/harness/harness.cpp)
 grader_stage(program_project SOURCES project/project.cpp ${CMAKE_CURRENT_BINARY_DIR}/harness_files.cpp DEPS grader_core)
 grader_stage(program_build SOURCES build/build.cpp DEPS grader_program_jail grader_program_project)
 grader_stage(program_run SOURCES run/run.cpp DEPS grader_program_jail grader_program_project)

@@ -162,7 +162,7 @@ TEST(BuildLog, ErrorsInTheStudentsTerms) {
       "/work/src/n1/Lab3/Model/model.h:12:1: error: expected ';' after class definition\n"
       "/usr/bin/ld: MyGLWidget.o: in function `f': undefined reference to `MyGLWidget::creaBuffers()'\n"
       "make: *** No rule to make target 'Extra.cpp', needed by 'Extra.o'.  Stop.\n";
-  const Diagnostics d = parseBuildLog(log, tree, "main.cpp");
+  const Diagnostics d = parseBuildLog(log, tree);
   ASSERT_EQ(d.size(), 4u);
   EXPECT_EQ(formatDiagnostic(d[0]).substr(0, 66), "MyGLWidget.cpp:42:3: error: 'espec' was not declared in this scope");
   EXPECT_EQ(d[1].where.file, "Lab3/Model/model.h");

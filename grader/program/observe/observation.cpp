@@ -88,7 +88,10 @@ ProgramObservation readObservation(const std::filesystem::path& eventsFile, cons
   ProgramObservation out;
   forEachLine(eventsFile, [&](const json& e) {
     const std::string event = str(e, "event");
-    if (event == "shown") out.events.shown = true;
+    if (event == "started") out.events.started = true;
+    else if (event == "window") {
+      if (e.contains("gl") && e.at("gl").is_null() && out.events.windows.size() < 8) out.events.windows.push_back(str(e, "class").substr(0, 100));
+    } else if (event == "shown") out.events.shown = true;
     else if (event == "first-frame") out.events.firstFrame = true;
     else if (event == "no-first-frame") out.events.noFirstFrame = true;
     else if (event == "no-gl-widget") out.events.noGlWidget = true;

@@ -54,7 +54,9 @@ struct Phase {
 
 /// How far the harness got.
 struct HarnessEvents {
-  bool shown = false;
+  bool started = false;       ///< the harness ran (the program's QApplication was made)
+  std::vector<std::string> windows;  ///< class names of the windows shown without a GL widget
+  bool shown = false;         ///< a window with a GL widget was shown
   bool firstFrame = false;
   bool noFirstFrame = false;  ///< the harness gave up waiting for it
   bool noGlWidget = false;

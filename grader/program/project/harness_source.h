@@ -7,7 +7,7 @@
 
 namespace grader::program {
 
-/// "harness_main.cpp": the main the student's program is built with.
+/// "grader_harness.cpp": the harness compiled into the student's program (grader/program/harness/harness.cpp).
 std::span<const EmbeddedFile> harnessFiles();
 
 }  // namespace grader::program

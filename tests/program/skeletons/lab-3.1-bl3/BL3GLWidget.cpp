@@ -1,0 +1,170 @@
+#include "BL3GLWidget.h"
+
+#include <cmath>
+
+BL3GLWidget::BL3GLWidget(QWidget *parent) : QOpenGLWidget(parent) { setFocusPolicy(Qt::StrongFocus); }
+
+BL3GLWidget::~BL3GLWidget() { delete program; }
+
+void BL3GLWidget::initializeGL() {
+  initializeOpenGLFunctions();
+  glClearColor(0.5, 0.7, 1.0, 1.0);
+  glEnable(GL_DEPTH_TEST);
+  carregaShaders();
+  creaBuffersModel();
+  creaBuffersTerraIParet();
+  iniEscena();
+  iniCamera();
+}
+
+void BL3GLWidget::iniEscena() {
+  centreEsc = glm::vec3(0, 0, 0);
+  radiEsc = std::sqrt(2.f * 2.f + 1.f * 1.f + 2.f * 2.f);
+}
+
+void BL3GLWidget::iniCamera() {
+  angleY = 0.0;
+  ra = 1.0;
+  fov = 2 * std::asin(1.f / 1.5f);
+  zn = radiEsc;
+  zf = radiEsc * 3;
+  projectTransform();
+  viewTransform();
+}
+
+void BL3GLWidget::paintGL() {
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glBindVertexArray(VAO_Terra);
+  modelTransformTerra();
+  glDrawArrays(GL_TRIANGLES, 0, 12);
+  glBindVertexArray(VAO_Model);
+  modelTransformModel();
+  glDrawArrays(GL_TRIANGLES, 0, patr.corners());
+  glBindVertexArray(0);
+}
+
+void BL3GLWidget::resizeGL(int w, int h) {
+  ra = float(w) / float(h);
+  projectTransform();
+}
+
+void BL3GLWidget::modelTransformModel() {
+  glm::mat4 TG = glm::translate(glm::mat4(1.f), glm::vec3(0, -0.4f, 0));
+  glUniformMatrix4fv(transLoc, 1, GL_FALSE, &TG[0][0]);
+}
+
+void BL3GLWidget::modelTransformTerra() {
+  glm::mat4 TG(1.f);
+  glUniformMatrix4fv(transLoc, 1, GL_FALSE, &TG[0][0]);
+}
+
+void BL3GLWidget::projectTransform() {
+  glm::mat4 Proj = glm::perspective(fov, ra, zn, zf);
+  glUniformMatrix4fv(projLoc, 1, GL_FALSE, &Proj[0][0]);
+}
+
+void BL3GLWidget::viewTransform() {
+  View = glm::translate(glm::mat4(1.f), glm::vec3(0, 0, -2 * radiEsc));
+  View = glm::rotate(View, 0.3f, glm::vec3(1, 0, 0));
+  View = glm::rotate(View, -angleY, glm::vec3(0, 1, 0));
+  View = glm::translate(View, -centreEsc);
+  glUniformMatrix4fv(viewLoc, 1, GL_FALSE, &View[0][0]);
+}
+
+void BL3GLWidget::keyPressEvent(QKeyEvent *event) {
+  makeCurrent();
+  switch (event->key()) {
+    case Qt::Key_Left:
+      angleY -= 0.3f;
+      viewTransform();
+      break;
+    case Qt::Key_Right:
+      angleY += 0.3f;
+      viewTransform();
+      break;
+    default:
+      event->ignore();
+      break;
+  }
+  update();
+}
+
+void BL3GLWidget::iniMaterialTerra() {
+  matAmbTerra = glm::vec3(0.2, 0.0, 0.2);
+  matDiffTerra = glm::vec3(0.8, 0.0, 0.8);
+  matSpecTerra = glm::vec3(0.0, 0.0, 0.0);
+  matShinTerra = 0;
+}
+
+void BL3GLWidget::creaBuffersModel() {
+  patr.load("./models/ninot.obj");
+  GLuint VBO[6];
+  glGenVertexArrays(1, &VAO_Model);
+  glBindVertexArray(VAO_Model);
+  glGenBuffers(6, VBO);
+  const std::vector<float> *data[6] = {&patr.VBO_vertices(), &patr.VBO_normals(), &patr.VBO_matamb(),
+                                        &patr.VBO_matdiff(), &patr.VBO_matspec(), &patr.VBO_matshin()};
+  const GLint locs[6] = {vertexLoc, normalLoc, matambLoc, matdiffLoc, matspecLoc, matshinLoc};
+  for (int i = 0; i < 6; ++i) {
+    glBindBuffer(GL_ARRAY_BUFFER, VBO[i]);
+    glBufferData(GL_ARRAY_BUFFER, sizeof(float) * data[i]->size(), data[i]->data(), GL_STATIC_DRAW);
+    glVertexAttribPointer(locs[i], i == 5 ? 1 : 3, GL_FLOAT, GL_FALSE, 0, 0);
+    glEnableVertexAttribArray(locs[i]);
+  }
+  glBindVertexArray(0);
+}
+
+void BL3GLWidget::creaBuffersTerraIParet() {
+  // The floor (y = -1) and the wall behind it (z = -2): two quads, 12 corners.
+  glm::vec3 posterra[12] = {
+      glm::vec3(-2.0, -1.0, 2.0), glm::vec3(2.0, -1.0, 2.0),   glm::vec3(-2.0, -1.0, -2.0),
+      glm::vec3(-2.0, -1.0, -2.0), glm::vec3(2.0, -1.0, 2.0),  glm::vec3(2.0, -1.0, -2.0),
+      glm::vec3(-2.0, -1.0, -2.0), glm::vec3(2.0, -1.0, -2.0), glm::vec3(-2.0, 1.0, -2.0),
+      glm::vec3(-2.0, 1.0, -2.0),  glm::vec3(2.0, -1.0, -2.0), glm::vec3(2.0, 1.0, -2.0)};
+  glm::vec3 n1(0, 1, 0), n2(0, 0, 1);
+  glm::vec3 normterra[12] = {n1, n1, n1, n1, n1, n1, n2, n2, n2, n2, n2, n2};
+  iniMaterialTerra();
+  glm::vec3 matamb[12], matdiff[12], matspec[12];
+  float matshin[12];
+  for (int i = 0; i < 12; ++i) {
+    matamb[i] = matAmbTerra;
+    matdiff[i] = matDiffTerra;
+    matspec[i] = matSpecTerra;
+    matshin[i] = matShinTerra;
+  }
+  glGenVertexArrays(1, &VAO_Terra);
+  glBindVertexArray(VAO_Terra);
+  GLuint VBO[6];
+  glGenBuffers(6, VBO);
+  const void *data[6] = {posterra, normterra, matamb, matdiff, matspec, matshin};
+  const GLsizeiptr sizes[6] = {sizeof posterra, sizeof normterra, sizeof matamb, sizeof matdiff, sizeof matspec, sizeof matshin};
+  const GLint locs[6] = {vertexLoc, normalLoc, matambLoc, matdiffLoc, matspecLoc, matshinLoc};
+  for (int i = 0; i < 6; ++i) {
+    glBindBuffer(GL_ARRAY_BUFFER, VBO[i]);
+    glBufferData(GL_ARRAY_BUFFER, sizes[i], data[i], GL_STATIC_DRAW);
+    glVertexAttribPointer(locs[i], i == 5 ? 1 : 3, GL_FLOAT, GL_FALSE, 0, 0);
+    glEnableVertexAttribArray(locs[i]);
+  }
+  glBindVertexArray(0);
+}
+
+void BL3GLWidget::carregaShaders() {
+  QOpenGLShader fs(QOpenGLShader::Fragment, this);
+  QOpenGLShader vs(QOpenGLShader::Vertex, this);
+  fs.compileSourceFile("shaders/basicLlumShader.frag");
+  vs.compileSourceFile("shaders/basicLlumShader.vert");
+  program = new QOpenGLShaderProgram(this);
+  program->addShader(&fs);
+  program->addShader(&vs);
+  program->link();
+  program->bind();
+  vertexLoc = glGetAttribLocation(program->programId(), "vertex");
+  normalLoc = glGetAttribLocation(program->programId(), "normal");
+  matambLoc = glGetAttribLocation(program->programId(), "matamb");
+  matdiffLoc = glGetAttribLocation(program->programId(), "matdiff");
+  matspecLoc = glGetAttribLocation(program->programId(), "matspec");
+  matshinLoc = glGetAttribLocation(program->programId(), "matshin");
+  transLoc = glGetUniformLocation(program->programId(), "TG");
+  projLoc = glGetUniformLocation(program->programId(), "proj");
+  viewLoc = glGetUniformLocation(program->programId(), "view");
+}

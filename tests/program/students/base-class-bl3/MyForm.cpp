@@ -1,0 +1,3 @@
+#include "MyForm.h"
+
+MyForm::MyForm(QWidget *parent) : QWidget(parent) { ui.setupUi(this); }

@@ -1,0 +1,11 @@
+#include "ui_MyForm.h"
+
+class MyForm : public QWidget {
+  Q_OBJECT
+
+ public:
+  MyForm(QWidget *parent = 0);
+
+ private:
+  Ui::MyForm ui;
+};
