@@ -38,33 +38,64 @@ std::string executableFolder() {
   return ec ? std::string(".") : self.parent_path().string();
 }
 
-bool onPath(const char* tool) {
-  for (const char* dir : {"/usr/bin", "/bin", "/usr/local/bin"})
-    if (access((std::string(dir) + "/" + tool).c_str(), X_OK) == 0) return true;
+/// The folders of the grader's PATH that the sandbox sees too (it shows the host's /usr and the merged-/usr
+/// links, nothing else): a tool found elsewhere could not run inside.
+std::vector<std::string> sandboxVisiblePath() {
+  std::vector<std::string> out;
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path != nullptr ? path : "");
+  std::string dir;
+  while (std::getline(dirs, dir, ':'))
+    if (dir.rfind("/usr/", 0) == 0 || dir == "/bin" || dir == "/sbin") out.push_back(dir);
+  return out;
+}
+
+bool onPath(const std::vector<std::string>& dirs, const char* tool) {
+  for (const std::string& dir : dirs)
+    if (access((dir + "/" + tool).c_str(), X_OK) == 0) return true;
   return false;
+}
+
+/// The first line a command prints, "" when it fails (run once per process, by the parent).
+std::string firstLineOf(const std::string& command) {
+  std::FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r");
+  if (pipe == nullptr) return "";
+  char line[256] = {0};
+  const bool read = std::fgets(line, sizeof line, pipe) != nullptr;
+  pclose(pipe);
+  std::string out = read ? line : "";
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
 }
 
 ProgramTools findTools() {
   ProgramTools tools;
   const char* spy = std::getenv("GRADER_GL_SPY");
   tools.spyLibrary = spy != nullptr && *spy != '\0' ? spy : executableFolder() + "/gl_spy.so";
+  const std::vector<std::string> dirs = sandboxVisiblePath();
   std::vector<std::string> missing;
-  if (!onPath("qmake") || (!fs::exists("/usr/include/x86_64-linux-gnu/qt5/QtWidgets") && !fs::exists("/usr/include/qt5/QtWidgets")))
-    missing.emplace_back("Qt 5 (qtbase5-dev)");
+  if (!onPath(dirs, "qmake") || (!fs::exists("/usr/include/x86_64-linux-gnu/qt5/QtWidgets") && !fs::exists("/usr/include/qt5/QtWidgets")))
+    missing.emplace_back("Qt 5 (qmake and its headers: qtbase5-dev)");
   if (!fs::exists("/usr/lib/x86_64-linux-gnu/libQt5OpenGL.so") && !fs::exists("/usr/lib/libQt5OpenGL.so"))
     missing.emplace_back("Qt 5 OpenGL (libqt5opengl5-dev)");
-  if (!onPath("Xvfb")) missing.emplace_back("Xvfb (xvfb)");
-  if (!onPath("make") || !onPath("g++")) missing.emplace_back("make and g++ (build-essential)");
+  if (!onPath(dirs, "Xvfb")) missing.emplace_back("Xvfb (xvfb)");
+  if (!onPath(dirs, "make") || !onPath(dirs, "g++")) missing.emplace_back("make and g++ (build-essential)");
   if (!fs::exists(tools.spyLibrary)) missing.push_back("the grader's GL spy (" + tools.spyLibrary + ")");
   if (!missing.empty()) {
     std::string list;
     for (const std::string& m : missing) list += (list.empty() ? "" : ", ") + m;
-    tools.problem = "this machine lacks what the program criteria need: " + list +
-                    " (scripts/install-deps.sh installs them)";
+    const char* path = std::getenv("PATH");
+    tools.problem = "this machine lacks what the program criteria need: " + list + " (looked for on PATH=" +
+                    (path != nullptr ? path : "") + "; scripts/install-deps.sh installs them)";
     return tools;
   }
   Result<program::Jail> jail = program::findJail();
-  if (!jail) tools.problem = jail.diagnostics().front().message;
+  if (!jail) {
+    tools.problem = jail.diagnostics().front().message;
+    return tools;
+  }
+  tools.versions = "Qt " + firstLineOf("qmake -query QT_VERSION") + ", " + firstLineOf("g++ -dumpfullversion") + ", " +
+                   firstLineOf(jail->bwrap + " --version");
   return tools;
 }
 
@@ -217,8 +248,12 @@ const ProgramTools& programTools() {
 
 std::string programJournalStamp(const GradingSetup& setup) {
   if (!setup.rubric.program) return "";
-  return "\n[program] skeleton " + intake::hashSubmissionFolder(setup.rubric.program->skeleton) + " tools " +
-         (programTools().problem.empty() ? "ok" : "missing");
+  const ProgramTools& tools = programTools();
+  std::ifstream spy(tools.spyLibrary, std::ios::binary);
+  const std::string spyBytes((std::istreambuf_iterator<char>(spy)), {});
+  return "\n[program] skeleton " + intake::hashSubmissionFolder(setup.rubric.program->skeleton) + " harness " +
+         intake::hashBytes(program::harnessSource()) + " spy " + intake::hashBytes(spyBytes) + " tools " +
+         (tools.problem.empty() ? "ok (" + tools.versions + ")" : "missing");
 }
 
 SubmissionResult gradeLab(const GradingSetup& setup, const fs::path& submission) {
@@ -249,9 +284,9 @@ SubmissionResult gradeLab(const GradingSetup& setup, const fs::path& submission,
   // grade left empty, and the submission graded again (deservesRetry).
   const auto graderFailed = [&](const std::string& reason, bool built) {
     outcome.status = "not-run";
-    outcome.reason = reason;
+    outcome.reason = "the program criteria could not run: " + reason;
     SubmissionResult result = finish(gradeSubmission(setup, submission, worker, attempt),
-                                     program::programNotRun(spec, "not run: " + reason, built), Verdict::InternalError, reason);
+                                     program::programNotRun(spec, outcome.reason, built), Verdict::InternalError, outcome.reason);
     result.machineFault = true;
     return result;
   };
@@ -261,7 +296,7 @@ SubmissionResult gradeLab(const GradingSetup& setup, const fs::path& submission,
   if (!tools.problem.empty()) {
     outcome.status = "not-run";
     outcome.reason = "the program criteria could not run: " + tools.problem;
-    return finish(gradeSubmission(setup, submission, worker, attempt), program::programNotRun(spec, "not run: " + tools.problem, false),
+    return finish(gradeSubmission(setup, submission, worker, attempt), program::programNotRun(spec, outcome.reason, false),
                   Verdict::InternalError, outcome.reason);
   }
   Result<program::StudentProject> project = program::findStudentProject(submission, spec.skeleton);

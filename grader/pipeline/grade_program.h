@@ -17,15 +17,18 @@
 namespace grader::pipeline {
 
 /// The program path's tools on this machine, found once per process; `problem` says what is missing.
+/// Qt 5, make and g++ and Xvfb are looked for on the grader's PATH, in the folders the sandbox sees (under
+/// /usr, /bin): a PATH without them is a machine without them.
 struct ProgramTools {
   std::string problem;     ///< empty when every tool is there
   std::string spyLibrary;  ///< the GL spy (gl_spy.so beside the grader, or $GRADER_GL_SPY)
+  std::string versions;    ///< "Qt 5.15.8, 12.2.0, bubblewrap 0.8.0" when every tool is there
 };
 const ProgramTools& programTools();
 
-/// What besides the rubric's text changes a program result, for batch journal keys: the skeleton's content
-/// and whether this machine has the program path's tools (a run without them is graded again once they are
-/// installed). Empty for a rubric without [program].
+/// What besides the rubric's text changes a program result, for batch journal keys: the skeleton's content,
+/// the harness and the GL spy the grader builds in, the tools' versions, and whether this machine has them
+/// at all (a run without them is graded again once they are installed). Empty for a rubric without [program].
 std::string programJournalStamp(const GradingSetup& setup);
 
 /// Grades `submission` (a folder; a lone shader file when the rubric has no [program]) with `worker`.

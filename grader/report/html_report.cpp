@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -23,7 +25,7 @@ table { border-collapse: collapse; margin: 0.5em 0; } td, th { padding: 0.3em 0.
 .ok { color: #23772a; font-weight: bold; } .bad { color: #b3261e; font-weight: bold; }
 .fault { border-left: 4px solid #b3261e; padding: 0.2em 1em; margin: 0.8em 0; background: #fafafa; }
 .pictures { display: flex; gap: 1em; flex-wrap: wrap; } figure { margin: 0; } figcaption { font-size: 0.9em; color: #555; }
-img { image-rendering: pixelated; border: 1px solid #ccc; }
+img { image-rendering: pixelated; border: 1px solid #ccc; } .frames img { image-rendering: auto; }
 pre.source { background: #f6f6f6; padding: 0.5em 0; overflow-x: auto; font-size: 0.9em; line-height: 1.35; }
 pre.source span.line { display: block; padding: 0 0.8em; white-space: pre; }
 pre.source span.line:target, pre.source span.marked { background: #ffe08a; }
@@ -49,6 +51,45 @@ std::string dataUri(const std::string& png) {
     out += i + 1 < png.size() ? kAlphabet[(n >> 6) & 63] : '=';
     out += '=';
   }
+  return out;
+}
+
+/// The width and height in a PNG's header; nullopt when `png` is not a PNG (the frames come from the
+/// student's sandbox: only what is one is embedded).
+std::optional<std::pair<std::uint32_t, std::uint32_t>> pngSize(const std::string& png) {
+  static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (png.size() < 24 || png.compare(0, 8, reinterpret_cast<const char*>(kSignature), 8) != 0 || png.compare(12, 4, "IHDR") != 0)
+    return std::nullopt;
+  const auto word = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(png[at + i]);
+    return v;
+  };
+  const std::uint32_t width = word(16), height = word(20);
+  if (width == 0 || height == 0 || width > 8192 || height > 8192) return std::nullopt;
+  return std::make_pair(width, height);
+}
+
+/// The program path's section: how far the program got, and the frames the harness grabbed from it.
+std::string programSection(const program::ProgramOutcome& program) {
+  std::string out = "<h2>Your program</h2>\n";
+  if (program.status != "graded" && !program.reason.empty()) out += "<p>" + escapeHtml(program.reason) + "</p>\n";
+  if (!program.loadedShader.empty())
+    out += "<p class=\"muted\">The vertex shader your program loads: " + escapeHtml(program.loadedShader) + "</p>\n";
+  std::string frames;
+  for (const program::ProgramFrame& frame : program.frames) {
+    auto size = pngSize(frame.png);
+    if (!size) continue;
+    // Shown at half size (the grabs are 512 x 512): four fit in a row.
+    if (size->first > 300) *size = {size->first / 2, size->second / 2};
+    frames += fmt::format("<figure><img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"your program {}\"><figcaption>{}</figcaption>"
+                          "</figure>\n",
+                          dataUri(frame.png), size->first, size->second, escapeHtml(frame.caption), escapeHtml(frame.caption));
+  }
+  if (!frames.empty())
+    out += "<p class=\"muted\">What your program drew, grabbed by the grader as it pressed the keys: the light should move "
+           "between the frames after the light keys, and stay where it was in the scene when the camera moves.</p>\n"
+           "<div class=\"pictures frames\">\n" + frames + "</div>\n";
   return out;
 }
 
@@ -199,6 +240,8 @@ Result<std::string> htmlReport(const pipeline::SubmissionResult& result, const R
                        p.comparison.pixelsOff, p.comparison.pixels, p.comparison.meanError, p.comparison.maxError,
                        std::isfinite(p.comparison.psnr) ? fmt::format("{:.1f} dB", p.comparison.psnr) : "infinite (identical)");
   }
+
+  if (result.program) out += programSection(*result.program);
 
   std::set<int> marked;
   for (const auto& [fault, line] : result.faultLines) marked.insert(line);

@@ -4,11 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imagebuf.h>
-
 #include <filesystem>
-#include <functional>
 
+#include "tests/e2e/browser.h"
 #include "tests/e2e/cli_runner.h"
 #include "tests/intake/archive_builder.h"
 
@@ -21,47 +19,6 @@ using testing::HasSubstr;
 using testing::Not;
 
 const fs::path kSamples = fs::path(GRADER_SOURCE_DIR) / "submissions-sample";
-
-struct Screenshot {
-  int exitCode = -1;
-  std::string console;  ///< chromium's log, console messages included
-  OIIO::ImageBuf image;
-};
-
-/// Opens `page` in headless chromium with a fresh profile and takes a screenshot of the top `height` pixels.
-Screenshot screenshot(const fs::path& page, const fs::path& work, int height) {
-  const fs::path png = work / (page.stem().string() + "-screenshot.png");
-  const fs::path log = work / "chromium.log";
-  const std::string command =
-      "chromium --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking "
-      "--disable-component-update --disable-sync --user-data-dir=" + shellQuote((work / "profile").string()) +
-      " --enable-logging=stderr --v=0 --hide-scrollbars --window-size=1100," + std::to_string(height) +
-      " --screenshot=" + shellQuote(png.string()) + " " + shellQuote("file://" + page.string()) + " >" +
-      shellQuote(log.string()) + " 2>&1";
-  Screenshot shot;
-  const int status = std::system(command.c_str());
-  shot.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  shot.console = readFile(log);
-  if (fs::exists(png)) {
-    shot.image.reset(png.string());
-    shot.image.read(0, 0, true, OIIO::TypeDesc::FLOAT);
-  }
-  return shot;
-}
-
-/// Pixels of the screenshot for which `match(r, g, b)` holds.
-std::size_t countPixels(const OIIO::ImageBuf& image, const std::function<bool(float, float, float)>& match) {
-  std::size_t count = 0;
-  for (OIIO::ImageBuf::ConstIterator<float> p(image); !p.done(); ++p)
-    count += match(p[0], p[1], p[2]) ? 1 : 0;
-  return count;
-}
-
-void expectNoConsoleError(const Screenshot& shot) {
-  EXPECT_EQ(shot.exitCode, 0) << shot.console;
-  for (const char* error : {"Uncaught", "SyntaxError", "ReferenceError", "Failed to load resource", "Not allowed to load"})
-    EXPECT_THAT(shot.console, Not(HasSubstr(error))) << shot.console;
-}
 
 class Browser : public testing::Test {
  protected:

@@ -24,3 +24,16 @@ grader_program_test(program_sandbox_test SOURCES sandbox_test.cpp DEPS grader_pr
 grader_program_test(program_golden_test SOURCES golden_test.cpp DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(program_golden_test PRIVATE GRADER_EXE="$<TARGET_FILE:grader>")
 add_dependencies(program_golden_test grader grader-worker gl_spy)
+
+# One ctest entry for the whole executable: its tests share one graded class (SetUpTestSuite), which a
+# ctest process per test would grade again for each.
+add_executable(program_batch_test batch_test.cpp ${PROJECT_SOURCE_DIR}/tests/intake/archive_builder.cpp)
+target_link_libraries(program_batch_test PRIVATE grader_pipeline grader_rubric grader_intake nlohmann_json::nlohmann_json
+                                                 PkgConfig::OIIO GTest::gmock GTest::gtest_main)
+target_compile_definitions(program_batch_test PRIVATE GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRADER_EXE="$<TARGET_FILE:grader>"
+                                                      GRADER_GL_SPY_PATH="$<TARGET_FILE:gl_spy>")
+target_include_directories(program_batch_test PRIVATE ${PROJECT_SOURCE_DIR})
+grader_default_options(program_batch_test)
+add_dependencies(program_batch_test grader grader-worker gl_spy)
+add_test(NAME program_batch_test COMMAND program_batch_test)
+set_tests_properties(program_batch_test PROPERTIES LABELS program TIMEOUT 1800 ENVIRONMENT MESA_SHADER_CACHE_DISABLE=true)

@@ -21,7 +21,7 @@ Result<RunOutcome> runProgram(const Jail& jail, const BuildTree& tree, const std
   command.workFolder = tree.root;
   command.insideCwd = tree.insideProjectDir;
   command.argv = {"/bin/sh", "-c", script, executable};
-  command.environment = {"PATH=/usr/bin:/bin",
+  command.environment = {"PATH=/usr/local/bin:/usr/bin:/bin",
                          "HOME=/tmp",
                          "XDG_RUNTIME_DIR=/tmp/xdg",
                          "LANG=C.UTF-8",
