@@ -1,8 +1,9 @@
 # The program path. Unit tests (no Qt, no sandbox): the rubric's [program] section, the project stage (whose
 # main() runs, the build tree), the build log parser, the observation reader and the judge on made-up
-# observations. Then, labelled "program" (they build and run Qt
-# programs in the sandbox, about 30 s a sample): the sandbox test and the golden tests over
-# tests/program/students/ through the real CLI. `ctest -L program` runs those alone, `-LE program` the rest.
+# observations. Then, labelled "program" (they build and run Qt programs in the sandbox, 30 s to a minute a
+# sample): the sandbox test, the golden tests over tests/program/students/ through the real CLI and the class
+# test (program_batch_test). `ctest -L program` runs those alone, `-LE program` the rest; the asan test
+# preset leaves them out.
 grader_test(program_unit_test SOURCES program_unit_test.cpp
   DEPS grader_program_judge grader_program_build grader_rubric)
 grader_test(program_project_test SOURCES project_test.cpp DEPS grader_program_project grader_program_build)
