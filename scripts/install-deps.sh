@@ -13,7 +13,8 @@ packages=(
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libfmt-dev
   libarchive-dev libxxhash-dev
   chromium fonts-dejavu-core
-  libxml2-utils python3
+  libxml2-utils python3 \
+  qtbase5-dev libqt5opengl5-dev xvfb xauth bubblewrap
 )
 
 missing=()

@@ -25,7 +25,7 @@ function(grader_test name)
 endfunction()
 
 # Unit tests, one folder per stage (mirroring grader/), then end-to-end tests.
-foreach(stage core moodle scene model rubric intake locate glsl bind gl run compare probe diagnose score sandbox report batch hostile e2e binding-stress)
+foreach(stage core moodle scene model rubric intake locate glsl bind gl run compare probe diagnose score sandbox report batch hostile e2e binding-stress program)
   add_subdirectory(${stage})
 endforeach()
 add_subdirectory(fuzz)

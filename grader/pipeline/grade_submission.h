@@ -23,6 +23,7 @@
 #include "grader/diagnose/metamorphic.h"
 #include "grader/diagnose/terms.h"
 #include "grader/probe/settings.h"
+#include "grader/program/judge/outcome.h"
 #include "grader/rubric/rubric.h"
 #include "grader/scene/harness_scene.h"
 #include "grader/score/score.h"
@@ -100,6 +101,8 @@ struct SubmissionResult {
   std::optional<OutsideFault> outsideFault;
   /// Times the worker ran this submission: 2 when a first timed-out or machine-fault run was retried.
   int attempts = 1;
+  /// When the rubric has [program]: what the program path did (grade_program.h).
+  std::optional<program::ProgramOutcome> program;
   // What varies from run to run: never part of a per-student result's content.
   double seconds = 0.0;           ///< wall clock for this submission
   sandbox::WorkerTimings workerTimings;
@@ -115,7 +118,7 @@ sandbox::WorkerLimits workerLimits(const GradingSetup& setup);
 SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesystem::path& submission,
                                  sandbox::WorkerProcess& worker, int attempt = 1);
 /// The same with a worker started for this submission alone (`grader check`). A run stopped for a reason of
-/// the machine (machineFault) is retried once with a new worker; a timed-out one is not (it ran alone
+/// the machine (outsideFault) is retried once with a new worker; a timed-out one is not (it ran alone
 /// already, and its budget is processor time, which the machine's load does not use up).
 SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesystem::path& submission);
 

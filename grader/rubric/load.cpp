@@ -1,6 +1,7 @@
 #include "grader/rubric/load.h"
 
 #include "grader/rubric/builtin.h"
+#include "grader/rubric/program_section_load.h"
 #include "grader/scene/scenarios.h"
 
 #include <algorithm>
@@ -568,7 +569,7 @@ Result<Rubric> parseRubric(std::string_view text, const std::string& origin) {
   rubric.origin = origin;
   rubric.text = std::string(text);
   r.onlyKeys(root, "", {"assignment", "files", "interface", "light", "scenarios", "criteria", "tolerances", "limits",
-                        "gradescope"});
+                        "gradescope", "program"});
   readAssignment(r, root, rubric);
   readFiles(r, root, rubric);
   readInterface(r, root, rubric);
@@ -578,7 +579,10 @@ Result<Rubric> parseRubric(std::string_view text, const std::string& origin) {
   readTolerances(r, root, rubric);
   readLimits(r, root, rubric);
   readGradescope(r, root, rubric);
-  if (r.failed()) return Failure{r.take()};
+  Diagnostics diagnostics = r.take();
+  const Diagnostics program = readProgramSection(root, origin, rubric.program);
+  diagnostics.insert(diagnostics.end(), program.begin(), program.end());
+  if (hasErrors(diagnostics)) return Failure{std::move(diagnostics)};
   return rubric;
 }
 

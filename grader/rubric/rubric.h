@@ -11,6 +11,7 @@
 #include "grader/core/tolerances.h"
 #include "grader/model/lighting_model.h"
 #include "grader/rubric/formula.h"
+#include "grader/rubric/program_section.h"
 #include "grader/scene/harness_scene.h"
 #include "grader/scene/scenarios.h"
 
@@ -79,6 +80,7 @@ enum class CriterionCheck {
   Term,              ///< one lighting term (ambient, diffuse or specular) is right, on its own
   FaultAbsent,       ///< a named catalogue fault is not diagnosed
   LightUniforms,     ///< the light position and colour are uniforms the program sets, not constants
+  Program,           ///< a [program] criterion (rubric.program): judged by the program path, never by score
 };
 const char* criterionCheckName(CriterionCheck check);
 
@@ -167,6 +169,8 @@ struct Rubric {
   Tolerances tolerances;
   Limits limits;
   GradescopeSettings gradescope;
+  /// [program]: the lab's C++ tasks, graded by building and running the student's Qt program (optional).
+  std::optional<ProgramSpec> program;
 
   const RoleSpec& spec(Role role) const { return roles[static_cast<std::size_t>(role)]; }
 };
