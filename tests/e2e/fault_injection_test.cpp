@@ -171,8 +171,8 @@ TEST_F(FaultInjection, AFullDiskIsNeverAStudentsGrade) {
   const CliRun full = grader.run(grade(classFolder, out, "--max-class-mib 64"));
   EXPECT_EQ(full.exitCode, 2) << full.err;
   const std::string gradebook = readFile(out / "gradebook.csv");
-  EXPECT_THAT(gradebook, HasSubstr("\r\nanna,anna,,10,")) << "an empty grade, not refused, not a zero";
-  EXPECT_THAT(gradebook, HasSubstr("\r\nbernat,bernat,10,10,"));
+  EXPECT_THAT(gradebook, HasSubstr("\nanna,anna,,10.00,")) << "an empty grade, not refused, not a zero";
+  EXPECT_THAT(gradebook, HasSubstr("\nbernat,bernat,10.00,10.00,"));
   EXPECT_THAT(full.out, HasSubstr("anna: cannot write " + (out / "intake").string()));
   EXPECT_THAT(full.out, HasSubstr("(No space left on device): free some disk space (or give another --out), then run "
                                   "again with --resume"));
@@ -212,7 +212,7 @@ TEST_F(FaultInjection, RandomFaultsDuringAClassRunNeverChangeTheGradebook) {
   ASSERT_EQ(reference.exitCode, 0) << reference.err;
   const std::string referenceGradebook = readFile(root() / "reference" / "gradebook.csv");
   const std::string referenceResults = readFile(root() / "reference" / "results.json");
-  ASSERT_THAT(referenceGradebook, HasSubstr("\r\nanna,anna,10,10,"));
+  ASSERT_THAT(referenceGradebook, HasSubstr("\nanna,anna,10.00,10.00,"));
 
   const fs::path disk = root() / "disk";
   const std::string mounted = mountTmpfs(disk, "24m");

@@ -51,9 +51,9 @@ void student(const fs::path& folder, const std::string& shader) {
 }
 
 std::string gradebookRow(const std::string& gradebook, const std::string& identifier) {
-  const std::size_t at = gradebook.find("\r\n" + identifier + ",");
+  const std::size_t at = gradebook.find("\n" + identifier + ",");
   if (at == std::string::npos) return "";
-  return gradebook.substr(at + 2, gradebook.find("\r\n", at + 2) - at - 2);
+  return gradebook.substr(at + 1, gradebook.find("\n", at + 1) - at - 1);
 }
 
 /// The value of a number field of run-manifest.json.
@@ -135,7 +135,7 @@ TEST_F(OutsideFaults, LinksPlantedInTheOutputFolderAreNeverFollowed) {
   const CliRun files = grader.run(grade(classFolder(), out("file-links")));
   EXPECT_EQ(files.exitCode, 0) << files.err;
   EXPECT_FALSE(fs::is_symlink(out("file-links") / "gradebook.csv")) << "the link is replaced, not written through";
-  EXPECT_THAT(readFile(out("file-links") / "gradebook.csv"), HasSubstr("\r\nanna,anna,10,10,"));
+  EXPECT_THAT(readFile(out("file-links") / "gradebook.csv"), HasSubstr("\nanna,anna,10.00,10.00,"));
 
   EXPECT_EQ(readFile(victim), "precious\n");
   EXPECT_EQ(intake::fixtures::listTree(elsewhere), std::vector<std::string>{"keep.txt"});
@@ -160,9 +160,9 @@ TEST_F(OutsideFaults, UnreadablePartsAreTheInstructorsToFixNotTheStudentsZero) {
   const CliRun run = grader.run(grade(classFolder(), out()));
   EXPECT_EQ(run.exitCode, 2) << run.err;
   const std::string gradebook = readFile(out() / "gradebook.csv");
-  EXPECT_THAT(gradebookRow(gradebook, "dani"), testing::StartsWith("dani,dani,10,10,"));
+  EXPECT_THAT(gradebookRow(gradebook, "dani"), testing::StartsWith("dani,dani,10.00,10.00,"));
   for (const char* id : {"anna", "bernat", "carla"}) {
-    EXPECT_THAT(gradebookRow(gradebook, id), testing::StartsWith(std::string(id) + "," + id + ",,10,"))
+    EXPECT_THAT(gradebookRow(gradebook, id), testing::StartsWith(std::string(id) + "," + id + ",,10.00,"))
         << "an empty grade, never a zero:\n" << gradebook;
   }
   // The instructor is told what to fix, by name; the student that it is not their work.
@@ -184,7 +184,7 @@ TEST_F(OutsideFaults, UnreadablePartsAreTheInstructorsToFixNotTheStudentsZero) {
   EXPECT_EQ(manifestNumber(out(), "resumed"), 1) << "only dani was taken from the journal";
   const std::string after = readFile(out() / "gradebook.csv");
   for (const char* id : {"anna", "bernat", "carla", "dani"})
-    EXPECT_THAT(gradebookRow(after, id), testing::StartsWith(std::string(id) + "," + id + ",10,10,")) << after;
+    EXPECT_THAT(gradebookRow(after, id), testing::StartsWith(std::string(id) + "," + id + ",10.00,10.00,")) << after;
 }
 
 // --- 5. A worker killed from outside -------------------------------------------------------------------------
@@ -208,8 +208,8 @@ TEST_F(OutsideFaults, AWorkerKilledFromOutsideIsNotTheStudentsCrash) {
   EXPECT_EQ(run.wait(kHangGuard), 2) << readFile(root() / "run.err");
   EXPECT_EQ(killed.size(), 2u) << "killed once, retried alone at the end, killed again";
   const std::string gradebook = readFile(out() / "gradebook.csv");
-  EXPECT_THAT(gradebookRow(gradebook, "a-correct"), testing::StartsWith("a-correct,a-correct,10,10,"));
-  EXPECT_THAT(gradebookRow(gradebook, "b-busy"), testing::StartsWith("b-busy,b-busy,,10,")) << gradebook;
+  EXPECT_THAT(gradebookRow(gradebook, "a-correct"), testing::StartsWith("a-correct,a-correct,10.00,10.00,"));
+  EXPECT_THAT(gradebookRow(gradebook, "b-busy"), testing::StartsWith("b-busy,b-busy,,10.00,")) << gradebook;
   const std::string report = readFile(out() / "students" / "b-busy" / "report.txt");
   EXPECT_THAT(report, HasSubstr("verdict: internal-error: the grading machine stopped the grader while it ran your "
                                 "shader: this is not a problem of your shader, and it will be graded again"));
@@ -292,9 +292,9 @@ TEST_F(OutsideFaults, TwoStudentsWithOneParticipantNumberAreEachGradedOnTheirOwn
   EXPECT_THAT(readFile(out() / "students" / "123" / "report.txt"), HasSubstr("verdict: passed"));
   EXPECT_THAT(readFile(out() / "students" / "123-2" / "report.txt"), HasSubstr("L is not normalised"));
   const std::string gradebook = readFile(out() / "gradebook.csv");
-  EXPECT_THAT(gradebook, HasSubstr("\r\nParticipant 123,Anna Puig,,10,"));
-  EXPECT_THAT(gradebook, HasSubstr("\r\nParticipant 123,Bernat Soler,,10,"));
-  EXPECT_THAT(gradebook, HasSubstr("\r\nParticipant 124,Carla Mas,10,10,"));
+  EXPECT_THAT(gradebook, HasSubstr("\n\"Participant 123\",\"Anna Puig\",,10.00,"));
+  EXPECT_THAT(gradebook, HasSubstr("\n\"Participant 123\",\"Bernat Soler\",,10.00,"));
+  EXPECT_THAT(gradebook, HasSubstr("\n\"Participant 124\",\"Carla Mas\",10.00,10.00,"));
   EXPECT_THAT(run.out, HasSubstr("123: participant number 123 is on 2 students of the download ('Anna Puig' and "
                                  "'Bernat Soler')"));
 }
@@ -312,7 +312,7 @@ TEST_F(OutsideFaults, NamesThatCollideOnceMadeSafeOrAreTooLongGetFoldersOfTheirO
   EXPECT_THAT(readFile(out() / "students" / safeFileName(longName) / "report.txt"), HasSubstr("verdict: passed"));
   EXPECT_THAT(run.out, HasSubstr("report folders not named as their student (the id is not a safe folder name):\n"
                                  "  eva\\x: students/" + safeFileName("eva\\x") + "/\n"));
-  EXPECT_THAT(readFile(out() / "gradebook.csv"), HasSubstr("\r\n" + longName + "," + longName + ",10,10,"));
+  EXPECT_THAT(readFile(out() / "gradebook.csv"), HasSubstr("\n" + longName + "," + longName + ",10.00,10.00,"));
 }
 
 // --- 12. The class's room on disk ------------------------------------------------------------------------------
@@ -330,12 +330,12 @@ TEST_F(OutsideFaults, TheClassLimitLeavesStudentsUngradedNotRefusedAndIntakeCopi
   EXPECT_EQ(limited.exitCode, 2);
   EXPECT_THAT(limited.out, HasSubstr("bernat: the class's unpacked files reached the class limit of 1 MiB "
                                      "(--max-class-mib)"));
-  EXPECT_THAT(gradebookRow(readFile(out() / "gradebook.csv"), "bernat"), testing::StartsWith("bernat,bernat,,10,"));
+  EXPECT_THAT(gradebookRow(readFile(out() / "gradebook.csv"), "bernat"), testing::StartsWith("bernat,bernat,,10.00,"));
   EXPECT_TRUE(fs::is_empty(out() / "intake")) << "the copy of a graded student is removed once journaled";
 
   const CliRun resumed = grader.run(grade(classFolder(), out(), "--resume --max-class-mib 8 --keep-intake"));
   EXPECT_EQ(resumed.exitCode, 0) << resumed.err;
-  EXPECT_THAT(gradebookRow(readFile(out() / "gradebook.csv"), "bernat"), testing::StartsWith("bernat,bernat,10,10,"));
+  EXPECT_THAT(gradebookRow(readFile(out() / "gradebook.csv"), "bernat"), testing::StartsWith("bernat,bernat,10.00,10.00,"));
   EXPECT_TRUE(fs::exists(out() / "intake" / "bernat" / "shaders" / "basicLlumShader.vert")) << "--keep-intake";
 }
 
@@ -348,7 +348,7 @@ TEST_F(OutsideFaults, ANameThatIsNotUtf8GivesTheSameBytesFromTheJournalAsFromARu
   student(classFolder() / "Anna Vidal_23456_assignsubmission_file_", wrongShader());
   ASSERT_EQ(grader.run(grade(classFolder(), out())).exitCode, 0);
   const std::string gradebook = readFile(out() / "gradebook.csv"), results = readFile(out() / "results.json");
-  EXPECT_THAT(gradebook, HasSubstr("\r\nParticipant 12345,Jos\xEF\xBF\xBD Puig,10,10,"));
+  EXPECT_THAT(gradebook, HasSubstr("\n\"Participant 12345\",\"Jos\xEF\xBF\xBD Puig\",10.00,10.00,"));
   fs::remove(out() / "gradebook.csv");
   fs::remove(out() / "results.json");
   ASSERT_EQ(grader.run(grade(classFolder(), out(), "--resume")).exitCode, 0);

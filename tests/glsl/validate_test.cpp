@@ -421,11 +421,12 @@ void main() {
 }
 )");
   ASSERT_TRUE(validation.compiled) << allDiagnostics(validation);
-  // A uniform struct is listed member by member, as the GL names them: each member the harness can drive.
+  // A uniform struct is listed member by member, as the GL names them: each member the harness can drive. A
+  // uniform array by its first element, as the GL names it: the harness drives a light array's first light.
   EXPECT_THAT(validation.interface.uniforms,
               ElementsAre(variable("light.position", GlslType::Vec3, "vec3", 4, true),
                           variable("light.colour", GlslType::Vec3, "vec3", 4, false),
-                          variable("weights", GlslType::Other, "float[4]", 5, true),
+                          variable("weights[0]", GlslType::Float, "float[4]", 5, true),
                           variable("tex", GlslType::Other, "sampler2D", 6, true),
                           variable("odd", GlslType::Other, "mat2x3", 7, true),
                           variable("size", GlslType::Other, "ivec2", 8, true)));

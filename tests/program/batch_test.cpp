@@ -6,6 +6,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cstdio>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -46,9 +48,9 @@ std::size_t lineCount(const fs::path& file) {
 
 /// "21", "19.5": a grade as the gradebook writes it.
 std::string gradeText(double points) {
-  std::ostringstream out;
-  out << points;
-  return out.str();
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", points);  // the gradebook's two decimals
+  return text;
 }
 
 class ProgramClass : public testing::Test {
@@ -86,7 +88,7 @@ TEST_F(ProgramClass, EveryStudentHasOneRecordWithTheGradeCheckGives) {
     // The golden test's `check` of the same project, with the same rubric.
     std::ifstream in(kProgramTests / "students" / s / "expected.json");
     const json expected = json::parse(in);
-    EXPECT_THAT(gradebook, HasSubstr("\r\n" + s + "," + s + "," + gradeText(expected.at("points").get<double>()) + ",21,"))
+    EXPECT_THAT(gradebook, HasSubstr("\n" + s + "," + s + "," + gradeText(expected.at("points").get<double>()) + ",21.00,"))
         << gradebook;
     const json report = json::parse(readFile(out("whole") / "students" / s / "report.json"));
     EXPECT_EQ(report.at("verdict"), expected.at("verdict")) << s;
@@ -181,7 +183,7 @@ TEST(ProgramTools, WithoutThemTheShaderIsGradedAndTheGradeIsLeftEmpty) {
   }
   EXPECT_EQ(run.exitCode, 2) << "a submission could not be graded: " << run.err;
   // The grade is empty, never 0.
-  EXPECT_THAT(readFile(root.path() / "out" / "gradebook.csv"), HasSubstr("\r\ncorrect,correct,,21,"));
+  EXPECT_THAT(readFile(root.path() / "out" / "gradebook.csv"), HasSubstr("\ncorrect,correct,,21.00,"));
   const json report = json::parse(readFile(root.path() / "out" / "students" / "correct" / "report.json"));
   EXPECT_EQ(report.at("verdict"), "internal-error");
   EXPECT_EQ(report.at("graded"), false);
