@@ -181,6 +181,60 @@ TEST(Binding, ANamedVariableOfAWrongTypeIsSaidAndLeftOpen) {
   EXPECT_THAT(b->open.uniforms, testing::Contains("posFocus"));
 }
 
+TEST(Binding, AFloatLightColourIsAGreyLight) {
+  ShaderInterface s = labInterface();
+  s.uniforms[5] = var("llumAmbient", GlslType::Float, 17);  // uniform float llumAmbient; the program sends 0.2
+  Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(b->of(Role::AmbientLight).kind, BindingKind::Uniform);
+  EXPECT_TRUE(b->lightConstants().greyAmbient);
+  EXPECT_FALSE(b->lightConstants().greyColour);
+  addBindingNotes(*b, "a.vert", {});
+  ASSERT_FALSE(b->notes.empty());
+  EXPECT_THAT(b->notes.back().message, HasSubstr("'llumAmbient' (the ambient light colour) is one float, a grey light"));
+  EXPECT_EQ(b->notes.back().where.line, 17);
+}
+
+TEST(Binding, AUniformArrayIsBoundByItsNameThroughItsFirstElement) {
+  ShaderInterface s = labInterface();
+  s.uniforms[3] = {"posFocus[0]", GlslType::Vec3, "vec3[1]", 15, true};
+  s.uniforms[4] = {"colFocus[0]", GlslType::Vec3, "vec3[1]", 16, true};
+  Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(b->of(Role::LightPosition).name, "posFocus[0]");
+  EXPECT_EQ(b->of(Role::LightPosition).evidence, Evidence::Name);
+  EXPECT_EQ(b->of(Role::LightColour).name, "colFocus[0]");
+  EXPECT_GT(nameHint(Role::LightPosition, "lightPos[0]"), 0.9);
+}
+
+TEST(Binding, AnExperimentAgainstWhatANamePlainlySaysIsGradedWithAWarning) {
+  ShaderInterface s = labInterface();
+  s.uniforms[4].name = "lightIntensity";    // used as the ambient light
+  s.uniforms[5].name = "ambientIntensity";  // used as the light colour
+  Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
+  ASSERT_TRUE(b.ok());
+  bindVariable(*b, s, Role::AmbientLight, "lightIntensity", Evidence::Experiment);
+  bindVariable(*b, s, Role::LightColour, "ambientIntensity", Evidence::Experiment);
+  addBindingNotes(*b, "a.vert", {});
+  std::vector<std::string> warnings;
+  for (const Diagnostic& d : b->notes)
+    if (d.severity == Severity::Warning) warnings.push_back(d.message);
+  EXPECT_THAT(warnings, testing::Contains(HasSubstr("'lightIntensity' is used as the ambient light colour")));
+  EXPECT_THAT(warnings, testing::Contains(HasSubstr("its name says the light colour")));
+  EXPECT_THAT(warnings, testing::Contains(HasSubstr("'ambientIntensity' is used as the light colour")));
+
+  // Names that agree with the experiment, or say nothing, warn of nothing.
+  ShaderInterface agreeing = labInterface();
+  agreeing.uniforms[4].name = "lightIntensity";
+  agreeing.uniforms[5].name = "u2";
+  Result<Binding> fine = bindInterface(agreeing, labRoles(), "a.vert");
+  ASSERT_TRUE(fine.ok());
+  bindVariable(*fine, agreeing, Role::LightColour, "lightIntensity", Evidence::Experiment);
+  bindVariable(*fine, agreeing, Role::AmbientLight, "u2", Evidence::Experiment);
+  addBindingNotes(*fine, "a.vert", {});
+  for (const Diagnostic& d : fine->notes) EXPECT_NE(d.severity, Severity::Warning) << d.message;
+}
+
 TEST(Binding, ExtraUniformsAndUnusedRolesAreReported) {
   ShaderInterface s = labInterface();
   s.uniforms.push_back(var("stripes", GlslType::Int, 20));
