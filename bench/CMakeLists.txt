@@ -32,7 +32,7 @@ grader_default_options(hostile_bench)
 # The program path (build + run + observe per student) and its share of a class run.
 # Run: build/default/bench/program_bench [class copies] [repetitions] [workers]
 add_executable(program_bench program_bench.cpp)
-target_link_libraries(program_bench PRIVATE grader_program_build grader_program_run grader_program_judge grader_rubric)
+target_link_libraries(program_bench PRIVATE grader_program_compile grader_program_run grader_program_judge grader_rubric)
 target_compile_definitions(program_bench PRIVATE GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRADER_EXE="$<TARGET_FILE:grader>"
                                                  GRADER_GL_SPY_PATH="$<TARGET_FILE:gl_spy>")
 add_dependencies(program_bench grader grader-worker gl_spy)

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "bench/measure.h"
-#include "grader/program/build/build.h"
+#include "grader/program/compile/build.h"
 #include "grader/program/jail/jail.h"
 #include "grader/program/judge/judge.h"
 #include "grader/program/observe/observation.h"

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "grader/intake/submission_hash.h"
-#include "grader/program/build/build.h"
+#include "grader/program/compile/build.h"
 #include "grader/program/jail/jail.h"
 #include "grader/program/judge/judge.h"
 #include "grader/program/observe/observation.h"

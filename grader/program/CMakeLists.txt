@@ -1,5 +1,5 @@
 # The program path (DESIGN.md): the student's Qt program built and run in a sandbox, its GL calls observed,
-# the lab's C++ tasks judged. One library per stage: project -> build -> run -> observe -> judge, over jail
+# the lab's C++ tasks judged. One library per stage: project -> compile (qmake + make) -> run -> observe -> judge, over jail
 # (the bubblewrap sandbox). harness/ holds what goes into the student's program: the harness (a source built
 # into the grader as text and compiled into the student's program beside their own sources) and the GL spy (a
 # preloaded shared object, gl_spy.so beside the grader).
@@ -12,7 +12,7 @@ grader_embed_files(
   FUNCTION grader::program::harnessFiles
   FILES grader_harness.cpp=${CMAKE_CURRENT_SOURCE_DIR}/harness/harness.cpp)
 grader_stage(program_project SOURCES project/project.cpp ${CMAKE_CURRENT_BINARY_DIR}/harness_files.cpp DEPS grader_core)
-grader_stage(program_build SOURCES build/build.cpp DEPS grader_program_jail grader_program_project)
+grader_stage(program_compile SOURCES compile/build.cpp DEPS grader_program_jail grader_program_project)
 grader_stage(program_run SOURCES run/run.cpp DEPS grader_program_jail grader_program_project)
 grader_stage(program_observe SOURCES observe/observation.cpp DEPS grader_core nlohmann_json::nlohmann_json)
 grader_stage(program_judge SOURCES judge/judge.cpp DEPS grader_program_observe grader_rubric grader_score glm::glm)

@@ -5,8 +5,8 @@
 # test (program_batch_test). `ctest -L program` runs those alone, `-LE program` the rest; the asan test
 # preset leaves them out.
 grader_test(program_unit_test SOURCES program_unit_test.cpp
-  DEPS grader_program_judge grader_program_build grader_rubric)
-grader_test(program_project_test SOURCES project_test.cpp DEPS grader_program_project grader_program_build)
+  DEPS grader_program_judge grader_program_compile grader_rubric)
+grader_test(program_project_test SOURCES project_test.cpp DEPS grader_program_project grader_program_compile)
 
 function(grader_program_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})

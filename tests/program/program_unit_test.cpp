@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "grader/program/build/build.h"
+#include "grader/program/compile/build.h"
 #include "grader/program/judge/judge.h"
 #include "grader/rubric/load.h"
 

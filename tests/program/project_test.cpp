@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "grader/program/build/build.h"
+#include "grader/program/compile/build.h"
 #include "grader/program/project/project.h"
 
 namespace grader::program {

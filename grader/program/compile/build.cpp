@@ -1,4 +1,4 @@
-#include "grader/program/build/build.h"
+#include "grader/program/compile/build.h"
 
 #include <algorithm>
 #include <fstream>
