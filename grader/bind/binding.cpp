@@ -573,6 +573,18 @@ void addBindingNotes(Binding& binding, const std::string& file, const NoteSettin
                                  "the shader.",
                              ""});
   }
+  if (binding.normalMatrixSpace == NormalMatrixSpace::World) {
+    const RoleBinding& b = binding.of(rubric::Role::NormalMatrix);
+    const RoleBinding& model = binding.of(rubric::Role::Model);
+    const std::string tg = model.kind == BindingKind::Uniform ? model.name : "TG";
+    const std::string formula = b.type == GlslType::Mat3 ? "inverse(transpose(mat3(" + tg + ")))"
+                                                         : "inverse(transpose(" + tg + "))";
+    binding.notes.push_back({Severity::Note, {file, b.line, 0},
+                             "your shader lights in world space, so '" + b.name + "' was driven with the world-space "
+                                 "normal matrix, " + formula + ": your program must send that one (with the "
+                                 "eye-space one, view included, your lighting would not match the reference)",
+                             ""});
+  }
   for (const std::string& input : binding.open.inputs)
     binding.notes.push_back({Severity::Note, {file, 0, 0},
                              "input '" + input + "' plays no role the harness knows (it tried): it reads as 0", ""});

@@ -76,8 +76,14 @@ struct OpenQuestions {
   bool empty() const { return inputs.empty() && uniforms.empty() && roles.empty() && outputs.empty(); }
 };
 
+/// Which normal matrix the harness sends a NormalMatrix uniform: the lab's, for lighting in eye space (the inverse
+/// transpose of view * TG), or the one a program that lights in world space sends (that of TG alone). The names
+/// cannot tell; probe/ settles it by experiment.
+enum class NormalMatrixSpace { Eye, World };
+
 struct Binding {
   std::vector<RoleBinding> roles;  ///< one per rubric::Role, in Role order
+  NormalMatrixSpace normalMatrixSpace = NormalMatrixSpace::Eye;
   std::vector<ExtraUniform> extraUniforms;
   std::vector<DerivedBinding> derived;  ///< the rubric's derived uniforms the shader declares
   Diagnostics notes;  ///< warnings and notes for the student (unused inputs, extra uniforms, ...)

@@ -5,6 +5,9 @@
 #include <map>
 #include <set>
 
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "grader/compare/compare.h"
 #include "grader/scene/scenarios.h"
 
@@ -30,6 +33,9 @@ constexpr double kLiteralPrior = 0.3;        ///< a literal, a macro
 /// How strongly a name must suggest a role for it to be bound by its name alone when no experiment explains
 /// the outputs.
 constexpr double kHintToBind = 0.7;
+/// Colours closer than this are alike (Search::sameColours): float arithmetic of the same expressions gives the
+/// same bits; this only absorbs a GL that reorders them.
+constexpr double kViewIndependence = 1e-6;
 
 /// One candidate answer to a question: bind a slot (an open variable) to a role, a role to a constant the
 /// shader holds, or nothing.
@@ -150,6 +156,7 @@ std::string runKey(const Binding& b) {
   for (const bind::RoleBinding& r : b.roles)
     if (r.kind == BindingKind::Attribute || r.kind == BindingKind::Uniform || r.kind == BindingKind::Output)
       key += std::string(rubric::roleKey(r.role)) + "=" + r.name + ";";
+  if (b.normalMatrixSpace == bind::NormalMatrixSpace::World) key += "normal-matrix-space=world;";
   return key;
 }
 
@@ -250,12 +257,58 @@ class Search {
 
   /// The binding `b` explains every probe of `probes` (colour), for the final check.
   Result<bool> explains(const Binding& b, const std::vector<Scenario>& probes) {
+    Result<Fit> fit = fitOf(b, probes);
+    if (!fit) return fit.failure();
+    return fit->all(probes.size());
+  }
+
+  /// How well `b` explains `probes` (colour).
+  Result<Fit> fitOf(const Binding& b, const std::vector<Scenario>& probes) {
     ++report_.experiments;
     Result<std::vector<run::CapturedScenario>> captured = runner_.run(b, probes);
     if (!captured) return captured.failure();
     Step step;
     step.probes = &probes;
-    return judge(b, *captured, step).all(probes.size());
+    return judge(b, *captured, step);
+  }
+
+  /// A NormalMatrix uniform is sent in eye space (the lab's), unless that does not explain the diffuse probes and
+  /// the shader lights in world space: with the world-space normal matrix (which does not depend on the view),
+  /// its diffuse shading does not depend on the view matrix at all, not even on a view that stretches space, and
+  /// the normal matrix changes it. An eye-space NormalMatrix would then be the only thing of its lighting that
+  /// the view reaches: normals in eye space against a light and vertex in world space, which no program means.
+  /// A shader that brings the product to eye space itself (mat3(view) * NormalMatrix * normal), or whose light
+  /// or vertex is in eye space, reads the view: it is graded with the lab's NormalMatrix, as its name promises.
+  Result<Binding> settleNormalMatrixSpace(Binding b, const std::vector<Scenario>& diffuseProbes) {
+    if (b.of(Role::NormalMatrix).kind != BindingKind::Uniform || b.normalMatrixSpace == bind::NormalMatrixSpace::World)
+      return b;
+    Result<std::vector<run::CapturedScenario>> eye = runner_.run(b, diffuseProbes);
+    if (!eye) return eye.failure();
+    ++report_.experiments;
+    Step step;
+    step.probes = &diffuseProbes;
+    if (judge(b, *eye, step).all(diffuseProbes.size())) return b;
+
+    Binding world = b;
+    world.normalMatrixSpace = bind::NormalMatrixSpace::World;
+    std::vector<Scenario> stretched = diffuseProbes;
+    for (const Scenario& s : diffuseProbes) {
+      stretched.push_back(s);
+      stretched.back().view = glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, 1.7, 0.6)) * s.view;
+    }
+    Result<std::vector<run::CapturedScenario>> inWorld = runner_.run(world, stretched);
+    if (!inWorld) return inWorld.failure();
+    ++report_.experiments;
+    const std::size_t output = outputIndex(b, runner_);
+    bool normalMatrixMatters = false, readsTheView = false;
+    for (std::size_t p = 0; p < diffuseProbes.size(); ++p) {
+      const std::vector<glm::dvec3>& asEye = (*eye)[p].colours[output];
+      const std::vector<glm::dvec3>& asWorld = (*inWorld)[p].colours[output];
+      const std::vector<glm::dvec3>& viewStretched = (*inWorld)[p + diffuseProbes.size()].colours[output];
+      normalMatrixMatters = normalMatrixMatters || !sameColours(asEye, asWorld);
+      readsTheView = readsTheView || !sameColours(asWorld, viewStretched);
+    }
+    return normalMatrixMatters && !readsTheView ? world : b;
   }
 
   /// Of the slots `settled` bound in this step, those the step's output does not depend on (setting them to
@@ -287,6 +340,18 @@ class Search {
   }
 
  private:
+  /// Colours alike up to float reordering; a NaN is alike only to a NaN.
+  static bool sameColours(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t v = 0; v < a.size(); ++v)
+      for (int c = 0; c < 3; ++c) {
+        const double x = a[v][c], y = b[v][c];
+        if (std::isnan(x) || std::isnan(y) ? std::isnan(x) != std::isnan(y) : !(std::abs(x - y) <= kViewIndependence || x == y))
+          return false;
+      }
+    return true;
+  }
+
   static bool samePositions(const std::vector<run::CapturedScenario>& a, const std::vector<run::CapturedScenario>& b) {
     for (std::size_t s = 0; s < a.size(); ++s)
       if (a[s].clipPositions != b[s].clipPositions) return false;
@@ -418,10 +483,22 @@ Result<bind::Binding> settleBinding(bind::Binding binding, const ShaderInterface
     if (reportOut != nullptr) *reportOut = report;
     return b;
   };
-  if (binding.open.empty()) return finish(std::move(binding));
+  const bool namedNormalMatrix = binding.of(Role::NormalMatrix).kind == BindingKind::Uniform;
+  if (binding.open.empty() && !namedNormalMatrix) return finish(std::move(binding));
   report.ran = true;
   const ProbeScenarios probes = makeProbeScenarios(base, settings);
   Search search(shader, runner, scene, settings, report);
+  if (namedNormalMatrix) {
+    Result<Binding> spaced = search.settleNormalMatrixSpace(std::move(binding), probes.diffuse);
+    if (!spaced) return spaced.failure();
+    binding = std::move(spaced).value();
+    if (binding.open.empty()) {
+      Result<bool> full = search.explains(binding, probes.full);
+      if (!full) return full.failure();
+      report.explained = *full;
+      return finish(std::move(binding));
+    }
+  }
 
   // The output colour: the one named, else each candidate in turn (by what its name suggests).
   std::vector<std::string> outputs = binding.open.outputs;
@@ -544,7 +621,10 @@ Result<bind::Binding> settleBinding(bind::Binding binding, const ShaderInterface
     }
     if (!fallback) fallback = std::move(b);
   }
-  return finish(std::move(*fallback));
+  // A normal matrix found by experiment (or by name, with other roles open) was tried in eye space only.
+  Result<Binding> spaced = search.settleNormalMatrixSpace(std::move(*fallback), probes.diffuse);
+  if (!spaced) return spaced.failure();
+  return finish(std::move(spaced).value());
 }
 
 Result<Diagnostics> toggleNotes(const bind::Binding& binding, ProgramRunner& runner, const Scenario& base,

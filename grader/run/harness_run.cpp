@@ -117,10 +117,12 @@ class BatchBuilder {
 
     // What the student's program would derive and send.
     const glm::dmat4 modelView = scenario.view * pose.model;
-    const glm::dmat4 normalMatrix4 = glm::inverse(glm::transpose(modelView));
-    addUniform(batch, Role::NormalMatrix, binding_.of(Role::NormalMatrix).type == GlslType::Mat3
-                                              ? gl::UniformValue(glm::mat3(glm::inverse(glm::transpose(glm::dmat3(modelView)))))
-                                              : gl::UniformValue(glm::mat4(normalMatrix4)));
+    const glm::dmat4 toLightingSpace =
+        binding_.normalMatrixSpace == bind::NormalMatrixSpace::World ? pose.model : modelView;
+    addUniform(batch, Role::NormalMatrix,
+               binding_.of(Role::NormalMatrix).type == GlslType::Mat3
+                   ? gl::UniformValue(glm::mat3(glm::inverse(glm::transpose(glm::dmat3(toLightingSpace)))))
+                   : gl::UniformValue(glm::mat4(glm::inverse(glm::transpose(toLightingSpace)))));
     addUniform(batch, Role::ModelView, glm::mat4(modelView));
     addUniform(batch, Role::ModelViewProjection, glm::mat4(scenario.projection * modelView));
     const glm::dvec3 lightEye = lightSpace_ == LightSpace::Eye

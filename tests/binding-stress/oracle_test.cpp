@@ -11,7 +11,7 @@
 //                                          attribute per vertex, or a uniform per object)
 //     proj view model modelView mvp        the scenario's matrices; modelView = view*model, mvp = proj*view*model
 //     normalMatrix                         inverse(transpose(view*model)) as the uniform's mat3 or mat4
-//     normalMatrixWorld                    inverse(transpose(mat3(model))), for shaders that light in world space
+//     normalMatrixWorld                    inverse(transpose(model)), the same for shaders that light in world space
 //     light.world light.eye                the scenario's light position in world / eye space (vec4: w = 1)
 //     light.colour light.ambient           the light colour / ambient light (vec4: a = 1)
 //     camera.world                         the camera position in world space
@@ -261,7 +261,8 @@ class Driver {
       else if (src == "mvp") value = glm::mat4(s.projection * modelView);
       else if (src == "normalMatrix" && in.type == "mat3") value = glm::mat3(glm::inverse(glm::transpose(glm::dmat3(modelView))));
       else if (src == "normalMatrix" && in.type == "mat4") value = glm::mat4(glm::inverse(glm::transpose(modelView)));
-      else if (src == "normalMatrixWorld") value = glm::mat3(glm::inverse(glm::transpose(glm::dmat3(pose.model))));
+      else if (src == "normalMatrixWorld" && in.type == "mat3") value = glm::mat3(glm::inverse(glm::transpose(glm::dmat3(pose.model))));
+      else if (src == "normalMatrixWorld" && in.type == "mat4") value = glm::mat4(glm::inverse(glm::transpose(pose.model)));
       else if (src == "light.world") value = vectorAs(lightWorld, in.type);
       else if (src == "light.eye") value = vectorAs(lightEye, in.type);
       else if (src == "light.colour") value = vectorAs(s.light.colour, in.type);

@@ -11,6 +11,8 @@
 #include <map>
 #include <optional>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "grader/rubric/load.h"
 #include "grader/scene/scenarios.h"
 
@@ -37,6 +39,10 @@ struct StudentNames {
   std::optional<glm::dvec3> ambientConstant;
   bool forgetsAmbient = false;  ///< a mistake: no ambient term
   std::string toggle;           ///< a bool uniform that, when 1, turns the colour black
+  std::string normalMatrix;     ///< a mat3 uniform N = normalMatrix * normal, as the lab's second method
+  bool viewAppliedToTheNormalMatrix = false;  ///< a mistake: N = mat3(view) * normalMatrix * normal
+  bool litInWorldSpace = false; ///< with normalMatrix: the shader lights in world space (its program sends the
+                                ///< normal matrix of TG alone, and the camera in world space in cameraPos)
   std::string output = "fcolor";
 };
 
@@ -73,6 +79,12 @@ class FakeStudentBackend : public gl::GlBackend {
         }
       return glm::dvec3(0.0);
     };
+    const auto mat3 = [&](const std::string& name) {
+      for (const gl::NamedUniform& u : batch.uniforms)
+        if (u.name == name)
+          if (const glm::mat3* m = std::get_if<glm::mat3>(&u.value)) return glm::dmat3(*m);
+      return glm::dmat3(0.0);
+    };
     const auto flag = [&](const std::string& name) {
       for (const gl::NamedUniform& u : batch.uniforms)
         if (u.name == name)
@@ -104,14 +116,26 @@ class FakeStudentBackend : public gl::GlBackend {
     // A student whose lighting uses a model-view matrix has no view matrix: its light is given in eye space.
     settings.lightSpace = n.modelView.empty() ? n.lightGivenIn : LightSpace::Eye;
 
+    // A student who lights in world space reads no view matrix in its lighting: only where the camera is.
+    // Lighting in a space moved to the camera, without turning, gives it the same colours.
+    Scenario lit = s;
+    if (n.litInWorldSpace) lit.view = glm::translate(glm::dmat4(1.0), -vec3("cameraPos"));
     gl::Capture capture;
     capture.vertexCount = batch.vertexCount;
     for (const std::string& varying : programs_.at(program)) {
       gl::CapturedVarying out{varying, varying == "gl_Position" ? 4 : 3, {}};
       for (int v = 0; v < batch.vertexCount; ++v) {
-        const model::ShadedVertex shaded = model::shadeVertex(at(n.vertex, v, 3), at(n.normal, v, 3), pose, s, settings);
+        glm::dvec3 normal = at(n.normal, v, 3);
+        if (!n.normalMatrix.empty()) {
+          // The model brings `normal` to its lighting space with the inverse transpose of view * TG; feed it the
+          // object normal that this student's N (normalMatrix * normal) stands for.
+          const glm::dmat3 viewed = n.viewAppliedToTheNormalMatrix ? glm::dmat3(s.view) : glm::dmat3(1.0);
+          normal = glm::transpose(glm::dmat3(lit.view * pose.model)) * (viewed * mat3(n.normalMatrix) * normal);
+        }
+        const model::ShadedVertex shaded = model::shadeVertex(at(n.vertex, v, 3), normal, pose, lit, settings);
+        const model::ShadedVertex placed = model::shadeVertex(at(n.vertex, v, 3), normal, pose, s, settings);
         if (varying == "gl_Position") {
-          for (int c = 0; c < 4; ++c) out.values.push_back(static_cast<float>(shaded.clipPosition[c]));
+          for (int c = 0; c < 4; ++c) out.values.push_back(static_cast<float>(placed.clipPosition[c]));
         } else {
           const glm::dvec3 colour = varying == n.output && !(n.toggle.size() && flag(n.toggle)) ? shaded.colour() : glm::dvec3(0.0);
           for (int c = 0; c < 3; ++c) out.values.push_back(static_cast<float>(colour[c]));
@@ -146,6 +170,8 @@ ShaderInterface interfaceOf(const StudentNames& n, std::vector<CodeConstant> cod
   if (!n.lightColourConstant) s.uniforms.push_back(var(n.lightColour, GlslType::Vec3));
   if (!n.ambientConstant && !n.forgetsAmbient) s.uniforms.push_back(var(n.ambient, GlslType::Vec3));
   if (!n.toggle.empty()) s.uniforms.push_back(var(n.toggle, GlslType::Bool));
+  if (!n.normalMatrix.empty()) s.uniforms.push_back(var(n.normalMatrix, GlslType::Mat3));
+  if (n.litInWorldSpace) s.uniforms.push_back(var("cameraPos", GlslType::Vec3));
   s.outputs.push_back(var(n.output, GlslType::Vec3));
   s.codeConstants = std::move(codeConstants);
   return s;
@@ -292,6 +318,42 @@ TEST_F(ProbeTest, AModelViewUniformIsFound) {
   EXPECT_TRUE(report_.explained);
   EXPECT_EQ(b.of(Role::ModelView).name, "VTG");
   EXPECT_EQ(b.of(Role::LightPositionEye).name, "lightEye");
+}
+
+TEST_F(ProbeTest, ANormalMatrixUniformIsSentInEyeSpaceToAShaderThatLightsInEyeSpace) {
+  StudentNames names;
+  names.normalMatrix = "NormalMatrix";
+  Binding b = settle(names, interfaceOf(names));
+  EXPECT_TRUE(report_.explained);
+  EXPECT_EQ(b.normalMatrixSpace, bind::NormalMatrixSpace::Eye);
+  EXPECT_EQ(b.of(Role::NormalMatrix).evidence, Evidence::Name);
+  bind::addBindingNotes(b, "student.vert", {});
+  for (const Diagnostic& d : b.notes) EXPECT_THAT(d.message, testing::Not(HasSubstr("world space")));
+}
+
+TEST_F(ProbeTest, ANormalMatrixUniformIsSentInWorldSpaceToAShaderThatLightsInWorldSpace) {
+  StudentNames names;
+  names.normalMatrix = "normalMatrix";
+  names.litInWorldSpace = true;  // its program sends inverse(transpose(mat3(TG))): right for its lighting
+  Binding b = settle(names, interfaceOf(names));
+  EXPECT_TRUE(report_.explained);
+  EXPECT_EQ(b.normalMatrixSpace, bind::NormalMatrixSpace::World);
+  bind::addBindingNotes(b, "student.vert", {});
+  std::string notes;
+  for (const Diagnostic& d : b.notes) notes += d.message + "\n";
+  EXPECT_THAT(notes, HasSubstr("'normalMatrix' was driven with the world-space normal matrix, "
+                               "inverse(transpose(mat3(TG)))"));
+}
+
+TEST_F(ProbeTest, AShaderThatBringsTheNormalMatrixToEyeSpaceItselfGetsTheLabsNormalMatrix) {
+  // N = mat3(view) * NormalMatrix * normal would be right with a world-space NormalMatrix, but the shader reads
+  // view in its lighting: it is graded with the lab's NormalMatrix, and the fault shows.
+  StudentNames names;
+  names.normalMatrix = "NormalMatrix";
+  names.viewAppliedToTheNormalMatrix = true;
+  Binding b = settle(names, interfaceOf(names));
+  EXPECT_EQ(b.normalMatrixSpace, bind::NormalMatrixSpace::Eye);
+  EXPECT_FALSE(report_.explained);
 }
 
 TEST_F(ProbeTest, AWrongShaderIsNotMadeRightByRenaming) {
