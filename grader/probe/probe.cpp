@@ -627,29 +627,73 @@ Result<bind::Binding> settleBinding(bind::Binding binding, const ShaderInterface
   return finish(std::move(spaced).value());
 }
 
-Result<Diagnostics> toggleNotes(const bind::Binding& binding, ProgramRunner& runner, const Scenario& base,
-                                const std::vector<Scenario>& rubricScenarios, const std::string& file) {
+Result<Diagnostics> settleToggles(bind::Binding& binding, ProgramRunner& runner, const scene::HarnessScene& scene,
+                                  const Scenario& base, const std::vector<Scenario>& rubricScenarios,
+                                  const ProbeSettings& settings, const std::string& file) {
   Diagnostics notes;
-  for (const bind::ExtraUniform& extra : binding.extraUniforms) {
+  const ProbeScenarios probes = makeProbeScenarios(base, settings);
+  ProbeReport unused;
+  const ShaderInterface noQuestions;  // the search only judges here: it asks nothing of the shader
+  Search search(noQuestions, runner, scene, settings, unused);
+  for (bind::ExtraUniform& extra : binding.extraUniforms) {
     if (!extra.live || (extra.type != GlslType::Bool && extra.type != GlslType::Int)) continue;
     const bool setByRubric = std::any_of(rubricScenarios.begin(), rubricScenarios.end(), [&](const Scenario& s) {
       return std::any_of(s.uniforms.begin(), s.uniforms.end(), [&](const UniformOverride& u) { return u.name == extra.name; });
     });
     if (setByRubric) continue;
     const double given = extra.value.empty() ? 0.0 : extra.value[0];
+    const double other = given == 0.0 ? 1.0 : 0.0;
     Scenario flipped = base;
-    flipped.uniforms.push_back({extra.name, {given == 0.0 ? 1.0 : 0.0}});
+    flipped.uniforms.push_back({extra.name, {other}});
     Result<std::vector<run::CapturedScenario>> captured = runner.run(binding, {base, flipped});
     if (!captured) return captured.failure();
     const run::CapturedScenario& a = (*captured)[0];
     const run::CapturedScenario& b = (*captured)[1];
     if (a.colours == b.colours && a.clipPositions == b.clipPositions) continue;
-    const std::string value = extra.type == GlslType::Bool ? (given == 0.0 ? "false" : "true")
-                                                           : std::to_string(static_cast<long long>(given));
-    notes.push_back({Severity::Note, {file, extra.line, 0},
-                     "uniform '" + extra.name + "' changes what your shader computes, and the rubric does not say "
-                         "what each of its values must do: it was graded with " + extra.name + " = " + value + " only",
-                     ""});
+
+    // The toggle matters: which of its values gives the lab's lighting? Its value is set either way, so the
+    // note below is the only one about it (an unset toggle gets "the harness sets it to 0").
+    extra.value = {given};
+    const auto explainsWith = [&](double value) -> Result<bool> {
+      bind::Binding with = binding;
+      for (bind::ExtraUniform& e : with.extraUniforms)
+        if (e.name == extra.name) e.value = {value};
+      return search.explains(with, probes.full);
+    };
+    Result<bool> givenExplains = explainsWith(given);
+    if (!givenExplains) return givenExplains.failure();
+    Result<bool> otherExplains = explainsWith(other);
+    if (!otherExplains) return otherExplains.failure();
+    const auto text = [&](double value) {
+      return extra.type == GlslType::Bool ? std::string(value == 0.0 ? "false" : "true")
+                                          : std::to_string(static_cast<long long>(value));
+    };
+    const std::string is = extra.name + " = ";
+    if (*givenExplains && !*otherExplains) {
+      notes.push_back({Severity::Warning, {file, extra.line, 0},
+                       "uniform '" + extra.name + "' changes what your shader computes: with " + is + text(given) +
+                           " it matches the reference and was graded so; with " + is + text(other) + " it does not, "
+                           "and the rubric does not say what that value must do, so that branch was not graded "
+                           "(your instructor may look at it)",
+                       ""});
+    } else if (!*givenExplains && *otherExplains) {
+      extra.value = {other};
+      notes.push_back({Severity::Note, {file, extra.line, 0},
+                       "uniform '" + extra.name + "' changes what your shader computes: it was graded with " + is +
+                           text(other) + ", the value with which it computes the lab's lighting (with " + is +
+                           text(given) + " it does not, and the rubric does not say what that value must do)",
+                       ""});
+    } else if (*givenExplains) {
+      notes.push_back({Severity::Note, {file, extra.line, 0},
+                       "uniform '" + extra.name + "' changes how your shader computes, and with either value it "
+                           "matches the reference: it was graded with " + is + text(given),
+                       ""});
+    } else {
+      notes.push_back({Severity::Note, {file, extra.line, 0},
+                       "uniform '" + extra.name + "' changes what your shader computes, and the rubric does not say "
+                           "what each of its values must do: it was graded with " + is + text(given) + " only",
+                       ""});
+    }
   }
   return notes;
 }

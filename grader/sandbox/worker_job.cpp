@@ -107,8 +107,8 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
   // What the names leave open is settled by experiment on the program just built.
   Result<bind::Binding> settled = probe::settleBinding(std::move(binding), validation.interface, runner, context.scene,
                                                        request.probeBase, request.probe, &result.probe);
-  Result<Diagnostics> toggles = settled ? probe::toggleNotes(*settled, runner, request.probeBase, request.scenarios,
-                                                             request.displayPath)
+  Result<Diagnostics> toggles = settled ? probe::settleToggles(*settled, runner, context.scene, request.probeBase,
+                                                               request.scenarios, request.probe, request.displayPath)
                                         : Result<Diagnostics>(settled.failure());
   run::HarnessRun harness;
   if (!settled || !toggles) {

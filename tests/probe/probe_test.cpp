@@ -38,7 +38,8 @@ struct StudentNames {
   std::string ambient = "llumAmbient";
   std::optional<glm::dvec3> ambientConstant;
   bool forgetsAmbient = false;  ///< a mistake: no ambient term
-  std::string toggle;           ///< a bool uniform that, when 1, turns the colour black
+  std::string toggle;           ///< a bool uniform that, when it is toggleBlackWhen, turns the colour black
+  bool toggleBlackWhen = true;
   std::string normalMatrix;     ///< a mat3 uniform N = normalMatrix * normal, as the lab's second method
   bool viewAppliedToTheNormalMatrix = false;  ///< a mistake: N = mat3(view) * normalMatrix * normal
   bool litInWorldSpace = false; ///< with normalMatrix: the shader lights in world space (its program sends the
@@ -137,7 +138,7 @@ class FakeStudentBackend : public gl::GlBackend {
         if (varying == "gl_Position") {
           for (int c = 0; c < 4; ++c) out.values.push_back(static_cast<float>(placed.clipPosition[c]));
         } else {
-          const glm::dvec3 colour = varying == n.output && !(n.toggle.size() && flag(n.toggle)) ? shaded.colour() : glm::dvec3(0.0);
+          const glm::dvec3 colour = varying == n.output && !(n.toggle.size() && flag(n.toggle) == n.toggleBlackWhen) ? shaded.colour() : glm::dvec3(0.0);
           for (int c = 0; c < 3; ++c) out.values.push_back(static_cast<float>(colour[c]));
         }
       }
@@ -378,21 +379,38 @@ TEST_F(ProbeTest, AnUnknownOutputIsFoundAmongTheOutputs) {
   EXPECT_EQ(b.of(Role::OutputColour).name, "vertexColour");
 }
 
-TEST_F(ProbeTest, AToggleThatChangesTheOutputIsSaid) {
+TEST_F(ProbeTest, AToggleWhoseOtherValueIsWrongIsGradedInTheRightOneAndSaid) {
   StudentNames names;
-  names.toggle = "night";
-  const Binding b = settle(names, interfaceOf(names));
-  Result<Diagnostics> notes = toggleNotes(b, *runner_, base_, {base_}, "student.vert");
+  names.toggle = "night";  // night = true turns the colour black
+  Binding b = settle(names, interfaceOf(names));
+  Result<Diagnostics> notes = settleToggles(b, *runner_, scene_, base_, {base_}, settings_, "student.vert");
   ASSERT_TRUE(notes.ok());
   ASSERT_EQ(notes->size(), 1u);
-  EXPECT_THAT(notes->front().message, HasSubstr("uniform 'night' changes what your shader computes"));
-  EXPECT_THAT(notes->front().message, HasSubstr("graded with night = false only"));
+  EXPECT_EQ(notes->front().severity, Severity::Warning);
+  EXPECT_THAT(notes->front().message, HasSubstr("uniform 'night' changes what your shader computes: with night = false "
+                                                "it matches the reference and was graded so; with night = true it does not"));
+  ASSERT_EQ(b.extraUniforms.size(), 1u);
+  EXPECT_EQ(b.extraUniforms.front().value, std::vector<double>{0.0});
   // A rubric scenario that sets it says what it must do: no note.
   Scenario set = base_;
   set.uniforms.push_back({"night", {1.0}});
-  Result<Diagnostics> none = toggleNotes(b, *runner_, base_, {base_, set}, "student.vert");
+  Result<Diagnostics> none = settleToggles(b, *runner_, scene_, base_, {base_, set}, settings_, "student.vert");
   ASSERT_TRUE(none.ok());
   EXPECT_TRUE(none->empty());
+}
+
+TEST_F(ProbeTest, AToggleIsGradedInTheValueThatComputesTheLabsLighting) {
+  StudentNames names;
+  names.toggle = "phong";  // phong = false (GL's default) gives black: the program sets it to true
+  names.toggleBlackWhen = false;
+  Binding b = settle(names, interfaceOf(names));
+  Result<Diagnostics> notes = settleToggles(b, *runner_, scene_, base_, {base_}, settings_, "student.vert");
+  ASSERT_TRUE(notes.ok());
+  ASSERT_EQ(notes->size(), 1u);
+  EXPECT_THAT(notes->front().message, HasSubstr("it was graded with phong = true, the value with which it computes "
+                                                "the lab's lighting"));
+  ASSERT_EQ(b.extraUniforms.size(), 1u);
+  EXPECT_EQ(b.extraUniforms.front().value, std::vector<double>{1.0});
 }
 
 }  // namespace
