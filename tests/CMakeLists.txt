@@ -28,5 +28,8 @@ endfunction()
 foreach(stage core moodle scene model rubric intake locate glsl bind gl run compare probe diagnose score sandbox report batch hostile e2e binding-stress program)
   add_subdirectory(${stage})
 endforeach()
+# The sanitizer build leaves out what its test preset (asan) never runs: the binding stress set (label stress),
+# the Qt program tests (program) and fault injection (fault-injection) run in the dev build only (README.md);
+# each folder says so where it declares them (8 % of the sanitizer build's compile time).
 add_subdirectory(fuzz)
 add_subdirectory(bundle)

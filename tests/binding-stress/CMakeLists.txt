@@ -1,6 +1,10 @@
 # The binding stress set (README.md): every shader through the real CLI (stress_test, one ctest test per shader),
 # and the set's labels proven against the CPU reference with each shader driven as its own program would drive
 # it (oracle_test). Both carry the ctest label "stress": `ctest --preset dev -L stress`.
+# Not in the sanitizer build (tests/CMakeLists.txt): the asan test preset does not run the label.
+if(GRADER_SANITIZE)
+  return()
+endif()
 add_library(stress_set STATIC stress_set.cpp)
 target_include_directories(stress_set PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(stress_set PRIVATE GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,11 +10,14 @@ add_dependencies(e2e_test grader grader-worker)
 
 # Faults struck at random moments of a class run, then resumed (issue 13). Root only (it mounts a tmpfs, and runs
 # the grader as nobody): label fault-injection, about 2 minutes on the 2-core build machine.
-grader_test(fault_injection_test SOURCES fault_injection_test.cpp ${PROJECT_SOURCE_DIR}/tests/intake/archive_builder.cpp
-  DEPS grader_intake TIMEOUT 1800 LABELS fault-injection)
-target_compile_definitions(fault_injection_test PRIVATE GRADER_EXE="$<TARGET_FILE:grader>")
-target_include_directories(fault_injection_test PRIVATE ${PROJECT_SOURCE_DIR})
-add_dependencies(fault_injection_test grader grader-worker)
+# Not in the sanitizer build (tests/CMakeLists.txt): the asan test preset does not run the label.
+if(NOT GRADER_SANITIZE)
+  grader_test(fault_injection_test SOURCES fault_injection_test.cpp ${PROJECT_SOURCE_DIR}/tests/intake/archive_builder.cpp
+    DEPS grader_intake TIMEOUT 1800 LABELS fault-injection)
+  target_compile_definitions(fault_injection_test PRIVATE GRADER_EXE="$<TARGET_FILE:grader>")
+  target_include_directories(fault_injection_test PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(fault_injection_test grader grader-worker)
+endif()
 
 # The HTML reports in a real headless browser (Debian's chromium, installed by scripts/install-deps.sh).
 grader_test(browser_test SOURCES browser_test.cpp ${PROJECT_SOURCE_DIR}/tests/intake/archive_builder.cpp

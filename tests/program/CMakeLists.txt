@@ -8,6 +8,11 @@ grader_test(program_unit_test SOURCES program_unit_test.cpp
   DEPS grader_program_judge grader_program_compile grader_rubric)
 grader_test(program_project_test SOURCES project_test.cpp DEPS grader_program_project grader_program_compile)
 
+# The labelled tests are not in the sanitizer build (tests/CMakeLists.txt): the asan test preset does not run them.
+if(GRADER_SANITIZE)
+  return()
+endif()
+
 function(grader_program_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
