@@ -641,7 +641,8 @@ Result<Diagnostics> settleToggles(bind::Binding& binding, ProgramRunner& runner,
       return std::any_of(s.uniforms.begin(), s.uniforms.end(), [&](const UniformOverride& u) { return u.name == extra.name; });
     });
     if (setByRubric) continue;
-    const double given = extra.value.empty() ? 0.0 : extra.value[0];
+    const bool givenByRubric = !extra.value.empty();  // [interface.uniforms]: the instructor's value stays
+    const double given = givenByRubric ? extra.value[0] : 0.0;
     const double other = given == 0.0 ? 1.0 : 0.0;
     Scenario flipped = base;
     flipped.uniforms.push_back({extra.name, {other}});
@@ -675,6 +676,12 @@ Result<Diagnostics> settleToggles(bind::Binding& binding, ProgramRunner& runner,
                            " it matches the reference and was graded so; with " + is + text(other) + " it does not, "
                            "and the rubric does not say what that value must do, so that branch was not graded "
                            "(your instructor may look at it)",
+                       ""});
+    } else if (!*givenExplains && *otherExplains && givenByRubric) {
+      notes.push_back({Severity::Note, {file, extra.line, 0},
+                       "uniform '" + extra.name + "' changes what your shader computes: it was graded with " + is +
+                           text(given) + ", the value the rubric gives it (with " + is + text(other) + " your "
+                           "shader would compute the lab's lighting)",
                        ""});
     } else if (!*givenExplains && *otherExplains) {
       extra.value = {other};

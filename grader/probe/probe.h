@@ -76,7 +76,8 @@ Result<bind::Binding> settleBinding(bind::Binding binding, const ShaderInterface
 /// shader's outputs when flipped from the value the harness gives them (0, or the rubric's). The rubric does not
 /// say what each value must do, so the shader is graded in one value, and the student is told which and why:
 /// the value given, unless only the other one makes the shader compute the lab's lighting (a `phong` toggle
-/// whose false is Lambert: the toggle is then set to it in `binding`). A value that does not match while the
+/// whose false is Lambert: the toggle is then set to it in `binding`) and the value given is not the rubric's
+/// ([interface.uniforms] stays the instructor's word). A value that does not match while the
 /// graded one does is a warning: that branch was not graded. Fails only with the GL's error.
 Result<Diagnostics> settleToggles(bind::Binding& binding, ProgramRunner& runner, const scene::HarnessScene& scene,
                                   const Scenario& base, const std::vector<Scenario>& rubricScenarios,

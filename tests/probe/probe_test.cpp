@@ -413,5 +413,19 @@ TEST_F(ProbeTest, AToggleIsGradedInTheValueThatComputesTheLabsLighting) {
   EXPECT_EQ(b.extraUniforms.front().value, std::vector<double>{1.0});
 }
 
+TEST_F(ProbeTest, AToggleTheRubricGivesAValueKeepsIt) {
+  StudentNames names;
+  names.toggle = "phong";
+  names.toggleBlackWhen = false;
+  Binding b = settle(names, interfaceOf(names));
+  ASSERT_EQ(b.extraUniforms.size(), 1u);
+  b.extraUniforms.front().value = {0.0};  // [interface.uniforms] phong = false
+  Result<Diagnostics> notes = settleToggles(b, *runner_, scene_, base_, {base_}, settings_, "student.vert");
+  ASSERT_TRUE(notes.ok());
+  ASSERT_EQ(notes->size(), 1u);
+  EXPECT_THAT(notes->front().message, HasSubstr("it was graded with phong = false, the value the rubric gives it"));
+  EXPECT_EQ(b.extraUniforms.front().value, std::vector<double>{0.0});
+}
+
 }  // namespace
 }  // namespace grader::probe
