@@ -279,15 +279,20 @@ class Search {
   /// the view reaches: normals in eye space against a light and vertex in world space, which no program means.
   /// A shader that brings the product to eye space itself (mat3(view) * NormalMatrix * normal), or whose light
   /// or vertex is in eye space, reads the view: it is graded with the lab's NormalMatrix, as its name promises.
+  /// Asked only once every other role is settled (an open view or TG reads as 0, and a shader reading nothing of
+  /// the view would look as if it lit in world space), and only of a shader with a model matrix uniform; the
+  /// world-space matrix must explain at least as many probes as the eye-space one.
   Result<Binding> settleNormalMatrixSpace(Binding b, const std::vector<Scenario>& diffuseProbes) {
-    if (b.of(Role::NormalMatrix).kind != BindingKind::Uniform || b.normalMatrixSpace == bind::NormalMatrixSpace::World)
+    if (b.of(Role::NormalMatrix).kind != BindingKind::Uniform || b.of(Role::Model).kind != BindingKind::Uniform ||
+        b.normalMatrixSpace == bind::NormalMatrixSpace::World)
       return b;
     Result<std::vector<run::CapturedScenario>> eye = runner_.run(b, diffuseProbes);
     if (!eye) return eye.failure();
     ++report_.experiments;
     Step step;
     step.probes = &diffuseProbes;
-    if (judge(b, *eye, step).all(diffuseProbes.size())) return b;
+    const Fit eyeFit = judge(b, *eye, step);
+    if (eyeFit.all(diffuseProbes.size())) return b;
 
     Binding world = b;
     world.normalMatrixSpace = bind::NormalMatrixSpace::World;
@@ -308,7 +313,10 @@ class Search {
       normalMatrixMatters = normalMatrixMatters || !sameColours(asEye, asWorld);
       readsTheView = readsTheView || !sameColours(asWorld, viewStretched);
     }
-    return normalMatrixMatters && !readsTheView ? world : b;
+    const std::vector<run::CapturedScenario> worldProbes(inWorld->begin(),
+                                                         inWorld->begin() + static_cast<std::ptrdiff_t>(diffuseProbes.size()));
+    const bool noWorse = judge(world, worldProbes, step).matched >= eyeFit.matched;
+    return normalMatrixMatters && !readsTheView && noWorse ? world : b;
   }
 
   /// Of the slots `settled` bound in this step, those the step's output does not depend on (setting them to
@@ -488,16 +496,14 @@ Result<bind::Binding> settleBinding(bind::Binding binding, const ShaderInterface
   report.ran = true;
   const ProbeScenarios probes = makeProbeScenarios(base, settings);
   Search search(shader, runner, scene, settings, report);
-  if (namedNormalMatrix) {
+  if (namedNormalMatrix && binding.open.empty()) {
     Result<Binding> spaced = search.settleNormalMatrixSpace(std::move(binding), probes.diffuse);
     if (!spaced) return spaced.failure();
     binding = std::move(spaced).value();
-    if (binding.open.empty()) {
-      Result<bool> full = search.explains(binding, probes.full);
-      if (!full) return full.failure();
-      report.explained = *full;
-      return finish(std::move(binding));
-    }
+    Result<bool> full = search.explains(binding, probes.full);
+    if (!full) return full.failure();
+    report.explained = *full;
+    return finish(std::move(binding));
   }
 
   // The output colour: the one named, else each candidate in turn (by what its name suggests).
@@ -621,9 +627,15 @@ Result<bind::Binding> settleBinding(bind::Binding binding, const ShaderInterface
     }
     if (!fallback) fallback = std::move(b);
   }
-  // A normal matrix found by experiment (or by name, with other roles open) was tried in eye space only.
+  // The normal matrix was tried in eye space only, while the other roles were being settled.
+  const bool eye = fallback->normalMatrixSpace == bind::NormalMatrixSpace::Eye;
   Result<Binding> spaced = search.settleNormalMatrixSpace(std::move(*fallback), probes.diffuse);
   if (!spaced) return spaced.failure();
+  if (eye && spaced->normalMatrixSpace == bind::NormalMatrixSpace::World) {
+    Result<bool> full = search.explains(*spaced, probes.full);
+    if (!full) return full.failure();
+    report.explained = *full;
+  }
   return finish(std::move(spaced).value());
 }
 

@@ -140,7 +140,11 @@ json bindingJson(const bind::Binding& b) {
   for (const bind::ExtraUniform& e : b.extraUniforms)
     extras.push_back({{"name", e.name}, {"type", glslTypeName(e.type)}, {"line", e.line}, {"value", e.value},
                       {"live", e.live}});
-  return {{"roles", roles}, {"extraUniforms", extras}, {"derived", derived}, {"notes", diagnosticsJson(b.notes)}};
+  return {{"roles", roles},
+          {"normalMatrixSpace", b.normalMatrixSpace == bind::NormalMatrixSpace::World ? "world" : "eye"},
+          {"extraUniforms", extras},
+          {"derived", derived},
+          {"notes", diagnosticsJson(b.notes)}};
 }
 
 bind::Binding bindingFrom(const json& j) {
@@ -163,6 +167,8 @@ bind::Binding bindingFrom(const json& j) {
     b.roles.push_back(std::move(rb));
   }
   if (b.roles.size() != rubric::kRoleCount) throw std::runtime_error("binding does not list every role");
+  b.normalMatrixSpace = j.value("normalMatrixSpace", std::string("eye")) == "world" ? bind::NormalMatrixSpace::World
+                                                                                    : bind::NormalMatrixSpace::Eye;
   for (const json& e : j.at("extraUniforms"))
     b.extraUniforms.push_back({e.at("name").get<std::string>(), typeFrom(e.at("type")), e.at("line").get<int>(),
                                e.at("value").get<std::vector<double>>(), e.at("live").get<bool>()});

@@ -53,6 +53,7 @@ WorkerResult sampleResult() {
   b.roles[static_cast<std::size_t>(rubric::Role::AmbientLight)] = {rubric::Role::AmbientLight, bind::BindingKind::Constant,
                                                                    "llumAmbient", GlslType::Vec3, true, {0.2, 0.2, 0.2}, 9};
   b.extraUniforms = {{"stripes", GlslType::Int, 14, {4.0}}};
+  b.normalMatrixSpace = bind::NormalMatrixSpace::World;
   r.binding = b;
   r.glDescription = "4.5 (Core Profile) Mesa";
   r.outputs = {VertexOutputs{{{0.1, 0.2, 0.3}, {1.5, -0.5, 0.0}}, {{1, 2, 3, 4}, {5, 6, 7, 8}}}};
@@ -77,6 +78,7 @@ TEST(Protocol, ResponsesRoundTrip) {
   EXPECT_EQ(*back->binding->lightConstants().ambient, glm::dvec3(0.2));  // constants travel as doubles
   EXPECT_EQ(back->binding->extraUniforms[0].name, "stripes");
   EXPECT_EQ(back->binding->extraUniforms[0].value, std::vector<double>{4.0});
+  EXPECT_EQ(back->binding->normalMatrixSpace, bind::NormalMatrixSpace::World);  // what the pictures are drawn with
   ASSERT_EQ(back->outputs.size(), 1u);
   EXPECT_EQ(back->outputs[0].colour[1], glm::dvec3(1.5, -0.5, 0.0));
   EXPECT_EQ(back->outputs[0].clipPosition[1], glm::dvec4(5, 6, 7, 8));
