@@ -346,6 +346,24 @@ TEST_F(ProbeTest, ANormalMatrixUniformIsSentInWorldSpaceToAShaderThatLightsInWor
                                "inverse(transpose(mat3(TG)))"));
 }
 
+TEST_F(ProbeTest, TheNormalMatrixSpaceIsAskedOnceTheOtherRolesAreSettled) {
+  // The view under a name no list has: it is open (0 in the GL) until the probe finds it, and only then is it
+  // asked which space the normal matrix is in.
+  StudentNames eyeLit;
+  eyeLit.view = "VM";
+  eyeLit.normalMatrix = "NormalMatrix";
+  Binding eye = settle(eyeLit, interfaceOf(eyeLit));
+  EXPECT_TRUE(report_.explained);
+  EXPECT_EQ(eye.of(Role::View).name, "VM");
+  EXPECT_EQ(eye.normalMatrixSpace, bind::NormalMatrixSpace::Eye);
+
+  StudentNames worldLit = eyeLit;
+  worldLit.litInWorldSpace = true;
+  Binding world = settle(worldLit, interfaceOf(worldLit));
+  EXPECT_TRUE(report_.explained);
+  EXPECT_EQ(world.normalMatrixSpace, bind::NormalMatrixSpace::World);
+}
+
 TEST_F(ProbeTest, AShaderThatBringsTheNormalMatrixToEyeSpaceItselfGetsTheLabsNormalMatrix) {
   // N = mat3(view) * NormalMatrix * normal would be right with a world-space NormalMatrix, but the shader reads
   // view in its lighting: it is graded with the lab's NormalMatrix, and the fault shows.
