@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
   std::printf("hostile corpus, %d repetitions per case, `grader check --timeout T --format json`, medians\n\n",
               repetitions);
   std::printf("| case | budget T (s) | verdict (exit) | wall (s) | processor (s) |\n|---|---|---|---|---|\n");
+  std::fflush(stdout);  // else each child's freopen(stdout) writes the header again before it execs
   for (const HostileCase& c : hostileCases()) {
     if (!only.empty() && only.count(c.name) == 0) continue;
     std::vector<double> wall, cpu;
