@@ -5,7 +5,6 @@
 #include <map>
 #include <set>
 
-#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "grader/compare/compare.h"
@@ -257,19 +256,12 @@ class Search {
 
   /// The binding `b` explains every probe of `probes` (colour), for the final check.
   Result<bool> explains(const Binding& b, const std::vector<Scenario>& probes) {
-    Result<Fit> fit = fitOf(b, probes);
-    if (!fit) return fit.failure();
-    return fit->all(probes.size());
-  }
-
-  /// How well `b` explains `probes` (colour).
-  Result<Fit> fitOf(const Binding& b, const std::vector<Scenario>& probes) {
     ++report_.experiments;
     Result<std::vector<run::CapturedScenario>> captured = runner_.run(b, probes);
     if (!captured) return captured.failure();
     Step step;
     step.probes = &probes;
-    return judge(b, *captured, step);
+    return judge(b, *captured, step).all(probes.size());
   }
 
   /// A NormalMatrix uniform is sent in eye space (the lab's), unless that does not explain the diffuse probes and
@@ -628,10 +620,10 @@ Result<bind::Binding> settleBinding(bind::Binding binding, const ShaderInterface
     if (!fallback) fallback = std::move(b);
   }
   // The normal matrix was tried in eye space only, while the other roles were being settled.
-  const bool eye = fallback->normalMatrixSpace == bind::NormalMatrixSpace::Eye;
+  const bool wasEye = fallback->normalMatrixSpace == bind::NormalMatrixSpace::Eye;
   Result<Binding> spaced = search.settleNormalMatrixSpace(std::move(*fallback), probes.diffuse);
   if (!spaced) return spaced.failure();
-  if (eye && spaced->normalMatrixSpace == bind::NormalMatrixSpace::World) {
+  if (wasEye && spaced->normalMatrixSpace == bind::NormalMatrixSpace::World) {
     Result<bool> full = search.explains(*spaced, probes.full);
     if (!full) return full.failure();
     report.explained = *full;
