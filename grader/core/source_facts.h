@@ -11,7 +11,7 @@ namespace grader {
 struct SourceFact {
   enum class Kind {
     Use,     ///< a variable read (or written) at `line`
-    Call,    ///< a call: a built-in ("normalize", "inverse", "transpose", "reflect", "pow", "dot", "max")
+    Call,    ///< a call: a built-in ("normalize", "inverse", "transpose", "reflect", "pow", "dot", "max", "abs")
              ///< or one of the shader's functions ("Phong")
     Assign,  ///< an assignment or initialisation of `name` ("L", "gl_Position", "fcolor")
   };

@@ -2,7 +2,7 @@ grader_embed_files(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/catalogue_file.cpp
   HEADER grader/diagnose/catalogue_file.h
   FUNCTION grader::diagnose::embeddedCatalogue
-  FILES catalogue=${CMAKE_CURRENT_SOURCE_DIR}/catalogue.toml)
+  FILES catalogue=${CMAKE_CURRENT_SOURCE_DIR}/catalogue.toml generated=${CMAKE_CURRENT_SOURCE_DIR}/generated.toml)
 
 grader_stage(diagnose
   SOURCES fault_matching.cpp catalogue.cpp source_pointers.cpp metamorphic.cpp terms.cpp ${CMAKE_CURRENT_BINARY_DIR}/catalogue_file.cpp

@@ -1,5 +1,5 @@
 #pragma once
-/// catalogue.toml, built into the binary (grader/diagnose/CMakeLists.txt); read it through Catalogue.
+/// catalogue.toml (the hand-written faults) and generated.toml (the error model's operators), built into the binary (grader/diagnose/CMakeLists.txt); read it through Catalogue.
 
 #include <span>
 

@@ -17,17 +17,31 @@ enum class Output { Colour, Position };
 
 /// Faults that only touch the specular term: no-ops for a Lambert rubric.
 bool specularOnly(FaultId f) {
-  switch (f) {
-    case FaultId::NoSpecular:
-    case FaultId::NoShininessZeroCheck:
-    case FaultId::NoRDotVCheck:
-    case FaultId::ReflectWrongSign:
-    case FaultId::VNotNormalised:
-    case FaultId::VConstant:
-    case FaultId::SpecularUsesDiffuseColour:
-    case FaultId::BlinnPhong: return true;
-    default: return false;
+  switch (model::faultInfo(f).point) {
+    case model::MutationPoint::SpecularMaterial:
+    case model::MutationPoint::SpecularLight:
+    case model::MutationPoint::SpecularTerm:
+    case model::MutationPoint::SpecularNDotL:
+    case model::MutationPoint::SpecularRDotV:
+    case model::MutationPoint::SpecularShininessZero:
+    case model::MutationPoint::Exponent:
+    case model::MutationPoint::Reflect:
+    case model::MutationPoint::V:
+    case model::MutationPoint::HalfVector: return true;
+    default: return f == FaultId::SpecularReplacesColour || f == FaultId::OnlySpecularTerm;
   }
+}
+
+/// The prior of a fault: what real students do most comes first when two explanations fit as well.
+int prior(FaultId f) {
+  const model::FaultInfo info = model::faultInfo(f);
+  return info.generated ? 2 : info.observed ? 0 : 1;
+}
+
+int prior(const FaultSet& faults) {
+  int p = 0;
+  for (FaultId f : faults.list()) p += prior(f);
+  return p;
 }
 
 /// Evaluates candidate fault sets against the student, one output kind at a time.
@@ -115,10 +129,21 @@ class Matcher {
     }
     if (result.matches.empty() && maxFaults >= 2) {
       for (std::size_t a = 0; a < faults.size(); ++a)
-        for (std::size_t b = a + 1; b < faults.size(); ++b) tryCandidate({faults[a], faults[b]});
+        for (std::size_t b = a + 1; b < faults.size(); ++b) {
+          // One point of the equation holds one variant: such a pair is no shader.
+          if (model::faultInfo(faults[a]).point == model::faultInfo(faults[b]).point) continue;
+          tryCandidate({faults[a], faults[b]});
+        }
     }
-    std::stable_sort(result.matches.begin(), result.matches.end(),
-                     [](const FaultMatch& x, const FaultMatch& y) { return x.residual < y.residual; });
+    // Best fit first; fits within a small fraction of the tolerance of each other are equal, and then what
+    // students are seen to do comes first.
+    const double tie = (output == Output::Colour ? tolerances_.colour : tolerances_.position) / 8.0;
+    const auto bucket = [&](const FaultMatch& m) { return std::floor(m.residual / tie); };
+    std::stable_sort(result.matches.begin(), result.matches.end(), [&](const FaultMatch& x, const FaultMatch& y) {
+      if (bucket(x) != bucket(y)) return bucket(x) < bucket(y);
+      if (prior(x.faults) != prior(y.faults)) return prior(x.faults) < prior(y.faults);
+      return x.residual < y.residual;
+    });
     return result;
   }
 
@@ -153,7 +178,9 @@ std::vector<FaultId> applicableFaults(const model::ReferenceSettings& settings) 
     if (settings.model == model::LightingModel::BlinnPhong &&
         (f == FaultId::ReflectWrongSign || f == FaultId::BlinnPhong))
       continue;
-    if (settings.lightSpace == LightSpace::Eye && f == FaultId::LightNotInEyeSpace) continue;
+    // A light given in eye space has no view product to leave out or to transpose.
+    if (settings.lightSpace == LightSpace::Eye && (f == FaultId::LightNotInEyeSpace || f == FaultId::LightRowVector))
+      continue;
     if (settings.constants.colour && f == FaultId::LightColourIgnored) continue;
     if (settings.constants.ambient && f == FaultId::AmbientLightIgnored) continue;
     faults.push_back(f);

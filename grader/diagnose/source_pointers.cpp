@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
 
 namespace grader::diagnose {
 namespace {
@@ -66,6 +70,76 @@ class Facts {
     if (use == facts_.end() || use->function == "main" || use->function.empty()) return std::nullopt;
     const std::string function = use->function;
     return first([&](const SourceFact& f) { return f.kind == Kind::Assign && f.function == function; });
+  }
+
+  /// What one line reads and calls.
+  struct Line {
+    int line = 0;
+    std::set<std::string> uses;
+    std::set<std::string> calls;
+    bool uses_(const std::string& name) const { return !name.empty() && uses.count(name) > 0; }
+    bool calls_(const char* name) const { return calls.count(name) > 0; }
+  };
+  std::vector<Line> lines() const {
+    std::map<int, Line> byLine;
+    for (const SourceFact& f : facts_) {
+      Line& l = byLine[f.line];
+      l.line = f.line;
+      if (f.kind == Kind::Use) l.uses.insert(f.name);
+      if (f.kind == Kind::Call) l.calls.insert(f.name);
+    }
+    std::vector<Line> out;
+    for (auto& [line, l] : byLine) out.push_back(std::move(l));
+    return out;
+  }
+  std::optional<int> lineWhere(const std::function<bool(const Line&)>& match) const {
+    for (const Line& l : lines())
+      if (match(l)) return l.line;
+    return std::nullopt;
+  }
+  std::string name(Role role) const {
+    const bind::RoleBinding& b = binding_.of(role);
+    return b.kind == bind::BindingKind::Absent ? std::string() : b.name;
+  }
+  /// The first line that holds `term`'s expression and reads `holding` (or, when `holding` is empty, any
+  /// line of the term). A term's line is told by what only it reads: the ambient light for the ambient term;
+  /// dot() and the light colour without pow() for the diffuse term; pow() (or the light colour without dot()
+  /// and without the ambient light) for the specular term. nullopt rather than a guess.
+  std::optional<int> termLine(const std::string& term, const std::string& holding) const {
+    const std::string ambientLight = name(Role::AmbientLight);
+    const std::string lightColour = name(Role::LightColour);
+    const auto holds = [&](const Line& l) { return holding.empty() || l.uses_(holding); };
+    const auto ambient = [&](const Line& l) {
+      return l.uses_(ambientLight) && !l.calls_("pow") && !l.calls_("dot");
+    };
+    const auto diffuse = [&](const Line& l) {
+      return l.calls_("dot") && !l.calls_("pow") && !l.calls_("reflect") && !l.uses_(ambientLight) &&
+             (l.uses_(lightColour) || l.uses_(name(Role::MaterialDiffuse)) || !holding.empty());
+    };
+    const auto specular = [&](const Line& l) { return l.calls_("pow"); };
+    const auto specularWithoutPow = [&](const Line& l) {
+      return !l.calls_("dot") && !l.calls_("pow") && !l.uses_(ambientLight) && l.uses_(lightColour);
+    };
+    const std::vector<Line> all = lines();
+    const auto firstWhere = [&](const std::function<bool(const Line&)>& match) -> std::optional<int> {
+      for (const Line& l : all)
+        if (holds(l) && match(l)) return l.line;
+      return std::nullopt;
+    };
+    if (term == "ambient") return firstWhere(ambient);
+    if (term == "diffuse") return firstWhere(diffuse);
+    if (term == "specular") {
+      if (std::optional<int> line = firstWhere(specular)) return line;
+      // The specular colour on a line of its own (`spec = matspec * colFocus * shine`): the only such line.
+      std::optional<int> only;
+      for (const Line& l : all)
+        if (holds(l) && specularWithoutPow(l) && !l.uses_(name(Role::MaterialDiffuse))) {
+          if (only) return std::nullopt;
+          only = l.line;
+        }
+      return only;
+    }
+    return std::nullopt;
   }
 
  private:
@@ -137,7 +211,62 @@ std::optional<int> faultLine(FaultId fault, const SourceFacts& sourceFacts, cons
     case FaultId::PositionWithoutProjection:
     case FaultId::PositionWithoutView:
     case FaultId::PositionWithoutModel:
+    case FaultId::PositionWrongOrder:
+    case FaultId::PositionViewModelSwapped:
+    case FaultId::PositionRowVector:
       return facts.assign([](const std::string& n) { return n == "gl_position"; });
+
+    // The error model's generated faults: the line whose expression holds the changed node.
+    case FaultId::NormalMatrixInverseOnly:
+    case FaultId::NormalMatrixTransposeOnly:
+    case FaultId::NormalMatrixFromViewOnly:
+    case FaultId::NormalMatrixFromModelNoInverseTranspose: return normalMatrix();
+    case FaultId::NormalRowVector:
+    case FaultId::NormalReversed: return facts.useOf(Role::Normal);
+    case FaultId::LightRowVector:
+    case FaultId::LightTimesInverseView:
+    case FaultId::LightTimesProjection: return facts.useOf(Role::LightPosition);
+    case FaultId::VertexRowVector:
+    case FaultId::VertexWrongOrder: return facts.vertexForLighting();
+    case FaultId::AmbientUsesDiffuseMaterial: return facts.termLine("ambient", facts.name(Role::MaterialDiffuse));
+    case FaultId::AmbientUsesSpecularMaterial: return facts.termLine("ambient", facts.name(Role::MaterialSpecular));
+    case FaultId::AmbientWithoutMaterial:
+    case FaultId::AmbientTimesLightColour: return facts.termLine("ambient", "");
+    case FaultId::AmbientUsesLightColour:
+      // No ambient light in sight: the line that multiplies matamb by the light colour with no dot() or pow().
+      return facts.lineWhere([&](const Facts::Line& l) {
+        return l.uses_(facts.name(Role::MaterialAmbient)) && l.uses_(facts.name(Role::LightColour)) &&
+               !l.calls_("dot") && !l.calls_("pow");
+      });
+    case FaultId::DiffuseUsesAmbientMaterial: return facts.termLine("diffuse", facts.name(Role::MaterialAmbient));
+    case FaultId::DiffuseUsesSpecularMaterial: return facts.termLine("diffuse", facts.name(Role::MaterialSpecular));
+    case FaultId::DiffuseWithoutMaterial:
+    case FaultId::DiffuseWithoutLightColour:
+    case FaultId::DiffuseReplacesAmbient: return facts.termLine("diffuse", "");
+    case FaultId::DiffuseUsesAmbientLight:
+      return facts.lineWhere([&](const Facts::Line& l) {
+        return l.uses_(facts.name(Role::AmbientLight)) && l.calls_("dot") && !l.calls_("pow");
+      });
+    case FaultId::SpecularUsesAmbientMaterial: return facts.termLine("specular", facts.name(Role::MaterialAmbient));
+    case FaultId::SpecularWithoutMaterial:
+    case FaultId::SpecularWithoutLightColour:
+    case FaultId::SpecularReplacesColour:
+    case FaultId::OnlySpecularTerm:
+    case FaultId::SpecularWithoutNDotLCheck:
+    case FaultId::SpecularTimesNDotL: return facts.termLine("specular", "");
+    case FaultId::SpecularUsesAmbientLight: return facts.termLine("specular", facts.name(Role::AmbientLight));
+    case FaultId::AmbientTwice: return output();
+    case FaultId::DiffuseAbs: return orElse(facts.call("abs"), facts.termLine("diffuse", ""));
+    case FaultId::SpecularAbs: return orElse(facts.call("abs"), facts.termLine("specular", ""));
+    case FaultId::DiffuseConditionInverted:
+    case FaultId::BackFacesBlack: return facts.call("dot");
+    case FaultId::PowArgumentsSwapped:
+    case FaultId::ExponentDoubled:
+    case FaultId::ExponentHalved: return facts.call("pow");
+    case FaultId::ExponentIgnored: return facts.termLine("specular", "");
+    case FaultId::VReversed:
+      return orElse(facts.assign([](const std::string& n) { return directionName(n, 'v') && n != "vertex"; }),
+                    specular());
   }
   return std::nullopt;
 }

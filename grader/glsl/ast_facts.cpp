@@ -24,6 +24,7 @@ const char* builtInName(glslang::TOperator op) {
     case glslang::EOpMin: return "min";
     case glslang::EOpClamp: return "clamp";
     case glslang::EOpLength: return "length";
+    case glslang::EOpAbs: return "abs";
     default: return nullptr;
   }
 }

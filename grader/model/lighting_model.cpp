@@ -45,25 +45,38 @@ ObjectShader::ObjectShader(const ObjectPose& object, const Scenario& scenario, c
     : material_(object.material), settings_(settings) {
   const FaultSet& f = settings.faults;
   const glm::dmat4& view = scenario.view;
+  const glm::dmat4& proj = scenario.projection;
   const glm::dmat4& model = object.model;
   const glm::dmat4 modelView = view * model;
 
-  positionMatrix_ = f.has(FaultId::PositionWithoutProjection) ? modelView
-                    : f.has(FaultId::PositionWithoutView)     ? scenario.projection * model
-                    : f.has(FaultId::PositionWithoutModel)    ? scenario.projection * view
-                                                              : scenario.projection * modelView;
+  positionMatrix_ = f.has(FaultId::PositionWithoutProjection)  ? modelView
+                    : f.has(FaultId::PositionWithoutView)      ? proj * model
+                    : f.has(FaultId::PositionWithoutModel)     ? proj * view
+                    : f.has(FaultId::PositionWrongOrder)       ? model * view * proj
+                    : f.has(FaultId::PositionViewModelSwapped) ? proj * model * view
+                    : f.has(FaultId::PositionRowVector)        ? glm::transpose(proj * modelView)
+                                                               : proj * modelView;
 
   lightingMatrix_ = f.has(FaultId::VertexInObjectSpace)    ? glm::dmat4(1.0)
                     : f.has(FaultId::VertexInWorldSpace)   ? model
-                    : f.has(FaultId::VertexWithProjection) ? scenario.projection * modelView
+                    : f.has(FaultId::VertexWithProjection) ? proj * modelView
+                    : f.has(FaultId::VertexRowVector)      ? glm::transpose(modelView)
+                    : f.has(FaultId::VertexWrongOrder)     ? model * view
                                                            : modelView;
   vertexW_ = f.has(FaultId::VertexAsDirection) ? 0.0 : 1.0;
 
-  normalMatrix_ = f.has(FaultId::NormalNotTransformed)             ? glm::dmat3(1.0)
-                  : f.has(FaultId::NormalMatrixNoInverseTranspose) ? glm::dmat3(modelView)
-                  : f.has(FaultId::NormalMatrixFromModelOnly)      ? inverseTranspose(glm::dmat3(model))
-                  : f.has(FaultId::NormalMatrixWrongOrder)         ? inverseTranspose(glm::dmat3(model * view))
-                                                                   : inverseTranspose(glm::dmat3(modelView));
+  const glm::dmat3 mv3(modelView);
+  normalMatrix_ = f.has(FaultId::NormalNotTransformed)                      ? glm::dmat3(1.0)
+                  : f.has(FaultId::NormalMatrixNoInverseTranspose)          ? mv3
+                  : f.has(FaultId::NormalMatrixFromModelOnly)               ? inverseTranspose(glm::dmat3(model))
+                  : f.has(FaultId::NormalMatrixWrongOrder)                  ? inverseTranspose(glm::dmat3(model * view))
+                  : f.has(FaultId::NormalMatrixInverseOnly)                 ? glm::inverse(mv3)
+                  : f.has(FaultId::NormalMatrixTransposeOnly)               ? glm::transpose(mv3)
+                  : f.has(FaultId::NormalMatrixFromViewOnly)                ? inverseTranspose(glm::dmat3(view))
+                  : f.has(FaultId::NormalMatrixFromModelNoInverseTranspose) ? glm::dmat3(model)
+                                                                            : inverseTranspose(mv3);
+  if (f.has(FaultId::NormalRowVector)) normalMatrix_ = glm::transpose(normalMatrix_);
+  if (f.has(FaultId::NormalReversed)) normalMatrix_ = -normalMatrix_;
 
   Light light = effectiveLight(scenario, settings.constants);
   if (f.has(FaultId::LightColourIgnored)) light.colour = settings.rubricLight.colour;
@@ -77,8 +90,30 @@ ObjectShader::ObjectShader(const ObjectPose& object, const Scenario& scenario, c
   if (f.has(FaultId::LightNotInEyeSpace)) toEye = glm::dmat4(1.0);
   if (f.has(FaultId::LightTransformedTwice)) toEye = view * toEye;
   if (f.has(FaultId::LightTimesModel)) toEye = view * model;
+  if (f.has(FaultId::LightRowVector)) toEye = glm::transpose(toEye);
+  if (f.has(FaultId::LightTimesInverseView)) toEye = glm::inverse(view);
+  if (f.has(FaultId::LightTimesProjection)) toEye = proj * toEye;
   lightEye_ = glm::dvec3(toEye * lightPoint);
 }
+
+namespace {
+
+/// A term's material under the faults at its material point: another material, none (1), or the right one.
+/// `kNoFault` stands where a term has no such variant (the ambient term cannot "use matamb").
+constexpr FaultId kNoFault = FaultId::NoAmbient;
+glm::dvec3 termMaterial(const glm::dvec3& right, const Material& m, const FaultSet& f, FaultId usesAmbient,
+                        FaultId usesDiffuse, FaultId usesSpecular, FaultId without) {
+  if (usesAmbient != kNoFault && f.has(usesAmbient)) return m.ambient;
+  if (usesDiffuse != kNoFault && f.has(usesDiffuse)) return m.diffuse;
+  if (usesSpecular != kNoFault && f.has(usesSpecular)) return m.specular;
+  if (f.has(without)) return glm::dvec3(1.0);
+  return right;
+}
+
+/// GLSL's pow(x, y) is exp2(y * log2(x)) in Mesa: NaN for x < 0, as std::pow gives for a non-integer y.
+double glslPow(double x, double y) { return x < 0.0 ? std::numeric_limits<double>::quiet_NaN() : std::pow(x, y); }
+
+}  // namespace
 
 ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
   const FaultSet& f = settings_.faults;
@@ -94,16 +129,35 @@ ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
                                                   : lightEye_ - vertex;
   if (!f.has(FaultId::LNotNormalised)) l = glm::normalize(l);
 
-  if (!f.has(FaultId::NoAmbient)) out.ambient = ambientLight_ * m.ambient;
+  if (!f.has(FaultId::NoAmbient)) {
+    const glm::dvec3 material = termMaterial(m.ambient, m, f, kNoFault, FaultId::AmbientUsesDiffuseMaterial,
+                                             FaultId::AmbientUsesSpecularMaterial, FaultId::AmbientWithoutMaterial);
+    const glm::dvec3 light = f.has(FaultId::AmbientUsesLightColour)    ? lightColour_
+                             : f.has(FaultId::AmbientTimesLightColour) ? ambientLight_ * lightColour_
+                                                                       : ambientLight_;
+    out.ambient = light * material;
+  }
   const double nDotL = asFloatRange(glm::dot(l, n));
-  if (nDotL > 0.0 || f.has(FaultId::NegativeDiffuse)) out.diffuse = asFloatRange(lightColour_ * m.diffuse * nDotL);
+  const bool diffuseBranch = f.has(FaultId::NegativeDiffuse) || f.has(FaultId::DiffuseAbs) ? true
+                             : f.has(FaultId::DiffuseConditionInverted)                    ? nDotL < 0.0
+                                                                                           : nDotL > 0.0;
+  if (diffuseBranch) {
+    const glm::dvec3 material = termMaterial(m.diffuse, m, f, FaultId::DiffuseUsesAmbientMaterial, kNoFault,
+                                             FaultId::DiffuseUsesSpecularMaterial, FaultId::DiffuseWithoutMaterial);
+    const glm::dvec3 light = f.has(FaultId::DiffuseWithoutLightColour) ? glm::dvec3(1.0)
+                             : f.has(FaultId::DiffuseUsesAmbientLight) ? ambientLight_
+                                                                       : lightColour_;
+    out.diffuse = asFloatRange(light * material * (f.has(FaultId::DiffuseAbs) ? std::abs(nDotL) : nDotL));
+  }
 
   const bool specular = settings_.model != LightingModel::Lambert && !f.has(FaultId::NoSpecular);
   // The fault "blinn-phong" is the half vector where Phong is asked; a Blinn-Phong reference has it already.
   const bool halfVector = (settings_.model == LightingModel::BlinnPhong) != f.has(FaultId::BlinnPhong);
-  if (specular && nDotL >= 0.0) {
-    const glm::dvec3 v = f.has(FaultId::VConstant)         ? glm::dvec3(0.0, 0.0, 1.0)
+  bool specularBranch = false;
+  if (specular && (nDotL >= 0.0 || f.has(FaultId::SpecularWithoutNDotLCheck))) {
+    const glm::dvec3 v = f.has(FaultId::VConstant)        ? glm::dvec3(0.0, 0.0, 1.0)
                          : f.has(FaultId::VNotNormalised) ? -vertex
+                         : f.has(FaultId::VReversed)      ? glm::normalize(vertex)
                                                           : glm::normalize(-vertex);
     double s = 0.0;
     if (halfVector) {
@@ -112,18 +166,38 @@ ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
       s = glm::dot(glm::reflect(f.has(FaultId::ReflectWrongSign) ? l : -l, n), v);
     }
     s = asFloatRange(s);
+    if (f.has(FaultId::SpecularAbs)) s = std::abs(s);
     const bool facing = s >= 0.0 || f.has(FaultId::NoRDotVCheck);
     if (facing && (m.shininess != 0.0 || f.has(FaultId::NoShininessZeroCheck))) {
-      const glm::dvec3& colour = f.has(FaultId::SpecularUsesDiffuseColour) ? m.diffuse : m.specular;
-      // GLSL's pow(x, y) is exp2(y * log2(x)) in Mesa: NaN for x < 0, as std::pow gives for a non-integer y.
-      const double shine = s < 0.0 ? std::numeric_limits<double>::quiet_NaN() : std::pow(s, m.shininess);
-      out.specular = asFloatRange(colour * lightColour_ * asFloatRange(shine));
+      specularBranch = true;
+      const glm::dvec3 material = termMaterial(m.specular, m, f, FaultId::SpecularUsesAmbientMaterial,
+                                               FaultId::SpecularUsesDiffuseColour, kNoFault,
+                                               FaultId::SpecularWithoutMaterial);
+      const glm::dvec3 light = f.has(FaultId::SpecularWithoutLightColour) ? glm::dvec3(1.0)
+                               : f.has(FaultId::SpecularUsesAmbientLight) ? ambientLight_
+                                                                          : lightColour_;
+      const double shine = f.has(FaultId::PowArgumentsSwapped) ? glslPow(m.shininess, s)
+                           : f.has(FaultId::ExponentDoubled)   ? glslPow(s, 2.0 * m.shininess)
+                           : f.has(FaultId::ExponentHalved)    ? glslPow(s, 0.5 * m.shininess)
+                           : f.has(FaultId::ExponentIgnored)   ? s
+                                                               : glslPow(s, m.shininess);
+      out.specular = asFloatRange(material * light * asFloatRange(shine));
+      if (f.has(FaultId::SpecularTimesNDotL)) out.specular = asFloatRange(out.specular * nDotL);
     }
   }
   if (f.has(FaultId::LambertAndPhongSummed)) {
     out.ambient *= 2.0;
     out.diffuse *= 2.0;
   }
+  if (f.has(FaultId::AmbientTwice)) out.ambient *= 2.0;
+  // `=` where `+=` was meant: the assigned term replaces what was there before it.
+  if (f.has(FaultId::OnlySpecularTerm) || (f.has(FaultId::SpecularReplacesColour) && specularBranch)) {
+    out.ambient = glm::dvec3(0.0);
+    out.diffuse = glm::dvec3(0.0);
+  }
+  if (f.has(FaultId::DiffuseReplacesAmbient) && diffuseBranch) out.ambient = glm::dvec3(0.0);
+  // An early return before any colour where the face is turned away: black, not the ambient.
+  if (f.has(FaultId::BackFacesBlack) && nDotL < 0.0) out = ShadedVertex{{}, {}, {}, out.clipPosition};
   return out;
 }
 

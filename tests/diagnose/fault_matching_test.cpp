@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+
 #include "grader/rubric/load.h"
 #include "grader/scene/scenarios.h"
 
@@ -48,6 +51,14 @@ TEST_F(FaultMatchingTest, ACorrectShaderHasNoFault) {
   EXPECT_THAT(keys(d.colour), testing::ElementsAre("none"));
 }
 
+/// Faults of the error model that are the same function of the inputs, so no scenario can tell them apart:
+/// dot(reflect(L, N), V) = dot(reflect(-L, N), -V), and normal * inverse(transpose(M)) = inverse(M) * normal.
+/// The diagnosis names both.
+const std::set<std::vector<std::string>> kIdentical{
+    {"reflect-wrong-sign", "v-reversed"},
+    {"normal-matrix-inverse-only", "normal-row-vector"},
+};
+
 TEST_F(FaultMatchingTest, EverySingleFaultIsRecognisedByTheDefaultScenarios) {
   for (FaultId fault : applicableFaults(correct)) {
     const Diagnosis d = diagnose({fault});
@@ -55,7 +66,10 @@ TEST_F(FaultMatchingTest, EverySingleFaultIsRecognisedByTheDefaultScenarios) {
     const OutputDiagnosis& other = model::affectsPositionOnly(fault) ? d.colour : d.position;
     EXPECT_FALSE(output.correct()) << model::faultKey(fault) << " is invisible in every scenario";
     EXPECT_THAT(keys(output), testing::Contains(std::string(model::faultKey(fault)))) << model::faultKey(fault);
-    EXPECT_EQ(output.matches.size(), 1u) << model::faultKey(fault) << " is confused with " << testing::PrintToString(keys(output));
+    std::vector<std::string> found = keys(output);
+    std::sort(found.begin(), found.end());
+    EXPECT_TRUE(found.size() == 1 || kIdentical.count(found) == 1)
+        << model::faultKey(fault) << " is confused with " << testing::PrintToString(found);
     EXPECT_TRUE(other.correct()) << model::faultKey(fault);
   }
 }
