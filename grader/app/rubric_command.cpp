@@ -62,9 +62,9 @@ std::string describe(const rubric::Rubric& r, const std::vector<Scenario>& scena
 
 std::string powerTable(const score::PowerAnalysis& analysis) {
   std::string out =
-      "\npower analysis: each catalogue fault switched on in the reference model and graded as a student's\n";
+      "\npower analysis: each fault of the error model switched on in the reference model and graded as a student's\n";
   out += fmt::format("  {:<36} {:<9} {:<7} {}\n", "fault", "detected", "named", "costs");
-  std::size_t undetected = 0, unnamed = 0;
+  std::size_t undetected = 0, unnamed = 0, twins = 0;
   for (const score::FaultPower& p : analysis.singles) {
     std::string costs;
     for (const std::string& c : p.failedCriteria) costs += (costs.empty() ? "" : ", ") + c;
@@ -74,11 +74,14 @@ std::string powerTable(const score::PowerAnalysis& analysis) {
     out += fmt::format("  {:<36} {:<9} {:<7} {}\n", faultsText(p.faults), p.detected ? "yes" : "NO", named, costs);
     undetected += p.detected ? 0 : 1;
     unnamed += p.recognised ? 0 : 1;
+    twins += !p.recognised && !p.alternatives.empty() ? 1 : 0;
     for (const model::FaultSet& alternative : p.alternatives)
       out += fmt::format("      cannot be told apart from: {}\n", faultsText(alternative));
   }
-  out += fmt::format("  {} of {} faults detected, {} named exactly\n", analysis.singles.size() - undetected,
-                     analysis.singles.size(), analysis.singles.size() - unnamed);
+  out += fmt::format("  {} of {} faults detected, {} named exactly, {} named together with a fault that gives the same "
+                     "outputs\n",
+                     analysis.singles.size() - undetected, analysis.singles.size(), analysis.singles.size() - unnamed,
+                     twins);
   if (!analysis.pairs.empty()) {
     std::size_t exact = 0, smaller = 0, ambiguous = 0, hidden = 0;
     std::string ambiguousList;

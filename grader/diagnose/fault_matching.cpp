@@ -15,6 +15,10 @@ using model::FaultSet;
 
 enum class Output { Colour, Position };
 
+/// |dot(N, L)| under which a vertex is on the edge between lit and unlit: a float shader's N.L there may have
+/// either sign (a light in the plane of a flat face), so conditions on it may go either way.
+constexpr double kEdge = 1e-5;
+
 /// Faults that only touch the specular term: no-ops for a Lambert rubric.
 bool specularOnly(FaultId f) {
   switch (model::faultInfo(f).point) {
@@ -28,7 +32,8 @@ bool specularOnly(FaultId f) {
     case model::MutationPoint::Reflect:
     case model::MutationPoint::V:
     case model::MutationPoint::HalfVector: return true;
-    default: return f == FaultId::SpecularReplacesColour || f == FaultId::OnlySpecularTerm;
+    default:
+      return f == FaultId::SpecularReplacesColour || f == FaultId::SpecularReplacesLitColour || f == FaultId::OnlySpecularTerm;
   }
 }
 
@@ -85,6 +90,7 @@ class Matcher {
       std::size_t misses = 0;
       for (std::size_t v : order_) {
         double error = 0.0;
+        bool onTheEdge = false;  // dot(N, L) about 0: a float shader may take either side of a condition on it
         if (known != nullptr) {
           error = output == Output::Colour
                       ? compare::vertexColourError(student_[s].colour[v], known->colour[v], compare::NanPolicy::EqualToNan)
@@ -94,13 +100,14 @@ class Matcher {
           const auto [o, i] = vertexObject_[v];
           const scene::Mesh& mesh = scene_.objects[o].mesh;
           const model::ShadedVertex predicted = shaders[o].shade(mesh.positions[i], mesh.normals[i]);
+          onTheEdge = output == Output::Colour && std::abs(predicted.nDotL) < kEdge;
           error = output == Output::Colour
                       ? compare::vertexColourError(student_[s].colour[v], predicted.colour(), compare::NanPolicy::EqualToNan)
                       : compare::vertexPositionError(student_[s].clipPosition[v], predicted.clipPosition,
                                                      compare::NanPolicy::EqualToNan);
         }
         const double tolerance = output == Output::Colour ? tolerances_.colour : tolerances_.position;
-        if (!(error <= tolerance) && ++misses > allowedMisses_) {
+        if (!(error <= tolerance) && !onTheEdge && ++misses > allowedMisses_) {
           // Try this scenario first next time: it tells candidates apart.
           std::rotate(scenarioOrder_.begin(), scenarioOrder_.begin() + static_cast<std::ptrdiff_t>(k),
                       scenarioOrder_.begin() + static_cast<std::ptrdiff_t>(k) + 1);

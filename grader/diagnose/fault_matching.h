@@ -8,11 +8,13 @@
 /// strides across all objects, and a scenario is abandoned as soon as more vertices disagree than the
 /// tolerance's share allows.
 
+#include <optional>
 #include <vector>
 
 #include "grader/core/scenario.h"
 #include "grader/core/tolerances.h"
 #include "grader/core/vertex_outputs.h"
+#include "grader/diagnose/localise.h"
 #include "grader/model/faults.h"
 #include "grader/model/lighting_model.h"
 #include "grader/scene/harness_scene.h"
@@ -34,6 +36,8 @@ struct OutputDiagnosis {
   bool correct() const { return explained() && matches.front().faults.empty(); }
   /// Several fault sets explain the outputs equally: the scenarios cannot tell them apart.
   bool ambiguous() const { return matches.size() > 1; }
+  /// Colour only, when nothing explains it: which term is wrong and how (localise.h).
+  std::optional<Localisation> localisation;
 };
 
 struct Diagnosis {

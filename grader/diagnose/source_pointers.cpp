@@ -77,20 +77,47 @@ class Facts {
     int line = 0;
     std::set<std::string> uses;
     std::set<std::string> calls;
+    std::set<std::string> assigns;
+    bool callsShaderFunction = false;  ///< Lambert(), Especular(): a line that puts terms together
+    bool usesDotHolder = false;        ///< reads a variable that holds a dot product (`NdotL`)
     bool uses_(const std::string& name) const { return !name.empty() && uses.count(name) > 0; }
     bool calls_(const char* name) const { return calls.count(name) > 0; }
   };
   std::vector<Line> lines() const {
+    static const std::set<std::string> kBuiltIns{"normalize", "inverse", "transpose", "reflect", "pow", "dot",
+                                                 "max", "min", "clamp", "length", "abs", "return-zero"};
     std::map<int, Line> byLine;
     for (const SourceFact& f : facts_) {
       Line& l = byLine[f.line];
       l.line = f.line;
       if (f.kind == Kind::Use) l.uses.insert(f.name);
-      if (f.kind == Kind::Call) l.calls.insert(f.name);
+      if (f.kind == Kind::Assign) l.assigns.insert(f.name);
+      if (f.kind == Kind::Call) {
+        l.calls.insert(f.name);
+        l.callsShaderFunction = l.callsShaderFunction || kBuiltIns.count(f.name) == 0;
+      }
     }
+    // Variables that hold a bare dot product (`float NdotL = dot(N, L)`, not `shine = pow(dot(R, V), n)`).
+    std::set<std::string> dotHolders;
+    for (const auto& [line, l] : byLine)
+      if (l.calls.count("dot") > 0 && l.calls.count("pow") == 0) dotHolders.insert(l.assigns.begin(), l.assigns.end());
     std::vector<Line> out;
-    for (auto& [line, l] : byLine) out.push_back(std::move(l));
+    for (auto& [line, l] : byLine) {
+      for (const std::string& name : l.uses)
+        l.usesDotHolder = l.usesDotHolder || (dotHolders.count(name) > 0 && l.assigns.count(name) == 0);
+      out.push_back(std::move(l));
+    }
     return out;
+  }
+  /// The second line that reads `name`: where a term is added again.
+  std::optional<int> secondUse(const std::string& name) const {
+    std::optional<int> firstLine;
+    for (const SourceFact& f : facts_)
+      if (f.kind == Kind::Use && f.name == name && !name.empty()) {
+        if (firstLine && *firstLine != f.line) return f.line;
+        firstLine = f.line;
+      }
+    return std::nullopt;
   }
   std::optional<int> lineWhere(const std::function<bool(const Line&)>& match) const {
     for (const Line& l : lines())
@@ -113,13 +140,10 @@ class Facts {
       return l.uses_(ambientLight) && !l.calls_("pow") && !l.calls_("dot");
     };
     const auto diffuse = [&](const Line& l) {
-      return l.calls_("dot") && !l.calls_("pow") && !l.calls_("reflect") && !l.uses_(ambientLight) &&
+      return (l.calls_("dot") || l.usesDotHolder) && !l.calls_("pow") && !l.calls_("reflect") && !l.uses_(ambientLight) &&
              (l.uses_(lightColour) || l.uses_(name(Role::MaterialDiffuse)) || !holding.empty());
     };
     const auto specular = [&](const Line& l) { return l.calls_("pow"); };
-    const auto specularWithoutPow = [&](const Line& l) {
-      return !l.calls_("dot") && !l.calls_("pow") && !l.uses_(ambientLight) && l.uses_(lightColour);
-    };
     const std::vector<Line> all = lines();
     const auto firstWhere = [&](const std::function<bool(const Line&)>& match) -> std::optional<int> {
       for (const Line& l : all)
@@ -129,15 +153,23 @@ class Facts {
     if (term == "ambient") return firstWhere(ambient);
     if (term == "diffuse") return firstWhere(diffuse);
     if (term == "specular") {
-      if (std::optional<int> line = firstWhere(specular)) return line;
-      // The specular colour on a line of its own (`spec = matspec * colFocus * shine`): the only such line.
+      // pow() on the line that also takes the specular colour (`matspec * colFocus * pow(...)`) ...
+      const std::string specularMaterial = name(Role::MaterialSpecular);
+      const auto colourOfSpecular = [&](const Line& l) {
+        return (l.uses_(specularMaterial) || l.uses_(lightColour) || !holding.empty()) && !l.calls_("dot") &&
+               !l.uses_(ambientLight) && !l.uses_(name(Role::MaterialDiffuse)) && !l.callsShaderFunction;
+      };
+      if (std::optional<int> line = firstWhere([&](const Line& l) { return specular(l) && colourOfSpecular(l); }))
+        return line;
+      // ... or the colour on a line of its own (`return colRes + matspec * colFocus * shine`), when only one
+      // line fits, else the pow() line.
       std::optional<int> only;
       for (const Line& l : all)
-        if (holds(l) && specularWithoutPow(l) && !l.uses_(name(Role::MaterialDiffuse))) {
+        if (holds(l) && !specular(l) && colourOfSpecular(l)) {
           if (only) return std::nullopt;
           only = l.line;
         }
-      return only;
+      return only ? only : firstWhere(specular);
     }
     return std::nullopt;
   }
@@ -251,19 +283,20 @@ std::optional<int> faultLine(FaultId fault, const SourceFacts& sourceFacts, cons
     case FaultId::SpecularWithoutMaterial:
     case FaultId::SpecularWithoutLightColour:
     case FaultId::SpecularReplacesColour:
+    case FaultId::SpecularReplacesLitColour:
     case FaultId::OnlySpecularTerm:
     case FaultId::SpecularWithoutNDotLCheck:
     case FaultId::SpecularTimesNDotL: return facts.termLine("specular", "");
     case FaultId::SpecularUsesAmbientLight: return facts.termLine("specular", facts.name(Role::AmbientLight));
-    case FaultId::AmbientTwice: return output();
+    case FaultId::AmbientTwice: return facts.secondUse(facts.name(Role::AmbientLight));
     case FaultId::DiffuseAbs: return orElse(facts.call("abs"), facts.termLine("diffuse", ""));
     case FaultId::SpecularAbs: return orElse(facts.call("abs"), facts.termLine("specular", ""));
-    case FaultId::DiffuseConditionInverted:
-    case FaultId::BackFacesBlack: return facts.call("dot");
+    case FaultId::DiffuseConditionInverted: return facts.call("dot");
+    case FaultId::BackFacesBlack: return facts.call("return-zero");
     case FaultId::PowArgumentsSwapped:
     case FaultId::ExponentDoubled:
     case FaultId::ExponentHalved: return facts.call("pow");
-    case FaultId::ExponentIgnored: return facts.termLine("specular", "");
+    case FaultId::ExponentIgnored: return std::nullopt;  // the missing pow() has no line of its own
     case FaultId::VReversed:
       return orElse(facts.assign([](const std::string& n) { return directionName(n, 'v') && n != "vertex"; }),
                     specular());

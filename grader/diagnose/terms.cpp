@@ -49,14 +49,13 @@ const char* termVerdictName(TermVerdict verdict) {
   return "not-checked";
 }
 
-std::vector<TermCheck> splitTerms(const scene::HarnessScene& scene, const std::vector<Scenario>& scenarios,
-                                  const std::vector<VertexOutputs>& student, const model::ReferenceSettings& correct,
-                                  const Tolerances& tolerances) {
-  std::vector<TermCheck> terms{{"ambient"}, {"diffuse"}, {"specular"}};
+std::optional<IsolatedTerms> isolateTerms(const scene::HarnessScene& scene, const std::vector<Scenario>& scenarios,
+                                          const std::vector<VertexOutputs>& student,
+                                          const model::ReferenceSettings& correct) {
   const std::optional<std::size_t> base = findScenario(scenarios, "base");
   const std::optional<std::size_t> black = findScenario(scenarios, "light-colour-black");
   const std::optional<std::size_t> lambert = findScenario(scenarios, "lambert-base");
-  if (!base || !black || !lambert || correct.constants.colour) return terms;
+  if (!base || !black || !lambert || correct.constants.colour) return std::nullopt;
 
   // The reference's terms, shaded in the same scenarios.
   std::vector<glm::dvec3> ambient;
@@ -64,17 +63,28 @@ std::vector<TermCheck> splitTerms(const scene::HarnessScene& scene, const std::v
   const VertexOutputs referenceLambert = model::evaluateScenario(scene, scenarios[*lambert], correct);
   const VertexOutputs referenceBase = model::evaluateScenario(scene, scenarios[*base], correct);
 
-  const auto judge = [&](TermCheck& term, const std::vector<glm::dvec3>& actual, const std::vector<glm::dvec3>& expected) {
-    term.shareWithin = shareAgreeing(actual, expected, tolerances.colour, term.term != "specular");
+  IsolatedTerms terms;
+  terms.ambient = {student[*black].colour, ambient};
+  terms.diffuse = {difference(student[*lambert].colour, student[*black].colour), difference(referenceLambert.colour, ambient)};
+  if (correct.model != model::LightingModel::Lambert)
+    terms.specular = {difference(student[*base].colour, student[*lambert].colour),
+                      difference(referenceBase.colour, referenceLambert.colour)};
+  return terms;
+}
+
+std::vector<TermCheck> splitTerms(const scene::HarnessScene& scene, const std::vector<Scenario>& scenarios,
+                                  const std::vector<VertexOutputs>& student, const model::ReferenceSettings& correct,
+                                  const Tolerances& tolerances) {
+  std::vector<TermCheck> terms{{"ambient"}, {"diffuse"}, {"specular"}};
+  const std::optional<IsolatedTerms> isolated = isolateTerms(scene, scenarios, student, correct);
+  if (!isolated) return terms;
+  const auto judge = [&](TermCheck& term, const IsolatedTerms::Term& outputs) {
+    term.shareWithin = shareAgreeing(outputs.student, outputs.reference, tolerances.colour, term.term != "specular");
     term.verdict = term.shareWithin >= tolerances.vertexShare ? TermVerdict::Right : TermVerdict::Wrong;
   };
-  judge(terms[0], student[*black].colour, ambient);
-  judge(terms[1], difference(student[*lambert].colour, student[*black].colour),
-        difference(referenceLambert.colour, ambient));
-  if (correct.model != model::LightingModel::Lambert) {
-    judge(terms[2], difference(student[*base].colour, student[*lambert].colour),
-          difference(referenceBase.colour, referenceLambert.colour));
-  }
+  judge(terms[0], isolated->ambient);
+  judge(terms[1], isolated->diffuse);
+  if (correct.model != model::LightingModel::Lambert) judge(terms[2], isolated->specular);
   return terms;
 }
 

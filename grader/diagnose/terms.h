@@ -6,6 +6,7 @@
 ///   specular = out(base) - out(lambert-base)
 /// each against the same difference of the reference, on raw (unclamped) colours.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,22 @@ struct TermCheck {
   TermVerdict verdict = TermVerdict::NotChecked;
   double shareWithin = 0.0;  ///< of the vertices
 };
+
+/// Each term's raw outputs, the student's and the reference's, isolated by the scenarios above (VertexOutputs
+/// order). `specular` is empty for a Lambert rubric.
+struct IsolatedTerms {
+  struct Term {
+    std::vector<glm::dvec3> student;
+    std::vector<glm::dvec3> reference;
+  };
+  Term ambient, diffuse, specular;
+};
+
+/// nullopt when the scenarios that isolate the terms are missing or the shader holds the light colour as a
+/// constant (a black light cannot be sent to it).
+std::optional<IsolatedTerms> isolateTerms(const scene::HarnessScene& scene, const std::vector<Scenario>& scenarios,
+                                          const std::vector<VertexOutputs>& student,
+                                          const model::ReferenceSettings& correct);
 
 /// The three terms, in that order. A term is NotChecked when its scenarios are missing, when the harness
 /// cannot drive the light colour (a constant in the shader), or (specular) for a Lambert rubric.

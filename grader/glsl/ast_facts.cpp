@@ -108,6 +108,18 @@ class FactCollector : public glslang::TIntermTraverser {
     return true;
   }
 
+  bool visitBranch(glslang::TVisit visit, glslang::TIntermBranch* node) override {
+    // `return vec3(0.0);` (folded to a constant by glslang): an early return of black.
+    if (visit == glslang::EvPreVisit && node->getFlowOp() == glslang::EOpReturn && node->getExpression() != nullptr)
+      if (const glslang::TIntermConstantUnion* c = node->getExpression()->getAsConstantUnion()) {
+        const glslang::TConstUnionArray& values = c->getConstArray();
+        bool zero = values.size() > 0;
+        for (int i = 0; i < values.size(); ++i) zero = zero && values[i].getType() == glslang::EbtDouble && values[i].getDConst() == 0.0;  // floats are held as doubles
+        if (zero) add(SourceFact::Kind::Call, "return-zero", node->getLoc().line);
+      }
+    return true;
+  }
+
   void visitSymbol(glslang::TIntermSymbol* node) override {
     if (function_.empty()) return;  // global initialisers: declarations, not code
     add(SourceFact::Kind::Use, std::string(node->getName().c_str()), node->getLoc().line);

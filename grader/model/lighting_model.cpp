@@ -153,8 +153,11 @@ ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
   const bool specular = settings_.model != LightingModel::Lambert && !f.has(FaultId::NoSpecular);
   // The fault "blinn-phong" is the half vector where Phong is asked; a Blinn-Phong reference has it already.
   const bool halfVector = (settings_.model == LightingModel::BlinnPhong) != f.has(FaultId::BlinnPhong);
-  bool specularBranch = false;
+  out.nDotL = nDotL;
+  bool specularBranch = false;   // the highlight is added: every condition holds
+  bool specularReached = false;  // the specular is computed: the conditions on N.L and the shininess hold
   if (specular && (nDotL >= 0.0 || f.has(FaultId::SpecularWithoutNDotLCheck))) {
+    specularReached = m.shininess != 0.0 || f.has(FaultId::NoShininessZeroCheck);
     const glm::dvec3 v = f.has(FaultId::VConstant)        ? glm::dvec3(0.0, 0.0, 1.0)
                          : f.has(FaultId::VNotNormalised) ? -vertex
                          : f.has(FaultId::VReversed)      ? glm::normalize(vertex)
@@ -191,13 +194,14 @@ ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
   }
   if (f.has(FaultId::AmbientTwice)) out.ambient *= 2.0;
   // `=` where `+=` was meant: the assigned term replaces what was there before it.
-  if (f.has(FaultId::OnlySpecularTerm) || (f.has(FaultId::SpecularReplacesColour) && specularBranch)) {
+  if ((f.has(FaultId::OnlySpecularTerm) && diffuseBranch) || (f.has(FaultId::SpecularReplacesColour) && specularBranch) ||
+      (f.has(FaultId::SpecularReplacesLitColour) && specularReached)) {
     out.ambient = glm::dvec3(0.0);
     out.diffuse = glm::dvec3(0.0);
   }
   if (f.has(FaultId::DiffuseReplacesAmbient) && diffuseBranch) out.ambient = glm::dvec3(0.0);
   // An early return before any colour where the face is turned away: black, not the ambient.
-  if (f.has(FaultId::BackFacesBlack) && nDotL < 0.0) out = ShadedVertex{{}, {}, {}, out.clipPosition};
+  if (f.has(FaultId::BackFacesBlack) && nDotL < 0.0) out = ShadedVertex{{}, {}, {}, out.clipPosition, nDotL};
   return out;
 }
 

@@ -140,6 +140,13 @@ void judgeWith(const GradingSetup& setup, const sandbox::WorkerResult& worker, c
   result.checks =
       diagnose::metamorphicChecks(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances);
   result.terms = diagnose::splitTerms(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances);
+  if (!result.diagnosis->colour.explained()) {
+    std::vector<std::string> mismatching;
+    for (const ScenarioSummary& s : result.scenarios)
+      if (!s.colourMatches) mismatching.push_back(s.id);
+    result.diagnosis->colour.localisation = diagnose::localise(setup.scene, setup.scenarios, worker.outputs, reference,
+                                                               result.terms, std::move(mismatching));
+  }
   const bool lightFromUniforms = worker.binding->lightFromUniforms();
   result.reference = reference;
   result.score = score::scoreRun(setup.rubric, setup.scene,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "grader/core/file_name.h"
@@ -45,9 +46,12 @@ std::string feedbackText(const pipeline::SubmissionResult& result, const ReportC
       out += fmt::format(" ({}:{})", result.shaderPath, line->second);
     out += fmt::format(". {}: {}\n", diagnose::reportWords(context.language).fix, text.fix);
   }
-  if (result.diagnosis && !result.diagnosis->colour.explained())
+  if (result.diagnosis && !result.diagnosis->colour.explained()) {
     out += "The colours differ from the reference in a way no known mistake explains: compare your equations with "
            "the lab's, term by term.\n";
+    if (result.diagnosis->colour.localisation)
+      out += diagnose::describe(*result.diagnosis->colour.localisation, context.language) + "\n";
+  }
   for (const Diagnostic& d : result.diagnostics) {
     if (d.severity != Severity::Error) continue;
     out += formatDiagnostic(d) + "\n";
@@ -299,6 +303,16 @@ std::string classSummaryText(const ClassSummary& summary, const ReportContext& c
     const std::string title = fault ? context.catalogue.entry(*fault).text(context.language).title : f.fault;
     out += fmt::format("  {:>4}  {} [{}]\n", f.students, title, f.fault);
   }
+  // The error model's operator families: how many diagnosed mistakes fall in each.
+  std::map<model::FaultFamily, std::size_t> byFamily;
+  for (const FaultCount& f : summary.faults)
+    if (const std::optional<model::FaultId> fault = model::parseFaultKey(f.fault))
+      byFamily[model::faultInfo(*fault).family] += f.students;
+  std::string families;
+  for (const model::FaultFamily family : model::allFamilies())
+    if (const auto it = byFamily.find(family); it != byFamily.end())
+      families += (families.empty() ? "" : ", ") + fmt::format("{} {}", model::familyKey(family), it->second);
+  if (!families.empty()) out += "mistakes by family: " + families + "\n";
   return out;
 }
 

@@ -59,9 +59,12 @@ std::string diagnosisText(const diagnose::OutputDiagnosis& output, const char* w
                           const pipeline::SubmissionResult& result, const ReportContext& context,
                           const std::string& source) {
   if (output.correct()) return "";
-  if (!output.explained())
-    return fmt::format(
-        "  unexplained: no fault of the catalogue, alone or with another, explains your shader's {}\n", what);
+  if (!output.explained()) {
+    std::string out = fmt::format(
+        "  unexplained: no fault of the error model, alone or with another, explains your shader's {}\n", what);
+    if (output.localisation) out += "    " + diagnose::describe(*output.localisation, context.language) + "\n";
+    return out;
+  }
   std::string out;
   if (output.ambiguous()) {
     out += fmt::format("  the scenarios cannot tell these apart; your shader's {} fit each of:\n", what);

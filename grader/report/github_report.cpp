@@ -88,11 +88,12 @@ std::string diagnosisMarkdown(const diagnose::OutputDiagnosis& output, const cha
                               const pipeline::SubmissionResult& result, const ReportContext& context,
                               const std::string& source, const std::string& path) {
   if (output.correct()) return "";
-  if (!output.explained())
-    return fmt::format(
-        "- **Unexplained:** no fault of the catalogue, alone or with another, explains your shader's "
-        "{}.\n",
-        what);
+  if (!output.explained()) {
+    std::string out = fmt::format(
+        "- **Unexplained:** no fault of the error model, alone or with another, explains your shader's {}.\n", what);
+    if (output.localisation) out += "  " + markdownEscape(diagnose::describe(*output.localisation, context.language)) + "\n";
+    return out;
+  }
   std::string out;
   if (output.ambiguous()) {
     out += fmt::format("The scenarios cannot tell these apart; your shader's {} fit each of:\n\n", what);

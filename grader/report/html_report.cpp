@@ -106,9 +106,13 @@ std::string faultSection(const diagnose::OutputDiagnosis& output, const char* wh
                          const pipeline::SubmissionResult& result) {
   if (output.correct()) return "";
   if (!output.explained()) {
-    return fmt::format("<p class=\"fault\">Your shader's {} differ from the reference in a way no known mistake "
-                       "explains, alone or with another: compare your equations with the lab's, term by term.</p>\n",
-                       what);
+    std::string out = fmt::format("<p class=\"fault\">Your shader's {} differ from the reference in a way no known "
+                                  "mistake explains, alone or with another: compare your equations with the lab's, "
+                                  "term by term.</p>\n",
+                                  what);
+    if (output.localisation)
+      out += "<p>" + escapeHtml(diagnose::describe(*output.localisation, context.language)) + "</p>\n";
+    return out;
   }
   std::string out;
   if (output.ambiguous()) {

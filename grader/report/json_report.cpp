@@ -32,7 +32,21 @@ json outputDiagnosisJson(const diagnose::OutputDiagnosis& d, const pipeline::Sub
   json matches = json::array();
   for (const diagnose::FaultMatch& m : d.matches)
     matches.push_back({{"faults", faultSetJson(m.faults, r, context)}, {"residual", finite(m.residual)}});
-  return {{"correct", d.correct()}, {"explained", d.explained()}, {"ambiguous", d.ambiguous()}, {"matches", matches}};
+  json out{{"correct", d.correct()}, {"explained", d.explained()}, {"ambiguous", d.ambiguous()}, {"matches", matches}};
+  if (d.localisation) {
+    json terms = json::array();
+    for (const diagnose::TermMismatch& t : d.localisation->terms) {
+      json term{{"term", t.term}, {"shareWithin", finite(t.shareWithin)}, {"strength", finite(t.strength)},
+                {"isScale", t.isScale}};
+      if (t.term == "specular") term["width"] = finite(t.width);
+      if (t.term == "diffuse") term["falloff"] = finite(t.falloff);
+      terms.push_back(std::move(term));
+    }
+    out["localisation"] = {{"terms", terms},
+                           {"scenarios", d.localisation->scenarios},
+                           {"text", diagnose::describe(*d.localisation, context.language)}};
+  }
+  return out;
 }
 
 json resultJson(const pipeline::SubmissionResult& r, const ReportContext& context) {

@@ -54,8 +54,11 @@ std::string diagnosisSection(const diagnose::OutputDiagnosis& output, const char
   if (output.correct()) return "";
   std::string out;
   if (!output.explained()) {
-    return fmt::format("  {}: no fault of the catalogue, alone or with another, explains your shader's {}\n",
-                       style.bold("unexplained"), what);
+    std::string unexplained = fmt::format(
+        "  {}: no fault of the error model, alone or with another, explains your shader's {}\n",
+        style.bold("unexplained"), what);
+    if (output.localisation) unexplained += "      " + diagnose::describe(*output.localisation, context.language) + "\n";
+    return unexplained;
   }
   if (output.ambiguous()) {
     out += fmt::format("  the scenarios cannot tell these apart; your shader's {} fit each of:\n", what);

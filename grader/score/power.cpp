@@ -34,7 +34,11 @@ FaultPower analyse(const model::FaultSet& truth, const rubric::Rubric& rubric, c
     }
     for (model::FaultId f : o->matches.front().faults.list()) found.add(f);
     unique = unique && !o->ambiguous();
-    for (std::size_t m = 1; m < o->matches.size(); ++m) power.alternatives.push_back(o->matches[m].faults);
+    // Every other set that explains it as well: the truth may not come first (a fault students make more often,
+    // with the same outputs, is named first).
+    if (o->ambiguous())
+      for (const diagnose::FaultMatch& m : o->matches)
+        if (m.faults != truth) power.alternatives.push_back(m.faults);
   }
   power.recognised = explained && unique && found == truth;
   power.explainedBySmaller = explained && found.size() < truth.size();
@@ -61,8 +65,11 @@ PowerAnalysis analysePower(const rubric::Rubric& rubric, const scene::HarnessSce
   for (model::FaultId f : faults) analysis.singles.push_back(analyse({f}, rubric, scene, scenarios, correct, reference));
   if (includePairs) {
     for (std::size_t a = 0; a < faults.size(); ++a)
-      for (std::size_t b = a + 1; b < faults.size(); ++b)
+      for (std::size_t b = a + 1; b < faults.size(); ++b) {
+        // One point of the equation holds one variant: such a pair is no shader.
+        if (model::faultInfo(faults[a]).point == model::faultInfo(faults[b]).point) continue;
         analysis.pairs.push_back(analyse({faults[a], faults[b]}, rubric, scene, scenarios, correct, reference));
+      }
   }
   return analysis;
 }

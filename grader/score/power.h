@@ -2,7 +2,7 @@
 /// Power analysis of a rubric: for each catalogue fault, would this rubric's scenarios catch it, name it,
 /// and which criteria would it cost? Each fault is switched on in the CPU model, its outputs (in a GL's
 /// float precision) are handed to the fault matcher and the scorer as if a student's, and the outcome is
-/// compared with the truth. Pairs of faults can be analysed too (528 of them: about 3 s).
+/// compared with the truth. Pairs of faults (at different points of the equation) can be analysed too.
 
 #include <string>
 #include <vector>
@@ -27,7 +27,7 @@ struct FaultPower {
 
 struct PowerAnalysis {
   std::vector<FaultPower> singles;  ///< one per applicable fault, in catalogue order
-  std::vector<FaultPower> pairs;    ///< every pair of applicable faults, when asked for
+  std::vector<FaultPower> pairs;    ///< every pair of applicable faults at two points, when asked for
 };
 
 PowerAnalysis analysePower(const rubric::Rubric& rubric, const scene::HarnessScene& scene,

@@ -172,7 +172,6 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
            std::tuple{"fault-normal-matrix-wrong-order", "colour", "normal-matrix-wrong-order:59"},
            std::tuple{"fault-normal-not-normalised", "colour", "normal-not-normalised:60"},
            std::tuple{"fault-normal-not-transformed", "colour", "normal-not-transformed:60"},
-           std::tuple{"fault-reflect-wrong-sign", "colour", "reflect-wrong-sign:46"},
            std::tuple{"fault-vertex-in-object-space", "colour", "vertex-in-object-space:61"},
            std::tuple{"dani-lambert", "colour", ""},
            std::tuple{"camera-light-view-again", "colour", "light-transformed-twice:62"},
@@ -183,6 +182,10 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
                                                          : json::array({json::array({fault})});
     EXPECT_EQ(outcome(sample).at("diagnosis").at(output), expectedSets) << sample;
   }
+  // reflect(L, N) gives the colours V reversed gives (dot(reflect(L, N), V) = dot(reflect(-L, N), -V)): both are
+  // named, the one students make first, each at its own line.
+  EXPECT_EQ(outcome("fault-reflect-wrong-sign").at("diagnosis").at("colour"),
+            json::parse(R"([["reflect-wrong-sign:46"], ["v-reversed:47"]])"));
   // Each rubric variant grades what it asks for.
   EXPECT_EQ(outcome("uniforms-still-constants").at("criteria").at("light-uniforms").at("passed"), false);
   EXPECT_EQ(outcome("uniforms-still-constants").at("points"), 10.0);

@@ -21,7 +21,12 @@ TEST(RubricCheck, ShowsRolesCriteriaAndWhatTheScenariosCatch) {
   EXPECT_THAT(run.out, HasSubstr("  sum                   10  (assignment.total = 10)"));
   EXPECT_THAT(run.out, HasSubstr("  normal-matrix-no-inverse-transpose   yes       yes     ambient-diffuse, specular (-6)"));
   EXPECT_THAT(run.out, HasSubstr("  position-without-proj                yes       yes     position (-1)"));
-  EXPECT_THAT(run.out, HasSubstr("33 of 33 faults detected, 33 named exactly"));
+  // The error model: every fault detected; two pairs of faults are the same function of the inputs
+  // (reflect(L, N) with V is reflect(-L, N) with -V; normal * NormalMatrix is inverse(mat3(view * TG)) * normal).
+  EXPECT_THAT(run.out, HasSubstr("77 of 77 faults detected, 73 named exactly, 4 named together with a fault that "
+                                 "gives the same outputs"));
+  EXPECT_THAT(run.out, HasSubstr("  v-reversed                           yes       ambiguous specular (-2.75)\n"
+                                 "      cannot be told apart from: reflect-wrong-sign\n"));
 }
 
 TEST(RubricCheck, ARubricFileWithAnErrorIsAUsageError) {
