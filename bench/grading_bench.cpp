@@ -56,6 +56,8 @@ using bench::seconds;
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Without it a second run compiles nothing (Mesa's disk cache) and the floor falls to a sixth of a real one.
+  ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
   const int repetitions = argc > 1 ? std::max(3, std::atoi(argv[1])) : 15;
   const std::string sample = std::string(GRADER_SOURCE_DIR) +
                              "/submissions-sample/alba-phong-skeleton/Lab3-Illuminacio/shaders/basicLlumShader.vert";

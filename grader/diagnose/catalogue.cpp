@@ -125,6 +125,9 @@ Result<FaultEntry> generated(model::FaultId fault, const toml::table& root, cons
                     {origin, 0, 0});
       *field = std::move(*value);
     }
+    // A title that starts with a word of [words] ("the normal: ...") starts a sentence.
+    if (!text.title.empty() && text.title[0] >= 'a' && text.title[0] <= 'z')
+      text.title[0] = static_cast<char>(text.title[0] - 'a' + 'A');
   }
   if (!pattern) return fail("the generated fault " + key + " gives no value for {" + missing + "} in its pattern", {origin, 0, 0});
   entry.pattern = std::move(*pattern);

@@ -67,14 +67,17 @@ class Matcher {
     allowedMisses_ = static_cast<std::size_t>(std::floor((1.0 - tolerances.vertexShare) * static_cast<double>(n)));
     scenarioOrder_.resize(scenarios.size());
     std::iota(scenarioOrder_.begin(), scenarioOrder_.end(), std::size_t{0});
+    hot_.resize(scenarios.size());
+    shaders_.resize(scene.objects.size());
+    hotMark_.assign(scenarios.size(), std::vector<char>(n, 0));
   }
 
   /// The RMS error when `faults` explains `output` in every scenario; nullopt as soon as one scenario
   /// has more disagreeing vertices than the tolerance allows.
   std::optional<double> explains(const FaultSet& faults, Output output) {
     ++tried_;
-    model::ReferenceSettings settings = correct_;
-    settings.faults = faults;
+    candidate_ = correct_;
+    candidate_.faults = faults;
     double sumSquares = 0.0;
     std::size_t count = 0;
     for (std::size_t k = 0; k < scenarioOrder_.size(); ++k) {
@@ -82,13 +85,19 @@ class Matcher {
       const Scenario& scenario = scenarios_[s];
       // The correct model's outputs are known when the caller computed them; any other set is shaded.
       const VertexOutputs* known = faults.empty() && reference_ != nullptr ? &(*reference_)[s] : nullptr;
-      std::vector<model::ObjectShader> shaders;
-      if (known == nullptr) {
-        shaders.reserve(scene_.objects.size());
-        for (std::size_t o = 0; o < scene_.objects.size(); ++o) shaders.emplace_back(scenario.objects[o], scenario, settings);
-      }
+      // An object's shader is set up when one of its vertices is first visited: most candidates are dropped
+      // within a few vertices, of fewer objects than the scene has.
+      for (std::optional<model::ObjectShader>& shader : shaders_) shader.reset();
       std::size_t misses = 0;
-      for (std::size_t v : order_) {
+      std::vector<std::size_t> missed;
+      // The vertices that rejected the last candidate in this scenario come first: a candidate close to the
+      // truth (one of two faults right) agrees almost everywhere, and those vertices are where it does not. Only
+      // when the search stops changes; the residual sums every vertex either way.
+      const std::vector<std::size_t>& hot = hot_[s];
+      const std::size_t visits = hot.size() + order_.size();
+      for (std::size_t step = 0; step < visits; ++step) {
+        const std::size_t v = step < hot.size() ? hot[step] : order_[step - hot.size()];
+        if (step >= hot.size() && hotMark_[s][v]) continue;  // visited first already
         double error = 0.0;
         bool onTheEdge = false;  // dot(N, L) about 0: a float shader may take either side of a condition on it
         if (known != nullptr) {
@@ -99,7 +108,8 @@ class Matcher {
         } else {
           const auto [o, i] = vertexObject_[v];
           const scene::Mesh& mesh = scene_.objects[o].mesh;
-          const model::ShadedVertex predicted = shaders[o].shade(mesh.positions[i], mesh.normals[i]);
+          if (!shaders_[o]) shaders_[o].emplace(scenario.objects[o], scenario, candidate_);
+          const model::ShadedVertex predicted = shaders_[o]->shade(mesh.positions[i], mesh.normals[i]);
           onTheEdge = output == Output::Colour && std::abs(predicted.nDotL) < kEdge;
           error = output == Output::Colour
                       ? compare::vertexColourError(student_[s].colour[v], predicted.colour(), compare::NanPolicy::EqualToNan)
@@ -107,11 +117,15 @@ class Matcher {
                                                      compare::NanPolicy::EqualToNan);
         }
         const double tolerance = output == Output::Colour ? tolerances_.colour : tolerances_.position;
-        if (!(error <= tolerance) && !onTheEdge && ++misses > allowedMisses_) {
-          // Try this scenario first next time: it tells candidates apart.
-          std::rotate(scenarioOrder_.begin(), scenarioOrder_.begin() + static_cast<std::ptrdiff_t>(k),
-                      scenarioOrder_.begin() + static_cast<std::ptrdiff_t>(k) + 1);
-          return std::nullopt;
+        if (!(error <= tolerance) && !onTheEdge) {
+          missed.push_back(v);
+          if (++misses > allowedMisses_) {
+            // Try this scenario, and these vertices, first next time: they tell candidates apart.
+            std::rotate(scenarioOrder_.begin(), scenarioOrder_.begin() + static_cast<std::ptrdiff_t>(k),
+                        scenarioOrder_.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+            remember(s, missed);
+            return std::nullopt;
+          }
         }
         if (std::isfinite(error)) {
           sumSquares += error * error;
@@ -171,6 +185,16 @@ class Matcher {
   std::vector<VertexRef> vertexObject_;
   std::vector<std::size_t> order_;
   std::vector<std::size_t> scenarioOrder_;
+  model::ReferenceSettings candidate_;                       ///< the reference with the candidate's faults
+  std::vector<std::optional<model::ObjectShader>> shaders_;  ///< per object, for candidate_ in one scenario
+  std::vector<std::vector<std::size_t>> hot_;  ///< per scenario: the vertices that rejected the last candidate
+  std::vector<std::vector<char>> hotMark_;     ///< per scenario and vertex: in hot_
+
+  void remember(std::size_t scenario, const std::vector<std::size_t>& missed) {
+    for (std::size_t v : hot_[scenario]) hotMark_[scenario][v] = 0;
+    hot_[scenario] = missed;
+    for (std::size_t v : missed) hotMark_[scenario][v] = 1;
+  }
   std::size_t allowedMisses_ = 0;
   std::size_t tried_ = 0;
 };
