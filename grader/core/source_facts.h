@@ -12,7 +12,8 @@ struct SourceFact {
   enum class Kind {
     Use,     ///< a variable read (or written) at `line`
     Call,    ///< a call: a built-in ("normalize", "inverse", "transpose", "reflect", "pow", "dot", "max", "abs")
-             ///< or one of the shader's functions ("Phong"); "return-zero" marks `return vec3(0.0);`
+             ///< or one of the shader's functions ("Phong"); "return-zero" marks `return vec3(0.0);`,
+             ///< "negate" a unary minus, "vector-times-matrix" a `v * M` product
     Assign,  ///< an assignment or initialisation of `name` ("L", "gl_Position", "fcolor")
   };
   Kind kind = Kind::Use;

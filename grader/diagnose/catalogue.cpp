@@ -125,8 +125,12 @@ Result<FaultEntry> generated(model::FaultId fault, const toml::table& root, cons
                     {origin, 0, 0});
       *field = std::move(*value);
     }
-    // A title that starts with a word of [words] ("the normal: ...") starts a sentence.
-    if (!text.title.empty() && text.title[0] >= 'a' && text.title[0] <= 'z')
+    // A title whose template starts with a word of [words] ("{what}: ..." gives "the normal: ...") starts a
+    // sentence; one that starts with code ("pow() ...", "gl_Position") stays as written.
+    const std::string_view titleTemplate = texts["title"].value_or(std::string_view());
+    const bool startsWithWord = titleTemplate.starts_with("{what}") || titleTemplate.starts_with("{term}");
+    if (startsWithWord && !text.title.starts_with("gl_") && !text.title.empty() && text.title[0] >= 'a' &&
+        text.title[0] <= 'z')
       text.title[0] = static_cast<char>(text.title[0] - 'a' + 'A');
   }
   if (!pattern) return fail("the generated fault " + key + " gives no value for {" + missing + "} in its pattern", {origin, 0, 0});

@@ -15,9 +15,12 @@ using model::FaultSet;
 
 enum class Output { Colour, Position };
 
-/// |dot(N, L)| under which a vertex is on the edge between lit and unlit: a float shader's N.L there may have
+/// |cos(N, L)| under which a vertex is on the edge between lit and unlit: a float shader's N.L there may have
 /// either sign (a light in the plane of a flat face), so conditions on it may go either way.
 constexpr double kEdge = 1e-5;
+/// Fits whose residuals differ by less than this are equally good (float noise): what students are seen to do
+/// decides their order.
+constexpr double kSameFit = 1e-5;
 
 /// Faults that only touch the specular term: no-ops for a Lambert rubric.
 bool specularOnly(FaultId f) {
@@ -74,7 +77,7 @@ class Matcher {
 
   /// The RMS error when `faults` explains `output` in every scenario; nullopt as soon as one scenario
   /// has more disagreeing vertices than the tolerance allows.
-  std::optional<double> explains(const FaultSet& faults, Output output) {
+  std::optional<double> explains(const FaultSet& faults, Output output, bool useReference = true) {
     ++tried_;
     candidate_ = correct_;
     candidate_.faults = faults;
@@ -84,7 +87,7 @@ class Matcher {
       const std::size_t s = scenarioOrder_[k];
       const Scenario& scenario = scenarios_[s];
       // The correct model's outputs are known when the caller computed them; any other set is shaded.
-      const VertexOutputs* known = faults.empty() && reference_ != nullptr ? &(*reference_)[s] : nullptr;
+      const VertexOutputs* known = faults.empty() && useReference && reference_ != nullptr ? &(*reference_)[s] : nullptr;
       // An object's shader is set up when one of its vertices is first visited: most candidates are dropped
       // within a few vertices, of fewer objects than the scene has.
       for (std::optional<model::ObjectShader>& shader : shaders_) shader.reset();
@@ -110,7 +113,7 @@ class Matcher {
           const scene::Mesh& mesh = scene_.objects[o].mesh;
           if (!shaders_[o]) shaders_[o].emplace(scenario.objects[o], scenario, candidate_);
           const model::ShadedVertex predicted = shaders_[o]->shade(mesh.positions[i], mesh.normals[i]);
-          onTheEdge = output == Output::Colour && std::abs(predicted.nDotL) < kEdge;
+          onTheEdge = output == Output::Colour && std::abs(predicted.cosNL) < kEdge;
           error = output == Output::Colour
                       ? compare::vertexColourError(student_[s].colour[v], predicted.colour(), compare::NanPolicy::EqualToNan)
                       : compare::vertexPositionError(student_[s].clipPosition[v], predicted.clipPosition,
@@ -144,6 +147,10 @@ class Matcher {
         result.matches.push_back({candidate, *residual});
     };
     tryCandidate({});
+    // The caller's reference outputs cannot tell which vertices are on the edge between lit and unlit: before the
+    // correct model is given up, it is shaded and held to the same rule as every fault.
+    if (result.matches.empty() && reference_ != nullptr)
+      if (std::optional<double> residual = explains({}, output, /*useReference=*/false)) result.matches.push_back({{}, *residual});
     if (result.matches.empty() && maxFaults >= 1) {
       // Every single is tried, to report each one that explains the outputs.
       for (FaultId f : faults) tryCandidate({f});
@@ -156,15 +163,18 @@ class Matcher {
           tryCandidate({faults[a], faults[b]});
         }
     }
-    // Best fit first; fits within a small fraction of the tolerance of each other are equal, and then what
-    // students are seen to do comes first.
-    const double tie = (output == Output::Colour ? tolerances_.colour : tolerances_.position) / 8.0;
-    const auto bucket = [&](const FaultMatch& m) { return std::floor(m.residual / tie); };
-    std::stable_sort(result.matches.begin(), result.matches.end(), [&](const FaultMatch& x, const FaultMatch& y) {
-      if (bucket(x) != bucket(y)) return bucket(x) < bucket(y);
-      if (prior(x.faults) != prior(y.faults)) return prior(x.faults) < prior(y.faults);
-      return x.residual < y.residual;
-    });
+    // Best fit first; the fits as good as the best (within float noise) are ordered by what students are seen
+    // to do.
+    std::stable_sort(result.matches.begin(), result.matches.end(),
+                     [](const FaultMatch& x, const FaultMatch& y) { return x.residual < y.residual; });
+    if (!result.matches.empty()) {
+      const double best = result.matches.front().residual;
+      const auto tied = std::partition_point(result.matches.begin(), result.matches.end(),
+                                             [&](const FaultMatch& m) { return m.residual <= best + kSameFit; });
+      std::stable_sort(result.matches.begin(), tied, [](const FaultMatch& x, const FaultMatch& y) {
+        return prior(x.faults) < prior(y.faults);
+      });
+    }
     return result;
   }
 
@@ -200,6 +210,18 @@ class Matcher {
 };
 
 }  // namespace
+
+void preferEvidence(OutputDiagnosis& diagnosis, const std::function<bool(FaultId)>& pointed) {
+  if (!diagnosis.ambiguous()) return;
+  const double best = diagnosis.matches.front().residual;
+  const auto tied = std::partition_point(diagnosis.matches.begin(), diagnosis.matches.end(),
+                                         [&](const FaultMatch& m) { return m.residual <= best + kSameFit; });
+  const auto shown = [&](const FaultMatch& m) {
+    const std::vector<FaultId> faults = m.faults.list();
+    return std::all_of(faults.begin(), faults.end(), pointed);
+  };
+  std::stable_partition(diagnosis.matches.begin(), tied, shown);
+}
 
 std::vector<FaultId> applicableFaults(const model::ReferenceSettings& settings) {
   std::vector<FaultId> faults;

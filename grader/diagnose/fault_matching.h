@@ -8,6 +8,7 @@
 /// strides across all objects, and a scenario is abandoned as soon as more vertices disagree than the
 /// tolerance's share allows.
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -52,6 +53,10 @@ struct MatchOptions {
   /// them already: the empty fault set is then looked up instead of shaded again. Not owned; may be null.
   const std::vector<VertexOutputs>* reference = nullptr;
 };
+
+/// Among the explanations that fit as well as the best (faults with the same outputs, such as V reversed and
+/// reflect(L, N)), those whose every fault the source shows (`pointed`: a line was found for it) come first.
+void preferEvidence(OutputDiagnosis& diagnosis, const std::function<bool(model::FaultId)>& pointed);
 
 /// The faults worth trying under `settings`: those that change something for this rubric (no specular
 /// faults for a Lambert rubric, no "light not in eye space" for a light given in eye space, no "light

@@ -21,6 +21,12 @@ std::string lower(std::string_view text) {
   return out;
 }
 
+/// Short names students give direction vectors: L, Lsco, LSCO, l, lightDir (for "l") or V, v, Vsco (for "v").
+bool directionName(const std::string& lowerName, char initial) {
+  if (lowerName.empty() || lowerName[0] != initial) return false;
+  return lowerName.size() <= 5 || lowerName.find("dir") != std::string::npos;
+}
+
 /// Looks facts up; every finder returns the first matching fact's line, in tree order.
 class Facts {
  public:
@@ -85,7 +91,8 @@ class Facts {
   };
   std::vector<Line> lines() const {
     static const std::set<std::string> kBuiltIns{"normalize", "inverse", "transpose", "reflect", "pow", "dot",
-                                                 "max", "min", "clamp", "length", "abs", "return-zero"};
+                                                 "max", "min", "clamp", "length", "abs", "return-zero",
+                                                 "negate", "vector-times-matrix"};
     std::map<int, Line> byLine;
     for (const SourceFact& f : facts_) {
       Line& l = byLine[f.line];
@@ -108,6 +115,77 @@ class Facts {
       out.push_back(std::move(l));
     }
     return out;
+  }
+  /// The first line that reads `role`'s variable and has `call` on it.
+  std::optional<int> lineWith(Role role, const char* call) const {
+    const std::string n = name(role);
+    return lineWhere([&](const Line& l) { return l.uses_(n) && l.calls_(call); });
+  }
+  /// `line` when it assigns the colour being accumulated: the output colour, or a variable the ambient term was
+  /// assigned to in the same function (`colRes = llumAmbient * matamb; ... colRes = ...`). A helper that returns
+  /// its own term (Especular()) is right to assign with `=`: no pointer then.
+  std::optional<int> accumulating(std::optional<int> line) const {
+    if (!line) return std::nullopt;
+    const std::string output = lower(name(Role::OutputColour));
+    const std::string ambient = name(Role::AmbientLight);
+    std::set<std::pair<std::string, std::string>> accumulators;  // (function, variable)
+    for (const SourceFact& f : facts_)
+      if (f.kind == Kind::Assign)
+        for (const SourceFact& g : facts_)
+          if (g.kind == Kind::Use && g.line == f.line && g.name == ambient && !ambient.empty())
+            accumulators.insert({f.function, f.name});
+    for (const SourceFact& f : facts_)
+      if (f.kind == Kind::Assign && f.line == *line &&
+          (lower(f.name) == output || accumulators.count({f.function, f.name}) > 0))
+        return line;
+    return std::nullopt;
+  }
+  /// `return vec3(0.0)` in a function that holds the ambient term (reads the ambient light, or calls a function
+  /// that does): an early return of black. A helper that returns its own term alone may return zero rightly.
+  std::optional<int> blackReturn() const {
+    const std::string ambient = name(Role::AmbientLight);
+    std::set<std::string> holders;
+    for (const SourceFact& f : facts_)
+      if (f.kind == Kind::Use && f.name == ambient && !ambient.empty()) holders.insert(f.function);
+    const std::set<std::string> direct = holders;
+    for (const SourceFact& f : facts_)
+      if (f.kind == Kind::Call && direct.count(f.name) > 0) holders.insert(f.function);
+    return first([&](const SourceFact& f) {
+      return f.kind == Kind::Call && f.name == "return-zero" && holders.count(f.function) > 0;
+    });
+  }
+  /// The assignment of V: a short name starting with v, on a line that reads neither the position attribute nor
+  /// a matrix (`vec4 vSCO = view * TG * vec4(vertex, 1.0)` is the vertex, not V).
+  std::optional<int> viewDirection() const {
+    std::set<int> notV;
+    for (Role r : {Role::Position, Role::View, Role::Model, Role::Projection})
+      for (const SourceFact& f : facts_)
+        if (f.kind == Kind::Use && f.name == name(r) && !name(r).empty()) notV.insert(f.line);
+    return first([&](const SourceFact& f) {
+      return f.kind == Kind::Assign && notV.count(f.line) == 0 && directionName(lower(f.name), 'v') &&
+             lower(f.name) != "vertex";
+    });
+  }
+  /// The function that reads `role` first ("Lambert", "main"); empty when nothing reads it.
+  std::string functionOf(Role role) const {
+    const std::string n = name(role);
+    for (const SourceFact& f : facts_)
+      if (f.kind == Kind::Use && f.name == n && !n.empty()) return f.function.empty() ? "?" : f.function;
+    return "?";
+  }
+  /// The first line of `function` that tests a dot product and assigns nothing and reads no material: an
+  /// `if (dot(N, L) > 0)` or `if (NdotL > 0.0)`.
+  std::optional<int> conditionIn(const std::string& function) const {
+    std::set<int> inFunction;
+    for (const SourceFact& f : facts_)
+      if (f.function == function) inFunction.insert(f.line);
+    const std::vector<std::string> materials{name(Role::MaterialAmbient), name(Role::MaterialDiffuse),
+                                             name(Role::MaterialSpecular)};
+    return lineWhere([&](const Line& l) {
+      if (inFunction.count(l.line) == 0 || !l.assigns.empty() || !(l.calls_("dot") || l.usesDotHolder)) return false;
+      if (l.calls_("pow") || l.calls_("reflect") || l.callsShaderFunction) return false;
+      return std::none_of(materials.begin(), materials.end(), [&](const std::string& m) { return l.uses_(m); });
+    });
   }
   /// The second line that reads `name`: where a term is added again.
   std::optional<int> secondUse(const std::string& name) const {
@@ -156,8 +234,13 @@ class Facts {
       // pow() on the line that also takes the specular colour (`matspec * colFocus * pow(...)`) ...
       const std::string specularMaterial = name(Role::MaterialSpecular);
       const auto colourOfSpecular = [&](const Line& l) {
-        return (l.uses_(specularMaterial) || l.uses_(lightColour) || !holding.empty()) && !l.calls_("dot") &&
-               !l.uses_(ambientLight) && !l.uses_(name(Role::MaterialDiffuse)) && !l.callsShaderFunction;
+        // A line that reads only the ambient light among the colours is the ambient term's, even when the
+        // ambient light is what the specular term is asked to hold.
+        const bool specularColour = l.uses_(specularMaterial) || l.uses_(lightColour) ||
+                                    (!holding.empty() && holding != ambientLight);
+        return specularColour && !l.calls_("dot") &&
+               (!l.uses_(ambientLight) || holding == ambientLight) && !l.uses_(name(Role::MaterialDiffuse)) &&
+               !l.callsShaderFunction;
       };
       if (std::optional<int> line = firstWhere([&](const Line& l) { return specular(l) && colourOfSpecular(l); }))
         return line;
@@ -181,11 +264,6 @@ class Facts {
 
 std::optional<int> orElse(std::optional<int> a, std::optional<int> b) { return a ? a : b; }
 
-/// Short names students give direction vectors: L, Lsco, LSCO, l, lightDir (for "l") or V, v, Vsco (for "v").
-bool directionName(const std::string& lowerName, char initial) {
-  if (lowerName.empty() || lowerName[0] != initial) return false;
-  return lowerName.size() <= 5 || lowerName.find("dir") != std::string::npos;
-}
 
 }  // namespace
 
@@ -233,7 +311,9 @@ std::optional<int> faultLine(FaultId fault, const SourceFacts& sourceFacts, cons
     case FaultId::NoRDotVCheck:
     case FaultId::SpecularUsesDiffuseColour:
     case FaultId::BlinnPhong: return specular();
-    case FaultId::ReflectWrongSign: return orElse(facts.call("reflect"), specular());
+    // reflect(L, N): a reflect() line with no minus on it (reflect(-L, N) is right; its twin V reversed may be).
+    case FaultId::ReflectWrongSign:
+      return facts.lineWhere([](const Facts::Line& l) { return l.calls_("reflect") && !l.calls_("negate"); });
     case FaultId::VNotNormalised:
     case FaultId::VConstant:
       return orElse(facts.assign([](const std::string& n) { return directionName(n, 'v') && n != "vertex"; }),
@@ -245,20 +325,30 @@ std::optional<int> faultLine(FaultId fault, const SourceFacts& sourceFacts, cons
     case FaultId::PositionWithoutModel:
     case FaultId::PositionWrongOrder:
     case FaultId::PositionViewModelSwapped:
-    case FaultId::PositionRowVector:
       return facts.assign([](const std::string& n) { return n == "gl_position"; });
+    case FaultId::PositionRowVector: {
+      const std::optional<int> line = facts.assign([](const std::string& n) { return n == "gl_position"; });
+      const bool rowVector = line && facts.lineWhere([&](const Facts::Line& l) {
+                                       return l.line == *line && l.calls_("vector-times-matrix");
+                                     });
+      return rowVector ? line : std::nullopt;
+    }
 
     // The error model's generated faults: the line whose expression holds the changed node.
+    // An inverse without a transpose, or the other way round: only a line that shows it.
     case FaultId::NormalMatrixInverseOnly:
+      return facts.lineWhere([](const Facts::Line& l) { return l.calls_("inverse") && !l.calls_("transpose"); });
     case FaultId::NormalMatrixTransposeOnly:
+      return facts.lineWhere([](const Facts::Line& l) { return l.calls_("transpose") && !l.calls_("inverse"); });
     case FaultId::NormalMatrixFromViewOnly:
     case FaultId::NormalMatrixFromModelNoInverseTranspose: return normalMatrix();
-    case FaultId::NormalRowVector:
-    case FaultId::NormalReversed: return facts.useOf(Role::Normal);
-    case FaultId::LightRowVector:
+    // A row-vector product or a minus only where the line has one.
+    case FaultId::NormalRowVector: return facts.lineWith(Role::Normal, "vector-times-matrix");
+    case FaultId::NormalReversed: return facts.lineWith(Role::Normal, "negate");
+    case FaultId::LightRowVector: return facts.lineWith(Role::LightPosition, "vector-times-matrix");
+    case FaultId::VertexRowVector: return facts.lineWith(Role::Position, "vector-times-matrix");
     case FaultId::LightTimesInverseView:
     case FaultId::LightTimesProjection: return facts.useOf(Role::LightPosition);
-    case FaultId::VertexRowVector:
     case FaultId::VertexWrongOrder: return facts.vertexForLighting();
     case FaultId::AmbientUsesDiffuseMaterial: return facts.termLine("ambient", facts.name(Role::MaterialDiffuse));
     case FaultId::AmbientUsesSpecularMaterial: return facts.termLine("ambient", facts.name(Role::MaterialSpecular));
@@ -273,33 +363,41 @@ std::optional<int> faultLine(FaultId fault, const SourceFacts& sourceFacts, cons
     case FaultId::DiffuseUsesAmbientMaterial: return facts.termLine("diffuse", facts.name(Role::MaterialAmbient));
     case FaultId::DiffuseUsesSpecularMaterial: return facts.termLine("diffuse", facts.name(Role::MaterialSpecular));
     case FaultId::DiffuseWithoutMaterial:
-    case FaultId::DiffuseWithoutLightColour:
-    case FaultId::DiffuseReplacesAmbient: return facts.termLine("diffuse", "");
+    case FaultId::DiffuseWithoutLightColour: return facts.termLine("diffuse", "");
+    case FaultId::DiffuseReplacesAmbient: return facts.accumulating(facts.termLine("diffuse", ""));
     case FaultId::DiffuseUsesAmbientLight:
       return facts.lineWhere([&](const Facts::Line& l) {
         return l.uses_(facts.name(Role::AmbientLight)) && l.calls_("dot") && !l.calls_("pow");
       });
     case FaultId::SpecularUsesAmbientMaterial: return facts.termLine("specular", facts.name(Role::MaterialAmbient));
     case FaultId::SpecularWithoutMaterial:
-    case FaultId::SpecularWithoutLightColour:
+    case FaultId::SpecularWithoutLightColour: return facts.termLine("specular", "");
     case FaultId::SpecularReplacesColour:
     case FaultId::SpecularReplacesLitColour:
-    case FaultId::OnlySpecularTerm:
-    case FaultId::SpecularWithoutNDotLCheck:
+    case FaultId::OnlySpecularTerm: return facts.accumulating(facts.termLine("specular", ""));
     case FaultId::SpecularTimesNDotL: return facts.termLine("specular", "");
+    case FaultId::SpecularWithoutNDotLCheck: return std::nullopt;  // a condition left out has no line
     case FaultId::SpecularUsesAmbientLight: return facts.termLine("specular", facts.name(Role::AmbientLight));
     case FaultId::AmbientTwice: return facts.secondUse(facts.name(Role::AmbientLight));
-    case FaultId::DiffuseAbs: return orElse(facts.call("abs"), facts.termLine("diffuse", ""));
-    case FaultId::SpecularAbs: return orElse(facts.call("abs"), facts.termLine("specular", ""));
-    case FaultId::DiffuseConditionInverted: return facts.call("dot");
-    case FaultId::BackFacesBlack: return facts.call("return-zero");
+    // abs() around a dot product: without pow() for the diffuse term, on the pow() line or not for the specular.
+    case FaultId::DiffuseAbs:
+      return facts.lineWhere([](const Facts::Line& l) { return l.calls_("abs") && l.calls_("dot") && !l.calls_("pow"); });
+    case FaultId::SpecularAbs:
+      return orElse(facts.lineWhere([](const Facts::Line& l) { return l.calls_("abs") && l.calls_("pow"); }),
+                    facts.lineWhere([](const Facts::Line& l) { return l.calls_("abs") && l.calls_("dot"); }));
+    case FaultId::DiffuseConditionInverted: return facts.conditionIn(facts.functionOf(Role::MaterialDiffuse));
+    case FaultId::BackFacesBlack: return facts.blackReturn();
     case FaultId::PowArgumentsSwapped:
+    case FaultId::PowArgumentsSwappedClamped:
     case FaultId::ExponentDoubled:
     case FaultId::ExponentHalved: return facts.call("pow");
     case FaultId::ExponentIgnored: return std::nullopt;  // the missing pow() has no line of its own
-    case FaultId::VReversed:
-      return orElse(facts.assign([](const std::string& n) { return directionName(n, 'v') && n != "vertex"; }),
-                    specular());
+    // V = normalize(vertexSCO.xyz): V's line with no minus on it (its twin reflect(L, N) may be the mistake).
+    case FaultId::VReversed: {
+      const std::optional<int> line = facts.viewDirection();
+      const bool negated = line && facts.lineWhere([&](const Facts::Line& l) { return l.line == *line && l.calls_("negate"); });
+      return negated ? std::nullopt : line;
+    }
   }
   return std::nullopt;
 }

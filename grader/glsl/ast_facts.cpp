@@ -25,6 +25,8 @@ const char* builtInName(glslang::TOperator op) {
     case glslang::EOpClamp: return "clamp";
     case glslang::EOpLength: return "length";
     case glslang::EOpAbs: return "abs";
+    case glslang::EOpNegative: return "negate";                       // -x
+    case glslang::EOpVectorTimesMatrix: return "vector-times-matrix";  // v * M: the transpose's product
     default: return nullptr;
   }
 }
@@ -93,6 +95,8 @@ class FactCollector : public glslang::TIntermTraverser {
   }
 
   bool visitBinary(glslang::TVisit visit, glslang::TIntermBinary* node) override {
+    if (visit == glslang::EvPreVisit)
+      if (const char* name = builtInName(node->getOp())) add(SourceFact::Kind::Call, name, node->getLoc().line);
     if (visit == glslang::EvPreVisit && isAssignment(node->getOp())) {
       const std::string target = assignedName(node->getLeft());
       if (!target.empty()) add(SourceFact::Kind::Assign, target, node->getLoc().line);
@@ -113,7 +117,7 @@ class FactCollector : public glslang::TIntermTraverser {
     if (visit == glslang::EvPreVisit && node->getFlowOp() == glslang::EOpReturn && node->getExpression() != nullptr)
       if (const glslang::TIntermConstantUnion* c = node->getExpression()->getAsConstantUnion()) {
         const glslang::TConstUnionArray& values = c->getConstArray();
-        bool zero = values.size() > 0;
+        bool zero = values.size() >= 3;  // a colour, not a scalar
         for (int i = 0; i < values.size(); ++i) zero = zero && values[i].getType() == glslang::EbtDouble && values[i].getDConst() == 0.0;  // floats are held as doubles
         if (zero) add(SourceFact::Kind::Call, "return-zero", node->getLoc().line);
       }

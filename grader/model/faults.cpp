@@ -85,6 +85,7 @@ constexpr std::array<Row, kFaultCount> kRows{{
     {FaultId::SpecularTimesNDotL, "specular-times-n-dot-l", FaultFamily::Condition, MutationPoint::SpecularNDotL},
     {FaultId::BackFacesBlack, "back-faces-black", FaultFamily::Condition, MutationPoint::EarlyReturn},
     {FaultId::PowArgumentsSwapped, "pow-arguments-swapped", FaultFamily::Exponent, MutationPoint::Exponent},
+    {FaultId::PowArgumentsSwappedClamped, "pow-arguments-swapped-clamped", FaultFamily::Exponent, MutationPoint::Exponent},
     {FaultId::ExponentDoubled, "exponent-doubled", FaultFamily::Exponent, MutationPoint::Exponent},
     {FaultId::ExponentHalved, "exponent-halved", FaultFamily::Exponent, MutationPoint::Exponent},
     {FaultId::ExponentIgnored, "exponent-ignored", FaultFamily::Exponent, MutationPoint::Exponent},

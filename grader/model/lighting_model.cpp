@@ -153,7 +153,9 @@ ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
   const bool specular = settings_.model != LightingModel::Lambert && !f.has(FaultId::NoSpecular);
   // The fault "blinn-phong" is the half vector where Phong is asked; a Blinn-Phong reference has it already.
   const bool halfVector = (settings_.model == LightingModel::BlinnPhong) != f.has(FaultId::BlinnPhong);
-  out.nDotL = nDotL;
+  const double lengths = glm::length(n) * glm::length(l);
+  // NaN where N or L has no direction (a light at the vertex, normalize(0)): such a vertex is on no edge.
+  out.cosNL = lengths > 0.0 ? glm::dot(n, l) / lengths : std::numeric_limits<double>::quiet_NaN();
   bool specularBranch = false;   // the highlight is added: every condition holds
   bool specularReached = false;  // the specular is computed: the conditions on N.L and the shininess hold
   if (specular && (nDotL >= 0.0 || f.has(FaultId::SpecularWithoutNDotLCheck))) {
@@ -170,7 +172,8 @@ ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
     }
     s = asFloatRange(s);
     if (f.has(FaultId::SpecularAbs)) s = std::abs(s);
-    const bool facing = s >= 0.0 || f.has(FaultId::NoRDotVCheck);
+    // max(dot(R, V), 0.0) instead of the check: the same for pow(x, matshin), not for pow(matshin, x).
+    const bool facing = s >= 0.0 || f.has(FaultId::NoRDotVCheck) || f.has(FaultId::PowArgumentsSwappedClamped);
     if (facing && (m.shininess != 0.0 || f.has(FaultId::NoShininessZeroCheck))) {
       specularBranch = true;
       const glm::dvec3 material = termMaterial(m.specular, m, f, FaultId::SpecularUsesAmbientMaterial,
@@ -179,7 +182,8 @@ ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
       const glm::dvec3 light = f.has(FaultId::SpecularWithoutLightColour) ? glm::dvec3(1.0)
                                : f.has(FaultId::SpecularUsesAmbientLight) ? ambientLight_
                                                                           : lightColour_;
-      const double shine = f.has(FaultId::PowArgumentsSwapped) ? glslPow(m.shininess, s)
+      const double shine = f.has(FaultId::PowArgumentsSwapped)          ? glslPow(m.shininess, s)
+                           : f.has(FaultId::PowArgumentsSwappedClamped) ? glslPow(m.shininess, std::max(s, 0.0))
                            : f.has(FaultId::ExponentDoubled)   ? glslPow(s, 2.0 * m.shininess)
                            : f.has(FaultId::ExponentHalved)    ? glslPow(s, 0.5 * m.shininess)
                            : f.has(FaultId::ExponentIgnored)   ? s
@@ -201,7 +205,7 @@ ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
   }
   if (f.has(FaultId::DiffuseReplacesAmbient) && diffuseBranch) out.ambient = glm::dvec3(0.0);
   // An early return before any colour where the face is turned away: black, not the ambient.
-  if (f.has(FaultId::BackFacesBlack) && nDotL < 0.0) out = ShadedVertex{{}, {}, {}, out.clipPosition, nDotL};
+  if (f.has(FaultId::BackFacesBlack) && nDotL < 0.0) out = ShadedVertex{{}, {}, {}, out.clipPosition, out.cosNL};
   return out;
 }
 

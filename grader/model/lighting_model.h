@@ -60,9 +60,9 @@ struct ShadedVertex {
   glm::dvec3 diffuse{0.0};
   glm::dvec3 specular{0.0};
   glm::dvec4 clipPosition{0.0};
-  /// dot(N, L) as the model computed it. Where it is about 0 a float shader may land on either side of a
-  /// condition on it, so the fault matcher does not hold a disagreement there against a fault.
-  double nDotL = 0.0;
+  /// The cosine between N and L as the model computed them. Where it is about 0 a float shader may land on either
+  /// side of a condition on dot(N, L), so the fault matcher does not hold a disagreement there against a model.
+  double cosNL = 0.0;  ///< NaN when N or L has no direction
 
   glm::dvec3 colour() const { return ambient + diffuse + specular; }
 };

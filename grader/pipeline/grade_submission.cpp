@@ -137,6 +137,8 @@ void judgeWith(const GradingSetup& setup, const sandbox::WorkerResult& worker, c
       for (const model::FaultId fault : match.faults.list())
         if (std::optional<int> line = diagnose::faultLine(fault, worker.facts, *worker.binding))
           result.faultLines[fault] = *line;
+  for (diagnose::OutputDiagnosis* output : {&result.diagnosis->colour, &result.diagnosis->position})
+    diagnose::preferEvidence(*output, [&](model::FaultId f) { return result.faultLines.count(f) > 0; });
   result.checks =
       diagnose::metamorphicChecks(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances);
   result.terms = diagnose::splitTerms(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances);

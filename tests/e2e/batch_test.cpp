@@ -83,6 +83,8 @@ TEST_F(BatchRun, AnUninterruptedRunWritesTheGradebookAndAReportPerStudent) {
   // The closing summary.
   EXPECT_THAT(wholeRun->out, HasSubstr("12 submissions: 4 passed, 8 failed, 0 could not be graded"));
   EXPECT_THAT(wholeRun->out, HasSubstr("most frequent mistakes:"));
+  // The same mistakes by the error model's operator family, the first family first (ferran's NormalMatrix).
+  EXPECT_THAT(wholeRun->out, HasSubstr("\nmistakes by family: normal-matrix "));
   // What varies from run to run is only in the manifest.
   EXPECT_THAT(readFile(out("whole") / "results.json"), testing::Not(HasSubstr("seconds")));
 }

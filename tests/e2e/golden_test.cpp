@@ -183,9 +183,10 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
     EXPECT_EQ(outcome(sample).at("diagnosis").at(output), expectedSets) << sample;
   }
   // reflect(L, N) gives the colours V reversed gives (dot(reflect(L, N), V) = dot(reflect(-L, N), -V)): both are
-  // named, the one students make first, each at its own line.
+  // named, the one the source shows first: reflect(L, N) at its line; V is normalize(-vertSCO.xyz), right, so
+  // v-reversed points nowhere.
   EXPECT_EQ(outcome("fault-reflect-wrong-sign").at("diagnosis").at("colour"),
-            json::parse(R"([["reflect-wrong-sign:46"], ["v-reversed:47"]])"));
+            json::parse(R"([["reflect-wrong-sign:46"], ["v-reversed:?"]])"));
   // Each rubric variant grades what it asks for.
   EXPECT_EQ(outcome("uniforms-still-constants").at("criteria").at("light-uniforms").at("passed"), false);
   EXPECT_EQ(outcome("uniforms-still-constants").at("points"), 10.0);
