@@ -81,6 +81,7 @@ struct Words {
   const char* fadesSlower;          ///< {term}
   const char* other;                ///< {term} {percent}
   const char* scenarios;            ///< {list}
+  const char* many;                 ///< {count} {of} {first names}
 };
 
 const Words& words(Language language) {
@@ -95,7 +96,8 @@ const Words& words(Language language) {
        "Your {} term fades towards the edge of the lit side faster than expected.",
        "Your {} term fades towards the edge of the lit side more slowly than expected.",
        "Your {} term does not match the expected one (it agrees on {}% of the vertices).",
-       "It shows in the scenarios {}."},
+       "It shows in the scenarios {}.",
+       "It shows in {} of the {} scenarios ({}, ...)."},
       {{"ambient", "difús", "especular"},
        "El teu terme {} és {} més fort del que s'espera.",
        "El teu terme {} és només un {}% del que s'espera.",
@@ -106,7 +108,8 @@ const Words& words(Language language) {
        "El teu terme {} s'apaga cap a la vora de la part il·luminada més de pressa del que s'espera.",
        "El teu terme {} s'apaga cap a la vora de la part il·luminada més a poc a poc del que s'espera.",
        "El teu terme {} no coincideix amb l'esperat (coincideix en un {}% dels vèrtexs).",
-       "Es veu als escenaris {}."},
+       "Es veu als escenaris {}.",
+       "Es veu a {} dels {} escenaris ({}, ...)."},
       {{"ambiental", "difuso", "especular"},
        "Tu término {} es {} más fuerte de lo esperado.",
        "Tu término {} es solo un {}% de lo esperado.",
@@ -117,7 +120,8 @@ const Words& words(Language language) {
        "Tu término {} se apaga hacia el borde de la parte iluminada más deprisa de lo esperado.",
        "Tu término {} se apaga hacia el borde de la parte iluminada más despacio de lo esperado.",
        "Tu término {} no coincide con el esperado (coincide en un {}% de los vértices).",
-       "Se ve en los escenarios {}."},
+       "Se ve en los escenarios {}.",
+       "Se ve en {} de los {} escenarios ({}, ...)."},
   }};
   return kWords[static_cast<std::size_t>(language)];
 }
@@ -134,6 +138,7 @@ std::optional<Localisation> localise(const scene::HarnessScene& scene, const std
   if (!isolated) return std::nullopt;
   Localisation out;
   out.scenarios = std::move(mismatchingScenarios);
+  out.scenariosChecked = scenarios.size();
   for (const TermCheck& check : terms) {
     if (check.verdict != TermVerdict::Wrong) continue;
     const IsolatedTerms::Term& t = check.term == "ambient"   ? isolated->ambient
@@ -180,9 +185,15 @@ std::string describe(const Localisation& localisation, Language language) {
     }
   }
   if (!localisation.scenarios.empty()) {
+    // A few scenarios by name; many as a count with the first few.
+    constexpr std::size_t kNamed = 4;
     std::string list;
-    for (const std::string& s : localisation.scenarios) list += (list.empty() ? "" : ", ") + s;
-    add(fmt::format(fmt::runtime(w.scenarios), list));
+    for (std::size_t i = 0; i < localisation.scenarios.size() && i < kNamed; ++i)
+      list += (list.empty() ? "" : ", ") + localisation.scenarios[i];
+    if (localisation.scenarios.size() > kNamed)
+      add(fmt::format(fmt::runtime(w.many), localisation.scenarios.size(), localisation.scenariosChecked, list));
+    else
+      add(fmt::format(fmt::runtime(w.scenarios), list));
   }
   return out;
 }

@@ -36,6 +36,7 @@ struct TermMismatch {
 struct Localisation {
   std::vector<TermMismatch> terms;     ///< the wrong terms, in the order ambient, diffuse, specular
   std::vector<std::string> scenarios;  ///< ids of the scenarios whose colours do not match
+  std::size_t scenariosChecked = 0;    ///< of how many
 };
 
 /// The localisation of a colour no fault explains; nullopt when the terms cannot be split (their scenarios are

@@ -1,1 +1,1 @@
-grader_test(diagnose_test SOURCES fault_matching_test.cpp catalogue_test.cpp source_pointers_test.cpp metamorphic_test.cpp DEPS grader_diagnose grader_rubric)
+grader_test(diagnose_test SOURCES fault_matching_test.cpp catalogue_test.cpp source_pointers_test.cpp metamorphic_test.cpp localise_test.cpp DEPS grader_diagnose grader_rubric)
