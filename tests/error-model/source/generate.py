@@ -3,7 +3,7 @@
 # text. Run it after changing a case: python3 tests/error-model/source/generate.py
 import os, sys
 here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-bases = {c: open(os.path.join(here, 'source', f)).read() for c, f in (('a', 'skeleton.vert'), ('b', 'newer-skeleton.vert'), ('d', 'inline-main.vert'), ('e', 'locals-spanish.vert'))}
+bases = {c: open(os.path.join(here, 'source', f)).read() for c, f in (('a', 'skeleton.vert'), ('b', 'newer-skeleton.vert'), ('d', 'inline-main.vert'), ('e', 'locals-spanish.vert'), ('p', 'pseudocode.vert'))}
 # (file name, base, [(old, new)], expected, line marker (a text on the mistaken line) or None, what)
 A_LAMB = "        colRes = colRes + colFocus * matdiff * dot(L, NormSCO);"
 A_SPEC = "    return colRes + matspec * colFocus * shine;"
@@ -15,6 +15,9 @@ B_SHINE = "    float shine = pow(max(0.0, dot(R, V)), matshin);"
 B_AMB = "    return llumAmbient * matamb;"
 D_AMB = "    fcolor = llumAmbient * matamb;"
 D_DIF = "        fcolor += colFocus * matdiff * NdotL;"
+P_AMB = "    vec3 c = Ia * matamb;"
+P_DIF = "        c += If * matdiff * NL;"
+P_SPEC = "            c += If * matspec * pow(RV, matshin);"
 E_AMB = "    vec3 ambiente = luzAmbiente * matamb;"
 E_DIF = "    vec3 colorDifuso = colorFoco * matdiff * difuso;"
 E_SPEC = "    vec3 colorEspecular = colorFoco * matspec * especular;"
@@ -90,6 +93,19 @@ cases = [
  ("ambient-twice-locals", 'e', [("    fcolor = ambiente + colorDifuso + colorEspecular;", "    fcolor = ambiente + colorDifuso + colorEspecular + luzAmbiente * matamb;")], "ambient-twice", "+ luzAmbiente * matamb;", "the ambient added a second time"),
  ("specular-times-ndotl-locals", 'e', [(E_SPEC, "    vec3 colorEspecular = colorFoco * matspec * especular * difuso;")], "specular-times-n-dot-l", "especular * difuso", "the specular term times dot(N, L)"),
  ("lit-vertex-wrong-order-locals", 'e', [("    vec4 pos = view * TG * vec4(vertex, 1.0);", "    vec4 pos = TG * view * vec4(vertex, 1.0);")], "vertex-wrong-order", "vec4 pos = TG * view", "TG * view for the vertex (its gl_Position = proj * pos is off too)"),
+ # The lab's pseudocode names (N, Ia, If) with one helper and += accumulation.
+ ("specular-no-light-colour-pseudocode", 'p', [(P_SPEC, "            c += matspec * pow(RV, matshin);")], "specular-without-light-colour", "c += matspec * pow", "the specular term without If"),
+ ("ambient-matspec-pseudocode", 'p', [(P_AMB, P_AMB.replace("matamb", "matspec"))], "ambient-uses-matspec", "Ia * matspec", "matspec in the ambient term"),
+ ("diffuse-no-material-pseudocode", 'p', [(P_DIF, "        c += If * NL;")], "diffuse-without-material", "c += If * NL;", "the diffuse term without matdiff"),
+ ("specular-assigned-pseudocode", 'p', [(P_SPEC, "            c = If * matspec * pow(RV, matshin);")], "specular-replaces-colour", "c = If * matspec * pow", "= where += was meant for the specular term"),
+ ("diffuse-assigned-pseudocode", 'p', [(P_DIF, "        c = If * matdiff * NL;")], "diffuse-replaces-ambient", "c = If * matdiff * NL;", "= where += was meant for the diffuse term"),
+ ("specular-times-nl-pseudocode", 'p', [(P_SPEC, "            c += If * matspec * pow(RV, matshin) * NL;")], "specular-times-n-dot-l", "pow(RV, matshin) * NL", "the specular term times N.L"),
+ ("exponent-halved-pseudocode", 'p', [(P_SPEC, "            c += If * matspec * pow(RV, matshin / 2.0);")], "exponent-halved", "matshin / 2.0", "the exponent halved"),
+ ("diffuse-condition-inverted-pseudocode", 'p', [("    if (NL > 0.0)", "    if (NL < 0.0)")], "diffuse-condition-inverted", "if (NL < 0.0)", "if (N.L < 0) around the diffuse term"),
+ ("normal-matrix-view-only-pseudocode", 'p', [("    mat3 NormalMatrix = inverse (transpose (mat3 (view*TG)));", "    mat3 NormalMatrix = inverse (transpose (mat3 (view)));")], "normal-matrix-from-view-only", "mat3 (view)))", "the normal matrix of view alone"),
+ ("v-reversed-pseudocode", 'p', [("        vec3 v = normalize(-vertexSCO.xyz);", "        vec3 v = normalize(vertexSCO.xyz);")], "v-reversed|reflect-wrong-sign", "vec3 v = normalize(vertexSCO.xyz)", "V towards the vertex"),
+ ("light-inverse-view-pseudocode", 'p', [("    vec4 focusSCO = view* vec4 (posFocus, 1.0);", "    vec4 focusSCO = inverse(view) * vec4 (posFocus, 1.0);")], "light-times-inverse-view", "inverse(view) * vec4 (posFocus", "inverse(view) for the light"),
+ ("early-return-black-pseudocode", 'p', [("    vec3 c = Ia * matamb;\n    float NL = dot(NormSCO, LSCO);\n", "    float NL = dot(NormSCO, LSCO);\n    if (NL < 0.0)\n        return vec3(0.0);\n    vec3 c = Ia * matamb;\n")], "back-faces-black", "return vec3(0.0);", "return black where N.L < 0, before the ambient"),
  # Outside the error model: localised by term.
  ("specular-doubled-inline", 'd', [(D_SPEC, "            fcolor += 2.0 * matspec * colFocus * pow(RdotV, matshin);")], "localised:specular", None, "the specular term doubled"),
  ("diffuse-squared-skeleton", 'a', [(A_LAMB, "        colRes = colRes + colFocus * matdiff * dot(L, NormSCO) * dot(L, NormSCO);")], "localised:diffuse", None, "dot(N, L) squared"),
