@@ -62,6 +62,35 @@ TEST_F(Localise, AWeakerTermIsAShareAndManyScenariosAreCounted) {
                         " scenarios (" + all[0] + ", " + all[1] + ", " + all[2] + ", " + all[3] + ", ...)."));
 }
 
+// Every sentence of every language formats (a placeholder too many or too few would throw at a student's report).
+TEST(LocaliseWording, EveryKindOfMismatchIsWordedInEveryLanguage) {
+  const std::vector<TermMismatch> kinds{
+      {"specular", 0.4, 2.0, true, 1.0, 1.0},    // twice as strong
+      {"ambient", 0.4, 3.2, true, 0.0, 1.0},     // 3.2 times
+      {"ambient", 0.4, 0.5, true, 0.0, 1.0},     // 50 %
+      {"specular", 0.4, 1.0, false, 1.9, 1.0},   // wider
+      {"specular", 0.4, 1.0, false, 0.4, 1.0},   // narrower
+      {"diffuse", 0.4, 1.0, false, 0.0, 0.5},    // fades faster
+      {"diffuse", 0.4, 1.0, false, 0.0, 1.6},    // fades more slowly
+      {"diffuse", 0.42, 1.0, false, 0.0, 1.0},   // does not match
+  };
+  for (const Language language : {Language::English, Language::Catalan, Language::Spanish})
+    for (const TermMismatch& kind : kinds) {
+      Localisation l;
+      l.terms = {kind};
+      l.scenarios = {"a", "b", "c", "d", "e"};
+      l.scenariosChecked = 30;
+      std::string text;
+      EXPECT_NO_THROW(text = describe(l, language)) << languageCode(language) << " " << kind.term;
+      EXPECT_THAT(text, HasSubstr("30")) << text;
+      EXPECT_THAT(text, testing::Not(HasSubstr("{"))) << text;
+    }
+  Localisation weaker;
+  weaker.terms = {{"diffuse", 0.42, 1.0, false, 0.0, 1.0}};
+  EXPECT_EQ(describe(weaker, Language::English),
+            "Your diffuse term does not match the expected one (it agrees on 42% of the vertices).");
+}
+
 TEST_F(Localise, NothingToSayWhenEveryTermIsRight) {
   const std::vector<VertexOutputs> student = scaledSpecular(1.0);
   const std::vector<TermCheck> terms = splitTerms(scene, scenarios, student, correct, rubric.tolerances);
