@@ -109,10 +109,10 @@ Result<FaultEntry> generated(model::FaultId fault, const toml::table& root, cons
   FaultEntry entry;
   entry.id = fault;
   std::string missing;
-  const auto filled = [&](std::string_view text) -> std::optional<std::string> {
-    return fill(text, *params, root, Language::English, missing);
-  };
-  std::optional<std::string> pattern = filled((*templates)["pattern"].value_or(std::string_view()));
+  std::optional<std::string> pattern =
+      fill((*templates)["pattern"].value_or(std::string_view()), *params, root, Language::English, missing);
+  if (!pattern) return fail("the generated fault " + key + " gives no value for {" + missing + "} in its pattern", {origin, 0, 0});
+  entry.pattern = std::move(*pattern);
   for (Language language : kLanguages) {
     const toml::node_view<const toml::node> texts = (*templates)[languageCode(language)];
     FaultText& text = entry.texts[static_cast<std::size_t>(language)];
@@ -133,8 +133,6 @@ Result<FaultEntry> generated(model::FaultId fault, const toml::table& root, cons
         text.title[0] <= 'z')
       text.title[0] = static_cast<char>(text.title[0] - 'a' + 'A');
   }
-  if (!pattern) return fail("the generated fault " + key + " gives no value for {" + missing + "} in its pattern", {origin, 0, 0});
-  entry.pattern = std::move(*pattern);
   return entry;
 }
 

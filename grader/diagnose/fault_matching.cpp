@@ -22,6 +22,14 @@ constexpr double kEdge = 1e-5;
 /// decides their order.
 constexpr double kSameFit = 1e-5;
 
+/// The end of the explanations that fit as well as the first (which fits best), within float noise.
+std::vector<FaultMatch>::iterator endOfEquallyGood(std::vector<FaultMatch>& matches) {
+  if (matches.empty()) return matches.end();
+  const double best = matches.front().residual;
+  return std::partition_point(matches.begin(), matches.end(),
+                              [&](const FaultMatch& m) { return m.residual <= best + kSameFit; });
+}
+
 /// Faults that only touch the specular term: no-ops for a Lambert rubric.
 bool specularOnly(FaultId f) {
   switch (model::faultInfo(f).point) {
@@ -91,8 +99,7 @@ class Matcher {
       // An object's shader is set up when one of its vertices is first visited: most candidates are dropped
       // within a few vertices, of fewer objects than the scene has.
       for (std::optional<model::ObjectShader>& shader : shaders_) shader.reset();
-      std::size_t misses = 0;
-      std::vector<std::size_t> missed;
+      missed_.clear();
       // The vertices that rejected the last candidate in this scenario come first: a candidate close to the
       // truth (one of two faults right) agrees almost everywhere, and those vertices are where it does not. Only
       // when the search stops changes; the residual sums every vertex either way.
@@ -121,12 +128,12 @@ class Matcher {
         }
         const double tolerance = output == Output::Colour ? tolerances_.colour : tolerances_.position;
         if (!(error <= tolerance) && !onTheEdge) {
-          missed.push_back(v);
-          if (++misses > allowedMisses_) {
+          missed_.push_back(v);
+          if (missed_.size() > allowedMisses_) {
             // Try this scenario, and these vertices, first next time: they tell candidates apart.
             std::rotate(scenarioOrder_.begin(), scenarioOrder_.begin() + static_cast<std::ptrdiff_t>(k),
                         scenarioOrder_.begin() + static_cast<std::ptrdiff_t>(k) + 1);
-            remember(s, missed);
+            remember(s);
             return std::nullopt;
           }
         }
@@ -167,14 +174,8 @@ class Matcher {
     // to do.
     std::stable_sort(result.matches.begin(), result.matches.end(),
                      [](const FaultMatch& x, const FaultMatch& y) { return x.residual < y.residual; });
-    if (!result.matches.empty()) {
-      const double best = result.matches.front().residual;
-      const auto tied = std::partition_point(result.matches.begin(), result.matches.end(),
-                                             [&](const FaultMatch& m) { return m.residual <= best + kSameFit; });
-      std::stable_sort(result.matches.begin(), tied, [](const FaultMatch& x, const FaultMatch& y) {
-        return prior(x.faults) < prior(y.faults);
-      });
-    }
+    std::stable_sort(result.matches.begin(), endOfEquallyGood(result.matches),
+                     [](const FaultMatch& x, const FaultMatch& y) { return prior(x.faults) < prior(y.faults); });
     return result;
   }
 
@@ -200,10 +201,13 @@ class Matcher {
   std::vector<std::vector<std::size_t>> hot_;  ///< per scenario: the vertices that rejected the last candidate
   std::vector<std::vector<char>> hotMark_;     ///< per scenario and vertex: in hot_
 
-  void remember(std::size_t scenario, const std::vector<std::size_t>& missed) {
+  std::vector<std::size_t> missed_;            ///< the vertices the candidate being tried missed, in one scenario
+
+  /// The vertices the candidate just dropped missed in `scenario` come first from now on.
+  void remember(std::size_t scenario) {
     for (std::size_t v : hot_[scenario]) hotMark_[scenario][v] = 0;
-    hot_[scenario] = missed;
-    for (std::size_t v : missed) hotMark_[scenario][v] = 1;
+    hot_[scenario].assign(missed_.begin(), missed_.end());
+    for (std::size_t v : missed_) hotMark_[scenario][v] = 1;
   }
   std::size_t allowedMisses_ = 0;
   std::size_t tried_ = 0;
@@ -213,14 +217,11 @@ class Matcher {
 
 void preferEvidence(OutputDiagnosis& diagnosis, const std::function<bool(FaultId)>& pointed) {
   if (!diagnosis.ambiguous()) return;
-  const double best = diagnosis.matches.front().residual;
-  const auto tied = std::partition_point(diagnosis.matches.begin(), diagnosis.matches.end(),
-                                         [&](const FaultMatch& m) { return m.residual <= best + kSameFit; });
   const auto shown = [&](const FaultMatch& m) {
     const std::vector<FaultId> faults = m.faults.list();
     return std::all_of(faults.begin(), faults.end(), pointed);
   };
-  std::stable_partition(diagnosis.matches.begin(), tied, shown);
+  std::stable_partition(diagnosis.matches.begin(), endOfEquallyGood(diagnosis.matches), shown);
 }
 
 std::vector<FaultId> applicableFaults(const model::ReferenceSettings& settings) {

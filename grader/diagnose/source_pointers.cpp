@@ -90,9 +90,9 @@ class Facts {
     bool calls_(const char* name) const { return calls.count(name) > 0; }
   };
   std::vector<Line> lines() const {
-    static const std::set<std::string> kBuiltIns{"normalize", "inverse", "transpose", "reflect", "pow", "dot",
-                                                 "max", "min", "clamp", "length", "abs", "return-zero",
-                                                 "negate", "vector-times-matrix"};
+    // The shader's own functions: those its facts were read in.
+    std::set<std::string> shaderFunctions;
+    for (const SourceFact& f : facts_) shaderFunctions.insert(f.function);
     std::map<int, Line> byLine;
     for (const SourceFact& f : facts_) {
       Line& l = byLine[f.line];
@@ -101,7 +101,7 @@ class Facts {
       if (f.kind == Kind::Assign) l.assigns.insert(f.name);
       if (f.kind == Kind::Call) {
         l.calls.insert(f.name);
-        l.callsShaderFunction = l.callsShaderFunction || kBuiltIns.count(f.name) == 0;
+        l.callsShaderFunction = l.callsShaderFunction || shaderFunctions.count(f.name) > 0;
       }
     }
     // Variables that hold a bare dot product (`float NdotL = dot(N, L)`, not `shine = pow(dot(R, V), n)`).

@@ -1,7 +1,9 @@
 #include "grader/model/lighting_model.h"
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
+#include <utility>
 
 namespace grader::model {
 namespace {
@@ -81,8 +83,32 @@ ObjectShader::ObjectShader(const ObjectPose& object, const Scenario& scenario, c
   Light light = effectiveLight(scenario, settings.constants);
   if (f.has(FaultId::LightColourIgnored)) light.colour = settings.rubricLight.colour;
   if (f.has(FaultId::AmbientLightIgnored)) light.ambient = settings.rubricLight.ambient;
-  lightColour_ = f.has(FaultId::LightColourAndAmbientSwapped) ? light.ambient : light.colour;
-  ambientLight_ = f.has(FaultId::LightColourAndAmbientSwapped) ? light.colour : light.ambient;
+  const glm::dvec3 lightColour = f.has(FaultId::LightColourAndAmbientSwapped) ? light.ambient : light.colour;
+  const glm::dvec3 ambientLight = f.has(FaultId::LightColourAndAmbientSwapped) ? light.colour : light.ambient;
+
+  // Each term's light and material: the right one, or the variant a fault at that point puts there.
+  const auto variant = [&f](const glm::dvec3& right, std::initializer_list<std::pair<FaultId, glm::dvec3>> variants) {
+    for (const auto& [fault, value] : variants)
+      if (f.has(fault)) return value;
+    return right;
+  };
+  const Material& m = material_;
+  const glm::dvec3 none(1.0);
+  ambientTerm_ = variant(ambientLight, {{FaultId::AmbientUsesLightColour, lightColour},
+                                        {FaultId::AmbientTimesLightColour, ambientLight * lightColour}}) *
+                 variant(m.ambient, {{FaultId::AmbientUsesDiffuseMaterial, m.diffuse},
+                                     {FaultId::AmbientUsesSpecularMaterial, m.specular},
+                                     {FaultId::AmbientWithoutMaterial, none}});
+  diffuseColour_ = variant(lightColour, {{FaultId::DiffuseWithoutLightColour, none},
+                                         {FaultId::DiffuseUsesAmbientLight, ambientLight}}) *
+                   variant(m.diffuse, {{FaultId::DiffuseUsesAmbientMaterial, m.ambient},
+                                       {FaultId::DiffuseUsesSpecularMaterial, m.specular},
+                                       {FaultId::DiffuseWithoutMaterial, none}});
+  specularColour_ = variant(lightColour, {{FaultId::SpecularWithoutLightColour, none},
+                                          {FaultId::SpecularUsesAmbientLight, ambientLight}}) *
+                    variant(m.specular, {{FaultId::SpecularUsesAmbientMaterial, m.ambient},
+                                         {FaultId::SpecularUsesDiffuseColour, m.diffuse},
+                                         {FaultId::SpecularWithoutMaterial, none}});
 
   const glm::dvec4 lightPoint(light.position, f.has(FaultId::LightAsDirection) ? 0.0 : 1.0);
   // The correct eye-space light: view * p for a scene light, p itself for a camera light.
@@ -97,18 +123,6 @@ ObjectShader::ObjectShader(const ObjectPose& object, const Scenario& scenario, c
 }
 
 namespace {
-
-/// A term's material under the faults at its material point: another material, none (1), or the right one.
-/// `kNoFault` stands where a term has no such variant (the ambient term cannot "use matamb").
-constexpr FaultId kNoFault = FaultId::NoAmbient;
-glm::dvec3 termMaterial(const glm::dvec3& right, const Material& m, const FaultSet& f, FaultId usesAmbient,
-                        FaultId usesDiffuse, FaultId usesSpecular, FaultId without) {
-  if (usesAmbient != kNoFault && f.has(usesAmbient)) return m.ambient;
-  if (usesDiffuse != kNoFault && f.has(usesDiffuse)) return m.diffuse;
-  if (usesSpecular != kNoFault && f.has(usesSpecular)) return m.specular;
-  if (f.has(without)) return glm::dvec3(1.0);
-  return right;
-}
 
 /// GLSL's pow(x, y) is exp2(y * log2(x)) in Mesa: NaN for x < 0, as std::pow gives for a non-integer y.
 double glslPow(double x, double y) { return x < 0.0 ? std::numeric_limits<double>::quiet_NaN() : std::pow(x, y); }
@@ -129,26 +143,12 @@ ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
                                                   : lightEye_ - vertex;
   if (!f.has(FaultId::LNotNormalised)) l = glm::normalize(l);
 
-  if (!f.has(FaultId::NoAmbient)) {
-    const glm::dvec3 material = termMaterial(m.ambient, m, f, kNoFault, FaultId::AmbientUsesDiffuseMaterial,
-                                             FaultId::AmbientUsesSpecularMaterial, FaultId::AmbientWithoutMaterial);
-    const glm::dvec3 light = f.has(FaultId::AmbientUsesLightColour)    ? lightColour_
-                             : f.has(FaultId::AmbientTimesLightColour) ? ambientLight_ * lightColour_
-                                                                       : ambientLight_;
-    out.ambient = light * material;
-  }
+  if (!f.has(FaultId::NoAmbient)) out.ambient = ambientTerm_;
   const double nDotL = asFloatRange(glm::dot(l, n));
   const bool diffuseBranch = f.has(FaultId::NegativeDiffuse) || f.has(FaultId::DiffuseAbs) ? true
                              : f.has(FaultId::DiffuseConditionInverted)                    ? nDotL < 0.0
                                                                                            : nDotL > 0.0;
-  if (diffuseBranch) {
-    const glm::dvec3 material = termMaterial(m.diffuse, m, f, FaultId::DiffuseUsesAmbientMaterial, kNoFault,
-                                             FaultId::DiffuseUsesSpecularMaterial, FaultId::DiffuseWithoutMaterial);
-    const glm::dvec3 light = f.has(FaultId::DiffuseWithoutLightColour) ? glm::dvec3(1.0)
-                             : f.has(FaultId::DiffuseUsesAmbientLight) ? ambientLight_
-                                                                       : lightColour_;
-    out.diffuse = asFloatRange(light * material * (f.has(FaultId::DiffuseAbs) ? std::abs(nDotL) : nDotL));
-  }
+  if (diffuseBranch) out.diffuse = asFloatRange(diffuseColour_ * (f.has(FaultId::DiffuseAbs) ? std::abs(nDotL) : nDotL));
 
   const bool specular = settings_.model != LightingModel::Lambert && !f.has(FaultId::NoSpecular);
   // The fault "blinn-phong" is the half vector where Phong is asked; a Blinn-Phong reference has it already.
@@ -176,19 +176,13 @@ ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
     const bool facing = s >= 0.0 || f.has(FaultId::NoRDotVCheck) || f.has(FaultId::PowArgumentsSwappedClamped);
     if (facing && (m.shininess != 0.0 || f.has(FaultId::NoShininessZeroCheck))) {
       specularBranch = true;
-      const glm::dvec3 material = termMaterial(m.specular, m, f, FaultId::SpecularUsesAmbientMaterial,
-                                               FaultId::SpecularUsesDiffuseColour, kNoFault,
-                                               FaultId::SpecularWithoutMaterial);
-      const glm::dvec3 light = f.has(FaultId::SpecularWithoutLightColour) ? glm::dvec3(1.0)
-                               : f.has(FaultId::SpecularUsesAmbientLight) ? ambientLight_
-                                                                          : lightColour_;
       const double shine = f.has(FaultId::PowArgumentsSwapped)          ? glslPow(m.shininess, s)
                            : f.has(FaultId::PowArgumentsSwappedClamped) ? glslPow(m.shininess, std::max(s, 0.0))
                            : f.has(FaultId::ExponentDoubled)   ? glslPow(s, 2.0 * m.shininess)
                            : f.has(FaultId::ExponentHalved)    ? glslPow(s, 0.5 * m.shininess)
                            : f.has(FaultId::ExponentIgnored)   ? s
                                                                : glslPow(s, m.shininess);
-      out.specular = asFloatRange(material * light * asFloatRange(shine));
+      out.specular = asFloatRange(specularColour_ * asFloatRange(shine));
       if (f.has(FaultId::SpecularTimesNDotL)) out.specular = asFloatRange(out.specular * nDotL);
     }
   }

@@ -84,8 +84,11 @@ class ObjectShader {
   double vertexW_ = 1.0;
   glm::dmat3 normalMatrix_;
   glm::dvec3 lightEye_;
-  glm::dvec3 lightColour_;
-  glm::dvec3 ambientLight_;
+  /// Each term's light times its material, with the faults at their points applied (the same for every vertex
+  /// of the object): ambient = ambientTerm_, diffuse = diffuseColour_ * N.L, specular = specularColour_ * shine.
+  glm::dvec3 ambientTerm_;
+  glm::dvec3 diffuseColour_;
+  glm::dvec3 specularColour_;
 };
 
 /// Shades one vertex of an object with pose `object` (a convenience for tests; loops use ObjectShader).
