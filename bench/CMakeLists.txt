@@ -37,3 +37,13 @@ target_compile_definitions(program_bench PRIVATE GRADER_SOURCE_DIR="${PROJECT_SO
                                                  GRADER_GL_SPY_PATH="$<TARGET_FILE:gl_spy>")
 add_dependencies(program_bench grader grader-worker gl_spy)
 grader_default_options(program_bench)
+
+# The fragment path: one vertex + fragment pair against its GL floor, and a class's throughput on 2 workers.
+# Run: build/default/bench/fragment_bench [repetitions]
+add_executable(fragment_bench fragment_bench.cpp)
+target_link_libraries(fragment_bench PRIVATE grader_worker_job grader_pipeline)
+target_compile_definitions(fragment_bench PRIVATE GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  GRADER_EXE="$<TARGET_FILE:grader>"
+                                                  GRADER_WORKER_EXE="$<TARGET_FILE:grader-worker>")
+add_dependencies(fragment_bench grader grader-worker)
+grader_default_options(fragment_bench)

@@ -44,6 +44,7 @@
 #include "grader/model/lighting_model.h"
 #include "grader/rubric/load.h"
 #include "grader/run/harness_run.h"
+#include "grader/scene/fragment_samples.h"
 #include "grader/scene/scenarios.h"
 
 namespace {
@@ -71,8 +72,9 @@ int main(int argc, char** argv) {
   const std::vector<Scenario> scenarios = scene::defaultScenarios(scene, rubric.light, rubric.lightSpace);
   const pipeline::GradingSetup setup = pipeline::makeGradingSetup(rubric, GRADER_WORKER_EXE);
   const glsl::GlslangProcess glslang;
-  sandbox::WorkerContext context{glslang, scene, nullptr};
-  const sandbox::WorkerRequest request{sample, "basicLlumShader.vert", rubric.roles, rubric.uniforms, scenarios,
+  const grader::scene::HarnessScene samples = grader::scene::fragmentSampleScene(scene);
+  sandbox::WorkerContext context{glslang, scene, samples, nullptr};
+  const sandbox::WorkerRequest request{sample, "basicLlumShader.vert", "", "", rubric.roles, rubric.uniforms, scenarios,
                                        rubric.derived, setup.probe, setup.probeBase};
 
   // Warm the worker as a batch would be: glslang's tables and the GL context exist before the first job.

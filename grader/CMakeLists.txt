@@ -1,5 +1,6 @@
 # One library per pipeline stage (DESIGN.md). Each depends only on core and on stages before it:
-# core -> scene -> model -> rubric -> intake -> locate -> glsl -> bind -> gl -> run -> compare -> probe -> diagnose -> score
+# core -> scene -> model -> rubric -> intake -> locate -> glsl -> bind -> gl -> run -> raster -> compare -> probe -> diagnose
+#      -> score
 #      -> program (the program path: jail, project, compile, run, observe, judge)
 #      -> sandbox (worker protocol, worker processes) -> pipeline (one submission) -> report -> batch (a class) -> app
 # moodle (Moodle's grading worksheet) depends on core only; report and batch use it.
@@ -14,6 +15,7 @@ add_subdirectory(glsl)
 add_subdirectory(bind)
 add_subdirectory(gl)
 add_subdirectory(run)
+add_subdirectory(raster)
 add_subdirectory(compare)
 add_subdirectory(probe)
 add_subdirectory(diagnose)

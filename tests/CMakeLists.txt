@@ -25,7 +25,7 @@ function(grader_test name)
 endfunction()
 
 # Unit tests, one folder per stage (mirroring grader/), then end-to-end tests.
-foreach(stage core moodle scene model rubric intake locate glsl bind gl run compare probe diagnose score sandbox report batch hostile e2e binding-stress error-model program)
+foreach(stage core moodle scene model rubric intake locate glsl bind gl run raster compare probe diagnose score sandbox report batch hostile e2e binding-stress error-model program)
   add_subdirectory(${stage})
 endforeach()
 # The sanitizer build leaves out what its test preset (asan) never runs: the binding stress set (label stress),

@@ -119,8 +119,9 @@ int runRubricCheck(const RubricCheckOptions& options) {
     printDiagnostics(std::cerr, rubric.diagnostics());
     return toInt(ExitCode::UsageError);
   }
-  const scene::HarnessScene scene = scene::makeHarnessScene();
-  const std::vector<Scenario> scenarios = rubric::rubricScenarios(*rubric, scene);
+  const scene::HarnessScene harness = scene::makeHarnessScene();
+  const std::vector<Scenario> scenarios = rubric::rubricScenarios(*rubric, harness);
+  const scene::HarnessScene scene = rubric::gradingScene(*rubric, harness);
   if (scenarios.empty()) {
     std::cerr << rubric->origin << ": error: the rubric's [scenarios] leave no scenario to grade with\n";
     return toInt(ExitCode::UsageError);

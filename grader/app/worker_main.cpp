@@ -10,6 +10,7 @@
 #include "grader/core/process_memory.h"
 #include "grader/sandbox/protocol.h"
 #include "grader/sandbox/worker_job.h"
+#include "grader/scene/fragment_samples.h"
 
 namespace {
 
@@ -43,7 +44,8 @@ int main() {
   using namespace grader::sandbox;
   const grader::glsl::GlslangProcess glslang;
   const grader::scene::HarnessScene scene = grader::scene::makeHarnessScene();
-  WorkerContext context{glslang, scene, nullptr};
+  const grader::scene::HarnessScene samples = grader::scene::fragmentSampleScene(scene);
+  WorkerContext context{glslang, scene, samples, nullptr};
   const std::string glslangVersion = grader::glsl::glslangVersion();
   for (;;) {
     std::string header, body;

@@ -295,6 +295,51 @@ void eraseValue(std::vector<T>& values, const T& value) {
 
 }  // namespace
 
+ShaderInterface pairInterface(const ShaderInterface& vertex, const ShaderInterface& fragment) {
+  ShaderInterface pair;
+  pair.inputs = vertex.inputs;
+  pair.uniforms = vertex.uniforms;
+  for (const InterfaceVariable& u : fragment.uniforms) {
+    const auto same = std::find_if(pair.uniforms.begin(), pair.uniforms.end(),
+                                   [&](const InterfaceVariable& v) { return v.name == u.name; });
+    if (same == pair.uniforms.end()) pair.uniforms.push_back(u);
+    else same->live = same->live || u.live;
+  }
+  pair.outputs = fragment.outputs;
+  pair.constants = vertex.constants;
+  pair.constants.insert(pair.constants.end(), fragment.constants.begin(), fragment.constants.end());
+  pair.codeConstants = vertex.codeConstants;
+  for (const CodeConstant& c : fragment.codeConstants) {
+    const bool known = std::any_of(pair.codeConstants.begin(), pair.codeConstants.end(), [&](const CodeConstant& k) {
+      return k.type == c.type && k.value == c.value;
+    });
+    if (!known) pair.codeConstants.push_back(c);
+  }
+  return pair;
+}
+
+std::optional<Diagnostic> unwrittenVarying(const ShaderInterface& vertex, const ShaderInterface& fragment,
+                                           const std::string& fragmentFile) {
+  for (const InterfaceVariable& in : fragment.inputs) {
+    if (!in.live) continue;
+    // An interface block (`in VS_OUT { ... } fs_in;`) links by its block name, not its instance's.
+    const bool written = std::any_of(vertex.outputs.begin(), vertex.outputs.end(), [&](const InterfaceVariable& out) {
+      return out.name == in.name || (in.type == GlslType::Other && out.type == GlslType::Other && out.typeName == in.typeName);
+    });
+    if (written) continue;
+    std::string outputs;
+    for (const InterfaceVariable& out : vertex.outputs) outputs += (outputs.empty() ? "" : ", ") + out.name;
+    return Diagnostic{Severity::Error, {fragmentFile, in.line, 0},
+                      "your fragment shader reads `" + in.name + "`, which your vertex shader does not output" +
+                          (outputs.empty() ? std::string(" (it has no outputs)")
+                                           : " (its outputs are " + outputs + ")") +
+                          ": the two shaders do not link",
+                      "declare `out " + in.typeName + " " + in.name + ";` in the vertex shader and set it in its main(), "
+                      "or read one of the vertex shader's outputs under its own name"};
+  }
+  return std::nullopt;
+}
+
 Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<rubric::RoleSpec>& roles,
                               const std::string& file, const std::vector<rubric::UniformSetting>& uniforms,
                               const std::vector<rubric::DerivedUniform>& derived) {

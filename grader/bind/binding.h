@@ -108,6 +108,17 @@ struct Binding {
 /// looked for and what the shader has instead. `uniforms` gives extra uniforms their values; a value whose size
 /// does not fit the declared type is an error naming the uniform.
 /// `derived` are the rubric's derived uniforms: a uniform under one of their names is bound to its formula.
+/// The interface of a vertex + fragment pair as the binding sees it: the vertex shader's inputs, the uniforms of
+/// both stages (one per name: the GL links a uniform declared in both as one), the fragment shader's outputs,
+/// and the constants of both.
+ShaderInterface pairInterface(const ShaderInterface& vertex, const ShaderInterface& fragment);
+
+/// A varying the fragment shader reads and the vertex shader has no output of: an error at the fragment
+/// shader's declaration (the GL would not link the pair), in the student's terms. None when every live input of
+/// `fragment` is an output of `vertex`.
+std::optional<Diagnostic> unwrittenVarying(const ShaderInterface& vertex, const ShaderInterface& fragment,
+                                           const std::string& fragmentFile);
+
 Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<rubric::RoleSpec>& roles,
                               const std::string& file, const std::vector<rubric::UniformSetting>& uniforms = {},
                               const std::vector<rubric::DerivedUniform>& derived = {});

@@ -119,7 +119,7 @@ class Matcher {
           const auto [o, i] = vertexObject_[v];
           const scene::Mesh& mesh = scene_.objects[o].mesh;
           if (!shaders_[o]) shaders_[o].emplace(scenario.objects[o], scenario, candidate_);
-          const model::ShadedVertex predicted = shaders_[o]->shade(mesh.positions[i], mesh.normals[i]);
+          const model::ShadedVertex predicted = shaders_[o]->shade(mesh, i);
           onTheEdge = output == Output::Colour && std::abs(predicted.cosNL) < kEdge;
           error = output == Output::Colour
                       ? compare::vertexColourError(student_[s].colour[v], predicted.colour(), compare::NanPolicy::EqualToNan)
@@ -227,6 +227,7 @@ void preferEvidence(OutputDiagnosis& diagnosis, const std::function<bool(FaultId
 std::vector<FaultId> applicableFaults(const model::ReferenceSettings& settings) {
   std::vector<FaultId> faults;
   for (FaultId f : model::allFaults()) {
+    if (model::perFragmentOnly(f) && !settings.perFragment) continue;
     if (settings.model == model::LightingModel::Lambert && specularOnly(f)) continue;
     // With the half vector there is no reflect(); the "blinn-phong" fault would name the reference itself.
     if (settings.model == model::LightingModel::BlinnPhong &&

@@ -267,6 +267,16 @@ std::optional<int> orElse(std::optional<int> a, std::optional<int> b) { return a
 
 }  // namespace
 
+Stage faultStage(FaultId fault) {
+  switch (model::faultInfo(fault).family) {
+    case model::FaultFamily::Position:
+    case model::FaultFamily::Vertex:
+    case model::FaultFamily::NormalMatrix: return Stage::Vertex;
+    case model::FaultFamily::Stage: return fault == FaultId::NormalNotRenormalised ? Stage::Fragment : Stage::Vertex;
+    default: return Stage::Fragment;
+  }
+}
+
 std::optional<int> faultLine(FaultId fault, const SourceFacts& sourceFacts, const bind::Binding& binding) {
   const Facts facts(sourceFacts, binding);
   const auto normalMatrix = [&] {
@@ -285,6 +295,29 @@ std::optional<int> faultLine(FaultId fault, const SourceFacts& sourceFacts, cons
   const auto output = [&] { return facts.assignTo(Role::OutputColour); };
 
   switch (fault) {
+    // What the vertex stage hands the fragment stage (faultStage() says whose facts these are): where the
+    // fragment shader takes the interpolated normal, where the vertex shader computes L or V for it, where the
+    // vertex shader lights.
+    case FaultId::NormalNotRenormalised: {
+      // main() taking the interpolated normal on a line with no normalize().
+      std::set<int> normalising;
+      for (const Facts::Line& l : facts.lines())
+        if (l.calls_("normalize")) normalising.insert(l.line);
+      const auto normalName = [](const std::string& name) {
+        const std::string n = lower(name);
+        return n.find("norm") != std::string::npos || n == "n";
+      };
+      return orElse(facts.first([&](const SourceFact& f) {
+                      return f.kind == Kind::Use && f.function == "main" && normalName(f.name) &&
+                             normalising.count(f.line) == 0;
+                    }),
+                    facts.first([&](const SourceFact& f) { return f.kind == Kind::Use && normalName(f.name); }));
+    }
+    case FaultId::LInterpolated:
+    case FaultId::LInterpolatedNotRenormalised:
+      return facts.assign([](const std::string& n) { return directionName(n, 'l'); });
+    case FaultId::VInterpolated: return facts.assign([](const std::string& n) { return directionName(n, 'v'); });
+    case FaultId::LightingPerVertex: return facts.call("dot");
     case FaultId::NormalNotTransformed:
     case FaultId::NormalNotNormalised: return facts.useOf(Role::Normal);
     case FaultId::NormalMatrixNoInverseTranspose:

@@ -81,6 +81,9 @@ struct RenderTarget {
   int width = 256;
   int height = 256;
   glm::vec4 clearColour{0.0f, 0.0f, 0.0f, 1.0f};
+  /// An RGBA32F target: the colours as the fragment shader wrote them (not clamped, NaN and inf kept), for
+  /// grading; else RGBA8, as a screen shows them, for pictures.
+  bool floatColour = false;
 };
 
 class GlBackend {
@@ -96,7 +99,8 @@ class GlBackend {
   /// Draws batch as GL_POINTS with the rasterizer discarded and captures the program's captured varyings.
   virtual Result<Capture> capture(ProgramId program, const DrawBatch& batch) = 0;
 
-  /// Draws every batch as triangles with depth testing into an offscreen RGBA8 target and reads it back.
+  /// Draws every batch as triangles with depth testing into an offscreen target (RGBA8, or RGBA32F when
+  /// target.floatColour) and reads it back.
   virtual Result<Image> render(ProgramId program, std::span<const DrawBatch> batches,
                                const RenderTarget& target) = 0;
 

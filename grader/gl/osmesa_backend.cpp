@@ -303,14 +303,14 @@ class BatchBindingScope {
   std::vector<GLuint> enabled_;
 };
 
-/// An RGBA8 + DEPTH24 framebuffer object, bound with depth testing on while the object lives.
+/// An RGBA8 (or RGBA32F) + DEPTH24 framebuffer object, bound with depth testing on while the object lives.
 class OffscreenTarget {
  public:
-  OffscreenTarget(int width, int height) {
+  OffscreenTarget(int width, int height, GLenum colourFormat) {
     glGenFramebuffers(1, &framebuffer_);
     glGenRenderbuffers(2, renderbuffers_);
     glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[0]);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glRenderbufferStorage(GL_RENDERBUFFER, colourFormat, width, height);
     glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[1]);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
@@ -622,7 +622,7 @@ Result<Image> OsMesaBackend::render(ProgramId program, std::span<const DrawBatch
   }
 
   discardPendingGlErrors();
-  const OffscreenTarget offscreen(target.width, target.height);
+  const OffscreenTarget offscreen(target.width, target.height, target.floatColour ? GL_RGBA32F : GL_RGBA8);
   if (!offscreen.complete()) {
     return fail("the " + std::to_string(target.width) + "x" + std::to_string(target.height) +
                 " framebuffer object is incomplete (status " + hex(offscreen.status()) + ")");

@@ -551,6 +551,45 @@ Location findVertexShader(const fs::path& submission, const std::vector<std::str
   return location;
 }
 
+Location findFragmentShader(const fs::path& submission, const std::vector<std::string>& globs,
+                            const LocatedShader& vertex) {
+  Location location;
+  // The vertex shader's own fragment shader: the same name with a fragment extension, in its folder.
+  for (const char* extension : {".frag", ".fs", ".fsh"}) {
+    fs::path sibling = vertex.file;
+    sibling.replace_extension(extension);
+    std::error_code ec;
+    if (!fs::is_regular_file(fs::symlink_status(sibling, ec))) continue;
+    std::string display = fs::path(vertex.displayPath).replace_extension(extension).generic_string();
+    const bool wanted = fs::is_regular_file(submission, ec) ||
+                        std::any_of(globs.begin(), globs.end(), [&](const std::string& g) { return globMatch(g, display); });
+    if (!wanted) continue;
+    location.shader = LocatedShader{sibling, display, {}};
+    return location;
+  }
+  std::error_code ec;
+  if (fs::is_regular_file(submission, ec)) {
+    location.notFound = fail("no fragment shader beside " + submission.string() + " (looked for " +
+                                 fs::path(submission).replace_extension(".frag").filename().string() + ")",
+                             {submission.string(), 0, 0},
+                             "this exercise computes the lighting in the fragment shader: give the submission folder, "
+                             "or put the .frag beside the .vert with the same name")
+                            .diagnostics;
+    return location;
+  }
+  location = findVertexShader(submission, globs);
+  if (location.shader || location.unreadable) return location;
+  std::string tried;
+  for (const std::string& glob : globs) tried += (tried.empty() ? "" : ", ") + glob;
+  location.notFound = fail("no fragment shader found beside " + vertex.displayPath + " or elsewhere in the submission "
+                           "(looked for " + tried + ")",
+                           {vertex.displayPath, 0, 0},
+                           "this exercise computes the lighting in the fragment shader: hand in your fragment shader "
+                           "with your vertex shader, e.g. shaders/basicLlumShader.frag")
+                          .diagnostics;
+  return location;
+}
+
 Result<LocatedShader> locateVertexShader(const fs::path& submission, const std::vector<std::string>& globs) {
   Location location = findVertexShader(submission, globs);
   if (location.shader) return std::move(*location.shader);

@@ -52,6 +52,12 @@ struct Location {
 /// rule 2 would read (.cpp, .h, .qrc) that cannot be read, makes the answer `unreadable`.
 Location findVertexShader(const std::filesystem::path& submission, const std::vector<std::string>& globs);
 
+/// Finds the fragment shader of the fragment path, once `vertex` is found: the vertex shader's sibling of the
+/// same name (.frag, .fs, .fsh) when a glob matches it (any, for a submission given as a file), else as
+/// findVertexShader does with `globs` (the project's sources decide among several).
+Location findFragmentShader(const std::filesystem::path& submission, const std::vector<std::string>& globs,
+                            const LocatedShader& vertex);
+
 /// findVertexShader as a Result: the shader, or the reason there is none (an unreadable part included).
 Result<LocatedShader> locateVertexShader(const std::filesystem::path& submission,
                                          const std::vector<std::string>& globs);

@@ -48,6 +48,11 @@ constexpr std::array<Row, kFaultCount> kRows{{
     {FaultId::PositionWithoutProjection, "position-without-proj", FaultFamily::Position, MutationPoint::Position},
     {FaultId::PositionWithoutView, "position-without-view", FaultFamily::Position, MutationPoint::Position},
     {FaultId::PositionWithoutModel, "position-without-tg", FaultFamily::Position, MutationPoint::Position},
+    {FaultId::NormalNotRenormalised, "normal-not-renormalised", FaultFamily::Stage, MutationPoint::NormalNormalise},
+    {FaultId::LInterpolated, "l-interpolated", FaultFamily::Stage, MutationPoint::LNormalise},
+    {FaultId::LInterpolatedNotRenormalised, "l-interpolated-not-renormalised", FaultFamily::Stage, MutationPoint::LNormalise},
+    {FaultId::VInterpolated, "v-interpolated", FaultFamily::Stage, MutationPoint::V},
+    {FaultId::LightingPerVertex, "lighting-per-vertex", FaultFamily::Stage, MutationPoint::Stage},
     {FaultId::NormalMatrixInverseOnly, "normal-matrix-inverse-only", FaultFamily::NormalMatrix, MutationPoint::NormalMatrix},
     {FaultId::NormalMatrixTransposeOnly, "normal-matrix-transpose-only", FaultFamily::NormalMatrix, MutationPoint::NormalMatrix},
     {FaultId::NormalMatrixFromViewOnly, "normal-matrix-from-view-only", FaultFamily::NormalMatrix, MutationPoint::NormalMatrix},
@@ -107,10 +112,10 @@ constexpr std::array kObserved{
     FaultId::NormalNotTransformed, FaultId::NormalNotNormalised, FaultId::LightNotInEyeSpace,
     FaultId::LightTransformedTwice, FaultId::LightTimesModel, FaultId::LightAsDirection,
     FaultId::LightPositionAsL, FaultId::LNotNormalised, FaultId::VertexInObjectSpace,
-    FaultId::LambertAndPhongSummed, FaultId::PositionWithoutProjection,
+    FaultId::LambertAndPhongSummed, FaultId::PositionWithoutProjection, FaultId::NormalNotRenormalised,
 };
 
-constexpr std::array<std::pair<FaultFamily, std::string_view>, 10> kFamilies{{
+constexpr std::array<std::pair<FaultFamily, std::string_view>, 11> kFamilies{{
     {FaultFamily::NormalMatrix, "normal-matrix"},
     {FaultFamily::Light, "light"},
     {FaultFamily::Direction, "direction"},
@@ -121,6 +126,7 @@ constexpr std::array<std::pair<FaultFamily, std::string_view>, 10> kFamilies{{
     {FaultFamily::Condition, "condition"},
     {FaultFamily::Exponent, "exponent"},
     {FaultFamily::Position, "position"},
+    {FaultFamily::Stage, "stage"},
 }};
 
 }  // namespace
@@ -156,6 +162,8 @@ std::vector<FaultFamily> allFamilies() {
   for (const auto& entry : kFamilies) families.push_back(entry.first);
   return families;
 }
+
+bool perFragmentOnly(FaultId fault) { return faultInfo(fault).family == FaultFamily::Stage; }
 
 bool affectsPositionOnly(FaultId fault) { return faultInfo(fault).point == MutationPoint::Position; }
 

@@ -1,5 +1,6 @@
 #include "grader/model/lighting_model.h"
 
+#include <array>
 #include <cmath>
 #include <initializer_list>
 #include <limits>
@@ -46,6 +47,9 @@ Light effectiveLight(const Scenario& scenario, const LightConstants& constants) 
 ObjectShader::ObjectShader(const ObjectPose& object, const Scenario& scenario, const ReferenceSettings& settings)
     : material_(object.material), settings_(settings) {
   const FaultSet& f = settings.faults;
+  perFragmentFault_ = f.has(FaultId::LightingPerVertex) || f.has(FaultId::NormalNotRenormalised) ||
+                      f.has(FaultId::LInterpolated) || f.has(FaultId::LInterpolatedNotRenormalised) ||
+                      f.has(FaultId::VInterpolated);
   const glm::dmat4& view = scenario.view;
   const glm::dmat4& proj = scenario.projection;
   const glm::dmat4& model = object.model;
@@ -129,19 +133,75 @@ double glslPow(double x, double y) { return x < 0.0 ? std::numeric_limits<double
 
 }  // namespace
 
+ObjectShader::Surface ObjectShader::surface(glm::dvec3 position, glm::dvec3 normal) const {
+  const FaultSet& f = settings_.faults;
+  Surface out;
+  out.clipPosition = positionMatrix_ * glm::dvec4(position, 1.0);
+  out.n = normalMatrix_ * normal;
+  if (!f.has(FaultId::NormalNotNormalised)) out.n = glm::normalize(out.n);
+  const glm::dvec3 vertex = glm::dvec3(lightingMatrix_ * glm::dvec4(position, vertexW_));
+  out.l = f.has(FaultId::LightPositionAsL) ? lightEye_
+          : f.has(FaultId::LReversed)      ? vertex - lightEye_
+                                           : lightEye_ - vertex;
+  if (!f.has(FaultId::LNotNormalised)) out.l = glm::normalize(out.l);
+  out.v = f.has(FaultId::VConstant)        ? glm::dvec3(0.0, 0.0, 1.0)
+          : f.has(FaultId::VNotNormalised) ? -vertex
+          : f.has(FaultId::VReversed)      ? glm::normalize(vertex)
+                                           : glm::normalize(-vertex);
+  return out;
+}
+
 ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
+  return light(surface(position, normal));
+}
+
+ShadedVertex ObjectShader::shade(const scene::Mesh& mesh, std::size_t v) const {
+  const FaultSet& f = settings_.faults;
+  if (mesh.interpolated.empty() || !(perFragmentFault_ || settings_.normalNormalisedPerVertex))
+    return shade(mesh.positions[v], mesh.normals[v]);
+  const scene::Interpolated& sample = mesh.interpolated[v];
+  const glm::dvec3& w = sample.weights;
+  if (f.has(FaultId::LightingPerVertex)) {
+    // Gouraud shading: the vertex shader lights its corners and the GL interpolates the colours.
+    ShadedVertex out;
+    out.cosNL = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < 3; ++c) {
+      const ShadedVertex corner = shade(sample.positions[c], sample.normals[c]);
+      out.ambient += w[c] * corner.ambient;
+      out.diffuse += w[c] * corner.diffuse;
+      out.specular += w[c] * corner.specular;
+      out.clipPosition += w[c] * corner.clipPosition;
+      // The corner nearest an edge of a condition decides whether a float shader may land elsewhere.
+      if (!(std::abs(corner.cosNL) >= std::abs(out.cosNL))) out.cosNL = corner.cosNL;
+    }
+    return out;
+  }
+  // A vector the vertex shader normalised and the GL interpolated: the fragment shader sees the weighted sum of
+  // unit vectors, shorter than 1 and (when not normalised again) pointing a little elsewhere.
+  Surface at = surface(mesh.positions[v], mesh.normals[v]);
+  std::array<Surface, 3> corners;
+  for (int c = 0; c < 3; ++c) corners[c] = surface(sample.positions[c], sample.normals[c]);
+  const auto interpolated = [&](glm::dvec3 Surface::*member) {
+    glm::dvec3 sum(0.0);
+    for (int c = 0; c < 3; ++c) sum += w[c] * (corners[c].*member);
+    return sum;
+  };
+  if (f.has(FaultId::NormalNotRenormalised)) at.n = interpolated(&Surface::n);
+  else if (settings_.normalNormalisedPerVertex && !f.has(FaultId::NormalNotNormalised))
+    at.n = glm::normalize(interpolated(&Surface::n));
+  if (f.has(FaultId::LInterpolated)) at.l = glm::normalize(interpolated(&Surface::l));
+  if (f.has(FaultId::LInterpolatedNotRenormalised)) at.l = interpolated(&Surface::l);
+  if (f.has(FaultId::VInterpolated)) at.v = glm::normalize(interpolated(&Surface::v));
+  return light(at);
+}
+
+ShadedVertex ObjectShader::light(const Surface& at) const {
   const FaultSet& f = settings_.faults;
   const Material& m = material_;
   ShadedVertex out;
-  out.clipPosition = positionMatrix_ * glm::dvec4(position, 1.0);
-
-  glm::dvec3 n = normalMatrix_ * normal;
-  if (!f.has(FaultId::NormalNotNormalised)) n = glm::normalize(n);
-  const glm::dvec3 vertex = glm::dvec3(lightingMatrix_ * glm::dvec4(position, vertexW_));
-  glm::dvec3 l = f.has(FaultId::LightPositionAsL) ? lightEye_
-                 : f.has(FaultId::LReversed)      ? vertex - lightEye_
-                                                  : lightEye_ - vertex;
-  if (!f.has(FaultId::LNotNormalised)) l = glm::normalize(l);
+  out.clipPosition = at.clipPosition;
+  const glm::dvec3& n = at.n;
+  const glm::dvec3& l = at.l;
 
   if (!f.has(FaultId::NoAmbient)) out.ambient = ambientTerm_;
   const double nDotL = asFloatRange(glm::dot(l, n));
@@ -160,10 +220,7 @@ ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
   bool specularReached = false;  // the specular is computed: the conditions on N.L and the shininess hold
   if (specular && (nDotL >= 0.0 || f.has(FaultId::SpecularWithoutNDotLCheck))) {
     specularReached = m.shininess != 0.0 || f.has(FaultId::NoShininessZeroCheck);
-    const glm::dvec3 v = f.has(FaultId::VConstant)        ? glm::dvec3(0.0, 0.0, 1.0)
-                         : f.has(FaultId::VNotNormalised) ? -vertex
-                         : f.has(FaultId::VReversed)      ? glm::normalize(vertex)
-                                                          : glm::normalize(-vertex);
+    const glm::dvec3& v = at.v;
     double s = 0.0;
     if (halfVector) {
       s = glm::dot(n, glm::normalize(l + v));
@@ -203,6 +260,15 @@ ShadedVertex ObjectShader::shade(glm::dvec3 position, glm::dvec3 normal) const {
   return out;
 }
 
+std::vector<ReferenceSettings> correctVariants(const ReferenceSettings& settings) {
+  std::vector<ReferenceSettings> variants{settings};
+  if (settings.perFragment) {
+    variants.push_back(settings);
+    variants.back().normalNormalisedPerVertex = !settings.normalNormalisedPerVertex;
+  }
+  return variants;
+}
+
 ShadedVertex shadeVertex(glm::dvec3 position, glm::dvec3 normal, const ObjectPose& object,
                          const Scenario& scenario, const ReferenceSettings& settings) {
   return ObjectShader(object, scenario, settings).shade(position, normal);
@@ -215,7 +281,7 @@ std::vector<ShadedVertex> shadeScenario(const scene::HarnessScene& scene, const 
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
     const scene::Mesh& mesh = scene.objects[o].mesh;
     const ObjectShader shader(scenario.objects[o], scenario, settings);
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v) out.push_back(shader.shade(mesh.positions[v], mesh.normals[v]));
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) out.push_back(shader.shade(mesh, v));
   }
   return out;
 }

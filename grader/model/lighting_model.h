@@ -49,7 +49,19 @@ struct ReferenceSettings {
   LightConstants constants;
   FaultSet faults;          ///< none: the correct reference
   Light rubricLight;        ///< the rubric's light: what LightColourIgnored / AmbientLightIgnored keep
+  /// The lighting is asked per fragment (the fragment path): the faults of what is computed in which stage
+  /// apply (faultInfo(f).point == MutationPoint::Stage, and the interpolated vectors).
+  bool perFragment = false;
+  /// On the fragment path, the vertex shader normalises N too (`normalSCO = normalize(NormalMatrix * normal)`)
+  /// and the fragment shader normalises the interpolated one again: as correct as leaving the first normalize()
+  /// out, and a little different between the vertices under a non-uniform scale. A variant of the correct
+  /// reference (correctVariants()), not a fault.
+  bool normalNormalisedPerVertex = false;
 };
+
+/// The references a correct shader may match under `settings`: `settings` itself and, on the fragment path, the
+/// same with the normal normalised per vertex as well.
+std::vector<ReferenceSettings> correctVariants(const ReferenceSettings& settings);
 
 /// The light the reference sees in `scenario`: the scenario's, with the shader's constants in their place.
 Light effectiveLight(const Scenario& scenario, const LightConstants& constants);
@@ -75,8 +87,21 @@ class ObjectShader {
 
   /// Shades one vertex (object-space position and normal).
   ShadedVertex shade(glm::dvec3 position, glm::dvec3 normal) const;
+  /// Shades point v of `mesh`: a vertex, or for a mesh of fragment samples (Mesh::interpolated) the fragment a
+  /// per-fragment shader computes there, with the faults of what its vertex shader computed instead.
+  ShadedVertex shade(const scene::Mesh& mesh, std::size_t v) const;
 
  private:
+  /// What the lighting is computed from at one point, every fault of the geometry applied: gl_Position, N, L
+  /// and V in the space the point is lit in.
+  struct Surface {
+    glm::dvec4 clipPosition{0.0};
+    glm::dvec3 n{0.0}, l{0.0}, v{0.0};
+  };
+  Surface surface(glm::dvec3 position, glm::dvec3 normal) const;
+  ShadedVertex light(const Surface& at) const;
+
+  bool perFragmentFault_ = false;  ///< a fault of what the vertex stage computes for the fragment stage is on
   const Material& material_;
   const ReferenceSettings& settings_;
   glm::dmat4 positionMatrix_;  ///< object -> clip, for gl_Position

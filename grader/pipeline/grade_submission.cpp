@@ -13,6 +13,7 @@
 #include "grader/diagnose/source_pointers.h"
 #include "grader/locate/locate.h"
 #include "grader/model/lighting_model.h"
+#include "grader/scene/fragment_samples.h"
 #include "grader/scene/scenarios.h"
 
 namespace grader::pipeline {
@@ -50,16 +51,20 @@ std::string firstError(const Diagnostics& diagnostics) {
   return "the worker gave no reason";
 }
 
-/// "the shader does not compile: 3 errors, the first at line 61".
-std::string compileErrorSummary(const Diagnostics& diagnostics) {
+/// "the shader does not compile: 3 errors, the first at line 61"; on the fragment path the file is named
+/// ("the shaders do not compile: 1 error, at line 41 of shaders/basicLlumShader.frag").
+std::string compileErrorSummary(const Diagnostics& diagnostics, const std::string& fragmentPath) {
   std::size_t errors = 0;
   int firstLine = 0;
+  std::string firstFile;
   for (const Diagnostic& d : diagnostics) {
     if (d.severity != Severity::Error) continue;
-    if (errors++ == 0) firstLine = d.where.line;
+    if (errors++ == 0) firstLine = d.where.line, firstFile = d.where.file;
   }
-  std::string summary = "the shader does not compile: " + std::to_string(errors) + (errors == 1 ? " error" : " errors");
+  std::string summary = std::string(fragmentPath.empty() ? "the shader does not compile: " : "the shaders do not compile: ") +
+                        std::to_string(errors) + (errors == 1 ? " error" : " errors");
   if (firstLine > 0) summary += std::string(errors == 1 ? ", at line " : ", the first at line ") + std::to_string(firstLine);
+  if (!fragmentPath.empty() && !firstFile.empty()) summary += (firstLine > 0 ? " of " : ", in ") + firstFile;
   return summary;
 }
 
@@ -113,6 +118,24 @@ OutsideFault workerFailed(const SubmissionResult& result, const std::string& err
 
 namespace {
 
+/// Where the source shows `fault`. On the fragment path the lighting is the fragment shader's, and the
+/// transforms of the vertex, the normal and gl_Position the vertex shader's: each is looked for there first.
+std::optional<SourceLocation> faultLocation(model::FaultId fault, const sandbox::WorkerResult& worker,
+                                            const SubmissionResult& result) {
+  const auto in = [&](const SourceFacts& facts, const std::string& file) -> std::optional<SourceLocation> {
+    if (std::optional<int> line = diagnose::faultLine(fault, facts, *worker.binding)) return SourceLocation{file, *line, 0};
+    return std::nullopt;
+  };
+  if (result.fragmentPath.empty()) return in(worker.facts, result.shaderPath);
+  const bool vertexStage = diagnose::faultStage(fault) == diagnose::Stage::Vertex;
+  std::optional<SourceLocation> first = vertexStage ? in(worker.facts, result.shaderPath)
+                                                    : in(worker.fragmentFacts, result.fragmentPath);
+  // A fault between the stages is in the one stage that shows it; the others are looked for in the other file
+  // too (the lighting may be in the vertex shader, a transform in the fragment shader).
+  if (first || model::faultInfo(fault).family == model::FaultFamily::Stage) return first;
+  return vertexStage ? in(worker.fragmentFacts, result.fragmentPath) : in(worker.facts, result.shaderPath);
+}
+
 /// Judges the worker's outputs against `reference`, filling the judgement's fields of `result`.
 void judgeWith(const GradingSetup& setup, const sandbox::WorkerResult& worker, const model::ReferenceSettings& reference,
                SubmissionResult& result) {
@@ -135,8 +158,7 @@ void judgeWith(const GradingSetup& setup, const sandbox::WorkerResult& worker, c
   for (const diagnose::OutputDiagnosis* output : {&result.diagnosis->colour, &result.diagnosis->position})
     for (const diagnose::FaultMatch& match : output->matches)
       for (const model::FaultId fault : match.faults.list())
-        if (std::optional<int> line = diagnose::faultLine(fault, worker.facts, *worker.binding))
-          result.faultLines[fault] = *line;
+        if (std::optional<SourceLocation> at = faultLocation(fault, worker, result)) result.faultLines[fault] = *at;
   for (diagnose::OutputDiagnosis* output : {&result.diagnosis->colour, &result.diagnosis->position})
     diagnose::preferEvidence(*output, [&](model::FaultId f) { return result.faultLines.count(f) > 0; });
   result.checks =
@@ -161,6 +183,16 @@ void judgeWith(const GradingSetup& setup, const sandbox::WorkerResult& worker, c
 void judgeOutputs(const GradingSetup& setup, const sandbox::WorkerResult& worker, SubmissionResult& result) {
   model::ReferenceSettings reference = rubric::referenceSettings(setup.rubric, worker.binding->lightConstants());
   judgeWith(setup, worker, reference, result);
+  // The other ways of being right (model::correctVariants): a shader is graded against the one it fares best with.
+  const std::vector<model::ReferenceSettings> variants = model::correctVariants(reference);
+  for (std::size_t v = 1; v < variants.size() && !result.score.passedAll(); ++v) {
+    SubmissionResult alternative = result;
+    judgeWith(setup, worker, variants[v], alternative);
+    if (alternative.score.points > result.score.points) {
+      result = std::move(alternative);
+      reference = variants[v];
+    }
+  }
   // A model the rubric accepts besides its own: a shader that fares better against it is graded with it.
   for (const model::LightingModel accepted : setup.rubric.acceptedModels) {
     if (result.score.passedAll()) break;
@@ -214,6 +246,7 @@ bool isGraded(Verdict verdict) {
 GradingSetup makeGradingSetup(rubric::Rubric rubric, std::string workerExecutable) {
   GradingSetup setup{std::move(rubric), scene::makeHarnessScene(), {}, std::move(workerExecutable), {}, {}};
   setup.scenarios = rubric::rubricScenarios(setup.rubric, setup.scene);
+  setup.scene = rubric::gradingScene(setup.rubric, setup.scene);
   const rubric::Rubric& r = setup.rubric;
   setup.probe.models = {r.lightingModel};
   setup.probe.models.insert(setup.probe.models.end(), r.acceptedModels.begin(), r.acceptedModels.end());
@@ -223,6 +256,7 @@ GradingSetup makeGradingSetup(rubric::Rubric rubric, std::string workerExecutabl
   setup.probe.fixedAmbient = r.fixedLight.ambient;
   setup.probe.rubricLight = r.light;
   setup.probe.lightMayBeSentInEyeSpace = r.lightMayBeSentInEyeSpace;
+  setup.probe.perFragment = r.perFragment();
   setup.probe.tolerances = r.tolerances;
   setup.probeBase = scene::defaultScenarios(setup.scene, r.light, r.lightSpace).front();
   return setup;
@@ -306,8 +340,26 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
   result.shaderPath = located->displayPath;
   result.shaderFile = located->file;
   result.diagnostics = located->notes;
+  if (rubric.perFragment()) {
+    locate::Location fragment = locate::findFragmentShader(submission, rubric.fragmentShaderGlobs, *located);
+    if (fragment.unreadable) {
+      markNotGraded(result, rubric, std::move(*fragment.unreadable));
+      result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      return result;
+    }
+    if (!fragment.shader) {
+      result.diagnostics.insert(result.diagnostics.end(), fragment.notFound.begin(), fragment.notFound.end());
+      finishNotRun(result, rubric, Verdict::NoShader, fragment.notFound.front().message);
+      result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      return result;
+    }
+    result.fragmentPath = fragment.shader->displayPath;
+    result.fragmentFile = fragment.shader->file;
+    result.diagnostics.insert(result.diagnostics.end(), fragment.shader->notes.begin(), fragment.shader->notes.end());
+  }
 
-  const sandbox::WorkerRequest request{located->file.string(), located->displayPath, rubric.roles, rubric.uniforms,
+  const sandbox::WorkerRequest request{located->file.string(), located->displayPath, result.fragmentFile.string(),
+                                       result.fragmentPath, rubric.roles, rubric.uniforms,
                                        setup.scenarios, rubric.derived, setup.probe, setup.probeBase};
   sandbox::WorkerRun run = worker.run(request);
   result.seconds = run.seconds;
@@ -384,7 +436,7 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
       break;
     case sandbox::WorkerStatus::CompileError:
     case sandbox::WorkerStatus::GlRejected:
-      finishNotRun(result, rubric, Verdict::CompileError, compileErrorSummary(job.diagnostics));
+      finishNotRun(result, rubric, Verdict::CompileError, compileErrorSummary(job.diagnostics, result.fragmentPath));
       break;
     case sandbox::WorkerStatus::InterfaceError:
       finishNotRun(result, rubric, Verdict::InterfaceError,

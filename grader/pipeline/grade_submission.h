@@ -50,6 +50,8 @@ bool isGraded(Verdict verdict);
 /// Everything needed to grade many submissions with one rubric; built once.
 struct GradingSetup {
   rubric::Rubric rubric;
+  /// The points the shader is graded at: the harness scene's vertices, or on the fragment path its sample
+  /// points (scene::fragmentSampleScene). Every stage after the run sees these.
   scene::HarnessScene scene;
   std::vector<Scenario> scenarios;
   std::string workerExecutable;
@@ -76,14 +78,18 @@ struct SubmissionResult {
   std::string submission;  ///< as given (folder or file)
   std::string shaderPath;  ///< the shader graded, relative to the submission; empty when none
   std::filesystem::path shaderFile;  ///< where that shader is on disk (not reported)
+  /// The fragment path's fragment shader, as shaderPath and shaderFile; empty on the vertex path.
+  std::string fragmentPath;
+  std::filesystem::path fragmentFile;
   Verdict verdict = Verdict::InternalError;
   std::string summary;      ///< one sentence: what happened
   Diagnostics diagnostics;  ///< compile errors, interface problems, notes, in the student's terms
   score::Score score;
   std::vector<ScenarioSummary> scenarios;  ///< when the shader ran
   std::optional<diagnose::Diagnosis> diagnosis;  ///< when the shader ran: the named faults that explain it
-  /// For every fault in the diagnosis, the line of the shader to look at (absent when the AST gives none).
-  std::map<model::FaultId, int> faultLines;
+  /// For every fault in the diagnosis, the line to look at (absent when the AST gives none): in the vertex
+  /// shader (file shaderPath) or, on the fragment path, in the fragment shader (fragmentPath).
+  std::map<model::FaultId, SourceLocation> faultLines;
   /// When the shader bound: which of its variables (or values) plays each role, and how that was found; and
   /// what the binding's experiments did.
   std::optional<bind::Binding> binding;

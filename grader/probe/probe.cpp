@@ -1,5 +1,7 @@
 #include "grader/probe/probe.h"
 
+#include "grader/raster/atlas_run.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -168,6 +170,7 @@ model::ReferenceSettings referenceFor(const Binding& b, const ProbeSettings& set
   if (settings.fixedColour) reference.constants.colour.reset();
   if (settings.fixedAmbient) reference.constants.ambient.reset();
   reference.rubricLight = settings.rubricLight;
+  reference.perFragment = settings.perFragment;
   return reference;
 }
 
@@ -383,8 +386,12 @@ class Search {
       const VertexOutputs actual = run::outputsOf(captured[p], output);
       double best = std::numeric_limits<double>::infinity();
       bool matched = false;
-      for (const model::LightingModel m : settings_.models) {
-        const VertexOutputs expected = model::evaluateScenario(scene_, probe, referenceFor(candidate, settings_, m));
+      std::vector<model::ReferenceSettings> references;
+      for (const model::LightingModel m : settings_.models)
+        for (model::ReferenceSettings& r : model::correctVariants(referenceFor(candidate, settings_, m)))
+          references.push_back(std::move(r));
+      for (const model::ReferenceSettings& reference : references) {
+        const VertexOutputs expected = model::evaluateScenario(scene_, probe, reference);
         if (step.geometry) {
           const compare::PositionComparison c = compare::comparePositions(actual.clipPosition, expected.clipPosition,
                                                                           settings_.tolerances);
@@ -440,6 +447,32 @@ void zeroMaterials(Scenario& s, bool ambient, bool diffuse, bool specular) {
 Result<std::vector<run::CapturedScenario>> HarnessRunner::run(const bind::Binding& binding,
                                                               const std::vector<Scenario>& scenarios) {
   return run::captureScenarios(backend_, program_, binding, scene_, scenarios, lightSpace_);
+}
+
+Result<std::vector<run::CapturedScenario>> FragmentRunner::run(const bind::Binding& binding,
+                                                               const std::vector<Scenario>& scenarios) {
+  return raster::captureScenarios(backend_, program_, binding, scene_, samples_, scenarios, lightSpace_);
+}
+
+run::HarnessRun runScenarios(ProgramRunner& runner, const bind::Binding& binding, const std::vector<Scenario>& scenarios) {
+  run::HarnessRun run;
+  const std::vector<InterfaceVariable>& outputs = runner.outputs();
+  if (outputs.empty()) {
+    run.status = run::RunStatus::DrawFailed;
+    run.diagnostics.push_back({Severity::Error, {}, "the program has no output colour to capture", ""});
+    return run;
+  }
+  std::size_t output = 0;
+  for (std::size_t o = 0; o < outputs.size(); ++o)
+    if (outputs[o].name == binding.of(rubric::Role::OutputColour).name) output = o;
+  Result<std::vector<run::CapturedScenario>> captured = runner.run(binding, scenarios);
+  if (!captured) {
+    run.status = run::RunStatus::DrawFailed;
+    run.diagnostics = captured.diagnostics();
+    return run;
+  }
+  for (const run::CapturedScenario& c : *captured) run.outputs.push_back(run::outputsOf(c, output));
+  return run;
 }
 
 ProbeScenarios makeProbeScenarios(const Scenario& base, const ProbeSettings& settings) {

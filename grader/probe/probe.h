@@ -60,6 +60,28 @@ class HarnessRunner : public ProgramRunner {
   LightSpace lightSpace_;
 };
 
+/// ProgramRunner on a vertex + fragment pair the GL built for the atlas (raster::buildAtlasProgram): its captures
+/// are at the sample scene's points (`samples`), which is the scene the probes must then be given.
+class FragmentRunner : public ProgramRunner {
+ public:
+  FragmentRunner(gl::GlBackend& backend, run::BuiltProgram program, const scene::HarnessScene& scene,
+                 const scene::HarnessScene& samples, LightSpace lightSpace)
+      : backend_(backend), program_(std::move(program)), scene_(scene), samples_(samples), lightSpace_(lightSpace) {}
+  Result<std::vector<run::CapturedScenario>> run(const bind::Binding& binding,
+                                                 const std::vector<Scenario>& scenarios) override;
+  const std::vector<InterfaceVariable>& outputs() const override { return program_.outputs; }
+
+ private:
+  gl::GlBackend& backend_;
+  run::BuiltProgram program_;
+  const scene::HarnessScene& scene_;
+  const scene::HarnessScene& samples_;
+  LightSpace lightSpace_;
+};
+
+/// Every scenario's outputs under the settled `binding`: the bound output colour, and gl_Position.
+run::HarnessRun runScenarios(ProgramRunner& runner, const bind::Binding& binding, const std::vector<Scenario>& scenarios);
+
 /// The probe scenarios made from `base` (the rubric's base scenario): what each step of the search runs.
 struct ProbeScenarios {
   std::vector<Scenario> geometry, ambient, diffuse, specular, full;

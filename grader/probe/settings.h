@@ -20,6 +20,7 @@ struct ProbeSettings {
   bool fixedPosition = false, fixedColour = false, fixedAmbient = false;
   Light rubricLight;
   bool lightMayBeSentInEyeSpace = true;  ///< rubric::Rubric::lightMayBeSentInEyeSpace
+  bool perFragment = false;  ///< the fragment path: the probes accept every correct variant (model::correctVariants)
   Tolerances tolerances;
 };
 

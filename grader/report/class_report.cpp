@@ -43,7 +43,7 @@ std::string feedbackText(const pipeline::SubmissionResult& result, const ReportC
     const diagnose::FaultText& text = context.catalogue.entry(fault).text(context.language);
     out += text.title;
     if (const auto line = result.faultLines.find(fault); line != result.faultLines.end())
-      out += fmt::format(" ({}:{})", result.shaderPath, line->second);
+      out += fmt::format(" ({}:{})", line->second.file, line->second.line);
     out += fmt::format(". {}: {}\n", diagnose::reportWords(context.language).fix, text.fix);
   }
   if (result.diagnosis && !result.diagnosis->colour.explained()) {

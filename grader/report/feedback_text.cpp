@@ -10,6 +10,10 @@ std::string points(double value) {
   return fmt::format("{:g}", value);
 }
 
+bool quotesShader(const Diagnostic& d, const pipeline::SubmissionResult& result) {
+  return d.where.file.empty() || d.where.file == result.shaderPath;
+}
+
 std::string sourceLine(const std::string& source, int line) {
   if (line <= 0) return "";
   std::istringstream in(source);
@@ -77,9 +81,9 @@ std::string diagnosisText(const diagnose::OutputDiagnosis& output, const char* w
     out += "      " + text.explanation + "\n";
     out += std::string("      ") + diagnose::reportWords(context.language).fix + ": " + text.fix + "\n";
     if (const auto line = result.faultLines.find(fault); line != result.faultLines.end()) {
-      out += fmt::format("      at {}:{}\n", result.shaderPath, line->second);
-      const std::string quoted = sourceLine(source, line->second);
-      if (!quoted.empty()) out += fmt::format("      {:>4} | {}\n", line->second, quoted);
+      out += fmt::format("      at {}:{}\n", line->second.file, line->second.line);
+      const std::string quoted = line->second.file == result.shaderPath ? sourceLine(source, line->second.line) : "";
+      if (!quoted.empty()) out += fmt::format("      {:>4} | {}\n", line->second.line, quoted);
     }
   }
   return out;
@@ -116,7 +120,7 @@ std::string findingsText(const pipeline::SubmissionResult& result, const ReportC
   std::string diagnostics;
   for (const Diagnostic& d : result.diagnostics) {
     diagnostics += formatDiagnostic(d) + "\n";
-    const std::string quoted = sourceLine(source, d.where.line);
+    const std::string quoted = quotesShader(d, result) ? sourceLine(source, d.where.line) : "";
     if (!quoted.empty()) diagnostics += fmt::format("  {:>4} | {}\n", d.where.line, quoted);
   }
   section(diagnostics);

@@ -14,6 +14,9 @@ std::string points(double value);
 
 /// Line `line` (1-based) of `source`, or "" when out of range.
 std::string sourceLine(const std::string& source, int line);
+/// Whether `d` is about the graded vertex shader, whose text the reports quote (not the fragment shader or a
+/// project file).
+bool quotesShader(const Diagnostic& d, const pipeline::SubmissionResult& result);
 
 /// `text` with every malformed UTF-8 sequence (and encoded surrogates, overlong forms) replaced by U+FFFD.
 std::string validUtf8(const std::string& text);

@@ -109,9 +109,10 @@ std::string diagnosisMarkdown(const diagnose::OutputDiagnosis& output, const cha
     out += "**" + markdownEscape(diagnose::reportWords(context.language).fix) + ":** " +
            markdownEscape(text.fix) + "\n\n";
     if (const auto line = result.faultLines.find(fault); line != result.faultLines.end()) {
-      out += "At " + inlineCode(fmt::format("{}:{}", path, line->second)) + ":\n\n";
-      const std::string quoted = feedback::sourceLine(source, line->second);
-      if (!quoted.empty()) out += codeBlock("glsl", fmt::format("{:>4} | {}", line->second, quoted)) + "\n";
+      const bool inShader = line->second.file == result.shaderPath;
+      out += "At " + inlineCode(fmt::format("{}:{}", inShader ? path : line->second.file, line->second.line)) + ":\n\n";
+      const std::string quoted = inShader ? feedback::sourceLine(source, line->second.line) : "";
+      if (!quoted.empty()) out += codeBlock("glsl", fmt::format("{:>4} | {}", line->second.line, quoted)) + "\n";
     }
   }
   return out;
@@ -219,8 +220,11 @@ std::string githubAnnotations(const pipeline::SubmissionResult& result, const Re
   for (const model::FaultId fault : diagnosedFaults(result)) {
     const diagnose::FaultText& text = context.catalogue.entry(fault).text(context.language);
     const auto line = result.faultLines.find(fault);
+    const bool known = line != result.faultLines.end();
+    const std::string file =
+        !known || line->second.file == result.shaderPath ? path : repositoryPath(result, line->second.file, options);
     out +=
-        annotation("error", path, line != result.faultLines.end() ? line->second : 0, text.title,
+        annotation("error", file, known ? line->second.line : 0, text.title,
                    text.explanation + "\n" + diagnose::reportWords(context.language).fix + ": " + text.fix);
   }
   std::string message = result.summary;
@@ -288,7 +292,7 @@ std::string githubStepSummary(const pipeline::SubmissionResult& result, const Re
                          markdownEscape(d.message));
       // A backslash at the end of a line: a hard line break in the list item.
       out += d.hint.empty() ? "\n" : "\\\n  *hint:* " + markdownEscape(d.hint) + "\n";
-      const std::string quoted = feedback::sourceLine(source, d.where.line);
+      const std::string quoted = feedback::quotesShader(d, result) ? feedback::sourceLine(source, d.where.line) : "";
       if (!quoted.empty()) {
         out += "\n";
         // Indented under the list item.

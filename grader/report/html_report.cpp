@@ -1,5 +1,7 @@
 #include "grader/report/html_report.h"
 
+#include "grader/report/feedback_text.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -125,7 +127,7 @@ std::string faultSection(const diagnose::OutputDiagnosis& output, const char* wh
     out += "<div class=\"fault\"><p><b>" + escapeHtml(text.title) + "</b> <span class=\"muted\">[" +
            std::string(model::faultKey(fault)) + "]</span>";
     if (const auto line = result.faultLines.find(fault); line != result.faultLines.end())
-      out += " at " + lineLink(result.shaderPath, line->second);
+      out += " at " + lineLink(line->second.file, line->second.line);
     out += "</p>\n<p>" + escapeHtml(text.explanation) + "</p>\n<p><b>" +
            escapeHtml(diagnose::reportWords(context.language).fix) + ":</b> " + escapeHtml(text.fix) + "</p></div>\n";
   }
@@ -248,10 +250,11 @@ Result<std::string> htmlReport(const pipeline::SubmissionResult& result, const R
   if (result.program) out += programSection(*result.program);
 
   std::set<int> marked;
-  for (const auto& [fault, line] : result.faultLines) marked.insert(line);
+  for (const auto& [fault, at] : result.faultLines)
+    if (at.file == result.shaderPath) marked.insert(at.line);
   std::string diagnostics;
   for (const Diagnostic& d : result.diagnostics) {
-    if (d.where.line > 0 && d.severity == Severity::Error) marked.insert(d.where.line);
+    if (d.where.line > 0 && d.severity == Severity::Error && feedback::quotesShader(d, result)) marked.insert(d.where.line);
     diagnostics += "<li><b>" + std::string(severityName(d.severity)) + "</b> " +
                    (d.where.line > 0 ? lineLink(d.where.file, d.where.line) + ": " : "") + escapeHtml(d.message) +
                    (d.hint.empty() ? "" : "<br><span class=\"muted\">" + escapeHtml(d.hint) + "</span>") + "</li>\n";

@@ -21,7 +21,10 @@ json faultSetJson(const model::FaultSet& faults, const pipeline::SubmissionResul
               {"fix", text.fix},
               {"file", r.shaderPath},
               {"line", nullptr}};
-    if (const auto line = r.faultLines.find(fault); line != r.faultLines.end()) item["line"] = line->second;
+    if (const auto line = r.faultLines.find(fault); line != r.faultLines.end()) {
+      item["file"] = line->second.file;
+      item["line"] = line->second.line;
+    }
     out.push_back(std::move(item));
   }
   return out;
@@ -132,6 +135,7 @@ json resultJson(const pipeline::SubmissionResult& r, const ReportContext& contex
   }
   return {{"submission", r.submission},
           {"shader", r.shaderPath},
+          {"fragmentShader", r.fragmentPath.empty() ? json(nullptr) : json(r.fragmentPath)},
           {"verdict", pipeline::verdictName(r.verdict)},
           {"graded", pipeline::isGraded(r.verdict)},
           {"summary", r.summary},

@@ -22,7 +22,7 @@ std::string attribute(const char* name, const std::string& value) {
 int criterionLine(const score::CriterionResult& c, const pipeline::SubmissionResult& result) {
   const auto lineOf = [&result](model::FaultId fault) {
     const auto line = result.faultLines.find(fault);
-    return line == result.faultLines.end() ? 0 : line->second;
+    return line == result.faultLines.end() ? 0 : line->second.line;
   };
   for (const auto& [fault, deducted] : c.deductions)
     if (const int line = lineOf(fault); line > 0) return line;

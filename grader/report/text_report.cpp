@@ -72,8 +72,8 @@ std::string diagnosisSection(const diagnose::OutputDiagnosis& output, const char
     out += "      " + text.explanation + "\n";
     out += std::string("      ") + diagnose::reportWords(context.language).fix + ": " + text.fix + "\n";
     if (const auto line = result.faultLines.find(fault); line != result.faultLines.end()) {
-      out += fmt::format("      at {}:{}\n", result.shaderPath, line->second);
-      const std::string quoted = quote(source, line->second);
+      out += fmt::format("      at {}:{}\n", line->second.file, line->second.line);
+      const std::string quoted = line->second.file == result.shaderPath ? quote(source, line->second.line) : "";
       if (!quoted.empty()) out += "    " + quoted;
     }
   }
@@ -120,7 +120,8 @@ std::string textReport(const pipeline::SubmissionResult& result, const ReportCon
   const Style style{options.colour};
   std::string out;
   const bool passed = result.verdict == pipeline::Verdict::Passed;
-  out += style.bold(result.shaderPath.empty() ? result.submission : result.submission + " (" + result.shaderPath + ")");
+  const std::string shaders = result.shaderPath + (result.fragmentPath.empty() ? "" : " + " + result.fragmentPath);
+  out += style.bold(result.shaderPath.empty() ? result.submission : result.submission + " (" + shaders + ")");
   out += "\n";
   out += fmt::format("rubric: {} ({})\n", rubric.title, rubric.origin);
   out += fmt::format("verdict: {}: {}\n", passed ? style.good(pipeline::verdictName(result.verdict))
@@ -173,7 +174,7 @@ std::string textReport(const pipeline::SubmissionResult& result, const ReportCon
       headed = true;
     }
     out += formatDiagnostic(d) + "\n";
-    out += quote(source, d.where.line, d.where.column);
+    if (feedback::quotesShader(d, result)) out += quote(source, d.where.line, d.where.column);
   }
 
   if (options.verbose && result.binding) out += "\n" + bindingTable(*result.binding, result.probe);

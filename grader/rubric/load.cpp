@@ -192,12 +192,9 @@ void readAssignment(Reader& r, const toml::table& root, Rubric& rubric) {
     }
   }
   if (std::optional<std::string> lighting = r.string(*t, "assignment", "lighting", false)) {
-    if (*lighting == "fragment") {
-      r.error(t->get("lighting"), "'assignment.lighting' is \"fragment\": the grader grades lighting computed in the "
-                                  "vertex shader only, for now",
-              "use \"vertex\"");
-    } else if (*lighting != "vertex") {
-      r.error(t->get("lighting"), "'assignment.lighting' is \"" + *lighting + "\"", "use \"vertex\"");
+    if (*lighting != "vertex" && *lighting != "fragment") {
+      r.error(t->get("lighting"), "'assignment.lighting' is \"" + *lighting + "\"",
+              "use \"vertex\" (lighting in the vertex shader) or \"fragment\" (in the fragment shader)");
     }
     rubric.lighting = *lighting;
   }
@@ -215,8 +212,13 @@ void readAssignment(Reader& r, const toml::table& root, Rubric& rubric) {
 void readFiles(Reader& r, const toml::table& root, Rubric& rubric) {
   const toml::table* t = r.table(root, "", "files", true);
   if (t == nullptr) return;
-  r.onlyKeys(*t, "files", {"vertex"});
+  r.onlyKeys(*t, "files", {"vertex", "fragment"});
   rubric.vertexShaderGlobs = r.strings(*t, "files", "vertex", true).value_or(std::vector<std::string>{});
+  rubric.fragmentShaderGlobs = r.strings(*t, "files", "fragment", false).value_or(std::vector<std::string>{});
+  if (rubric.lighting == "fragment" && rubric.fragmentShaderGlobs.empty()) {
+    r.error(t, "'assignment.lighting' is \"fragment\" but [files] has no 'fragment' globs",
+            "add e.g. fragment = [\"**/shaders/basicLlumShader.frag\", \"**/*.frag\"]");
+  }
 }
 
 /// A table of uniform name = value (a number, true/false, or 3 or 4 numbers), as [interface.uniforms] and

@@ -1,5 +1,7 @@
 #include "grader/rubric/rubric.h"
 
+#include "grader/scene/fragment_samples.h"
+
 #include <algorithm>
 
 #include "grader/scene/scenarios.h"
@@ -91,6 +93,10 @@ std::vector<Scenario> rubricScenarios(const Rubric& rubric, const scene::Harness
   });
 }
 
+scene::HarnessScene gradingScene(const Rubric& rubric, const scene::HarnessScene& harness) {
+  return rubric.perFragment() ? scene::fragmentSampleScene(harness) : harness;
+}
+
 model::ReferenceSettings referenceSettings(const Rubric& rubric, const model::LightConstants& constants) {
   model::ReferenceSettings settings;
   settings.model = rubric.lightingModel;
@@ -100,6 +106,7 @@ model::ReferenceSettings referenceSettings(const Rubric& rubric, const model::Li
   if (rubric.fixedLight.colour) settings.constants.colour.reset();
   if (rubric.fixedLight.ambient) settings.constants.ambient.reset();
   settings.rubricLight = rubric.light;
+  settings.perFragment = rubric.perFragment();
   return settings;
 }
 

@@ -132,9 +132,13 @@ struct Rubric {
   /// Other models graded as correct too (a Phong lab that accepts Blinn-Phong): a shader that the
   /// diagnosis finds to use one of them is graded against it, with a note.
   std::vector<model::LightingModel> acceptedModels;
-  std::string lighting = "vertex";  ///< where the lighting is computed: "vertex" (per fragment: not yet)
+  /// Where the lighting is computed: "vertex" (the vertex path) or "fragment" (the fragment path: the student's
+  /// vertex + fragment pair, graded at sample points inside every triangle).
+  std::string lighting = "vertex";
+  bool perFragment() const { return lighting == "fragment"; }
   double totalPoints = 0.0;
   std::vector<std::string> vertexShaderGlobs;  ///< in order of preference, relative to the submission
+  std::vector<std::string> fragmentShaderGlobs;  ///< the fragment path's: in the same way
   std::vector<RoleSpec> roles;                 ///< one per Role, in Role order
   std::vector<UniformSetting> uniforms;        ///< values for extra uniforms; others are set to 0
   /// Uniforms the student's program derives, named by the instructor with their formula ([interface.derived]):
@@ -174,6 +178,10 @@ struct Rubric {
 
   const RoleSpec& spec(Role role) const { return roles[static_cast<std::size_t>(role)]; }
 };
+
+/// The points a shader is graded at under `rubric`: the harness scene's vertices, or on the fragment path the
+/// sample points inside its triangles (scene::fragmentSampleScene).
+scene::HarnessScene gradingScene(const Rubric& rubric, const scene::HarnessScene& harness);
 
 /// The rubric's scenarios: the named set, less what [scenarios] and [light] leave out.
 std::vector<Scenario> rubricScenarios(const Rubric& rubric, const scene::HarnessScene& scene);

@@ -6,4 +6,4 @@ grader_stage(sandbox
 # grader_worker_job: the worker's side. Linked only into grader-worker.
 grader_stage(worker_job
   SOURCES worker_job.cpp
-  DEPS grader_sandbox grader_glsl grader_gl grader_run grader_probe grader_scene)
+  DEPS grader_sandbox grader_glsl grader_gl grader_run grader_raster grader_probe grader_scene)

@@ -248,6 +248,7 @@ json probeSettingsJson(const probe::ProbeSettings& p) {
           {"fixed", {p.fixedPosition, p.fixedColour, p.fixedAmbient}},
           {"rubricLight", lightJson(p.rubricLight)},
           {"lightMayBeSentInEyeSpace", p.lightMayBeSentInEyeSpace},
+          {"perFragment", p.perFragment},
           {"tolerances", {p.tolerances.colour, p.tolerances.position, p.tolerances.vertexShare}}};
 }
 
@@ -268,6 +269,7 @@ probe::ProbeSettings probeSettingsFrom(const json& j) {
   p.fixedAmbient = fixed.at(2).get<bool>();
   p.rubricLight = lightFrom(j.at("rubricLight"));
   p.lightMayBeSentInEyeSpace = j.at("lightMayBeSentInEyeSpace").get<bool>();
+  p.perFragment = j.at("perFragment").get<bool>();
   const json& t = j.at("tolerances");
   p.tolerances = {t.at(0).get<double>(), t.at(1).get<double>(), t.at(2).get<double>()};
   return p;
@@ -287,6 +289,8 @@ std::string encodeRequest(const WorkerRequest& request) {
   for (const rubric::DerivedUniform& d : request.derived) derived.push_back({{"name", d.name}, {"formula", d.formula.text()}});
   return json{{"shaderFile", request.shaderFile},
               {"displayPath", request.displayPath},
+              {"fragmentFile", request.fragmentFile},
+              {"fragmentDisplayPath", request.fragmentDisplayPath},
               {"roles", roles},
               {"uniforms", uniforms},
               {"scenarios", scenarios},
@@ -302,6 +306,8 @@ Result<WorkerRequest> decodeRequest(std::string_view text) {
     WorkerRequest request;
     request.shaderFile = j.at("shaderFile").get<std::string>();
     request.displayPath = j.at("displayPath").get<std::string>();
+    request.fragmentFile = j.at("fragmentFile").get<std::string>();
+    request.fragmentDisplayPath = j.at("fragmentDisplayPath").get<std::string>();
     for (const json& r : j.at("roles")) {
       std::optional<rubric::Role> role = rubric::parseRoleKey(r.at("role").get<std::string>());
       if (!role) return fail("worker request names an unknown role");
@@ -324,6 +330,7 @@ std::string encodeResult(const WorkerResult& result) {
          {"diagnostics", diagnosticsJson(result.diagnostics)},
          {"interface", interfaceJson(result.interface)},
          {"facts", factsJson(result.facts)},
+         {"fragmentFacts", factsJson(result.fragmentFacts)},
          {"gl", result.glDescription},
          {"probe", {{"ran", result.probe.ran}, {"explained", result.probe.explained},
                     {"experiments", result.probe.experiments}}},
@@ -426,6 +433,7 @@ Result<WorkerResult> decodeResponse(std::string_view stream, std::size_t scenari
         r.diagnostics = diagnosticsFrom(j.at("diagnostics"));
         r.interface = interfaceFrom(j.at("interface"));
         r.facts = factsFrom(j.at("facts"));
+        r.fragmentFacts = factsFrom(j.at("fragmentFacts"));
         r.glDescription = j.at("gl").get<std::string>();
         const json& probe = j.at("probe");
         r.probe = {probe.at("experiments").get<std::size_t>(), probe.at("explained").get<bool>(),

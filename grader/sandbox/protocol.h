@@ -31,6 +31,10 @@ namespace grader::sandbox {
 struct WorkerRequest {
   std::string shaderFile;   ///< path the worker reads
   std::string displayPath;  ///< path as the student knows it, for diagnostics
+  /// The fragment path: the student's fragment shader, run with their vertex shader (shaderFile) at the sample
+  /// scene's points (scene/fragment_samples.h). Both empty for the vertex path.
+  std::string fragmentFile;
+  std::string fragmentDisplayPath;
   std::vector<rubric::RoleSpec> roles;
   std::vector<rubric::UniformSetting> uniforms;  ///< the rubric's values for extra uniforms
   std::vector<Scenario> scenarios;
@@ -68,6 +72,7 @@ struct WorkerResult {
   Diagnostics diagnostics;
   ShaderInterface interface;
   SourceFacts facts;  ///< uses, calls and assignments of the code, for source pointers
+  SourceFacts fragmentFacts;  ///< the fragment shader's, on the fragment path
   std::optional<bind::Binding> binding;
   probe::ProbeReport probe;  ///< what the binding's experiments did
   std::string glDescription;

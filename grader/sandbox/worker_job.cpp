@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 #include "grader/bind/binding.h"
 #include "grader/glsl/source.h"
 #include "grader/probe/probe.h"
+#include "grader/raster/atlas_run.h"
 #include "grader/run/harness_run.h"
 
 namespace grader::sandbox {
@@ -24,41 +27,95 @@ WorkerResult failed(WorkerStatus status, Diagnostics diagnostics) {
   return result;
 }
 
-}  // namespace
-
-WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, const StageListener& onStage) {
-  onStage("read");
-  std::ifstream in(request.shaderFile, std::ios::binary);
+/// A shader file's text through prepareSource; on failure `refused` says why (an unreadable file is the
+/// machine's or the instructor's, an invalid one the student's).
+std::optional<glsl::PreparedSource> readShader(const std::string& file, const std::string& displayPath,
+                                               WorkerResult& refused) {
+  std::ifstream in(file, std::ios::binary);
   if (!in) {
-    return failed(WorkerStatus::InternalError,
-                  {{Severity::Error, {request.displayPath, 0, 0}, "cannot read " + request.displayPath, ""}});
+    refused = failed(WorkerStatus::InternalError, {{Severity::Error, {displayPath, 0, 0}, "cannot read " + displayPath, ""}});
+    return std::nullopt;
   }
   // Read at most one byte past the limit: a 10 GB file must not be loaded to be refused.
   std::string bytes(glsl::kMaxShaderBytes + 1, '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   bytes.resize(static_cast<std::size_t>(in.gcount()));
-  Result<glsl::PreparedSource> prepared = glsl::prepareSource(bytes, request.displayPath);
-  if (!prepared) return failed(WorkerStatus::InvalidSource, prepared.diagnostics());
-  const std::string& text = prepared->text;
+  Result<glsl::PreparedSource> prepared = glsl::prepareSource(bytes, displayPath);
+  if (!prepared) {
+    refused = failed(WorkerStatus::InvalidSource, prepared.diagnostics());
+    return std::nullopt;
+  }
+  return std::move(prepared).value();
+}
+
+/// What the student handed in, validated: one vertex shader, or a vertex + fragment pair.
+struct Validated {
+  std::string vertexText;
+  std::string fragmentText;  ///< empty for the vertex path
+  ShaderInterface interface;  ///< the pair's, as the binding sees it (bind::pairInterface)
+  SourceFacts facts;
+  SourceFacts fragmentFacts;
+};
+
+}  // namespace
+
+WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, const StageListener& onStage) {
+  const bool perFragment = !request.fragmentFile.empty();
+  onStage("read");
+  WorkerResult refused;
+  std::optional<glsl::PreparedSource> vertex = readShader(request.shaderFile, request.displayPath, refused);
+  if (!vertex) return refused;
+  std::optional<glsl::PreparedSource> fragment;
+  if (perFragment) {
+    fragment = readShader(request.fragmentFile, request.fragmentDisplayPath, refused);
+    if (!fragment) return refused;
+  }
 
   onStage("validate");
   const Clock::time_point validateStart = Clock::now();
-  glsl::Validation validation =
-      glsl::validateShader(context.glslang, {request.displayPath, text}, glsl::ShaderStage::Vertex);
   WorkerResult result;
+  Validated validated;
+  validated.vertexText = vertex->text;
+  result.diagnostics = vertex->warnings;
+  bool compiled = true;
+  {
+    glsl::Validation v = glsl::validateShader(context.glslang, {request.displayPath, vertex->text}, glsl::ShaderStage::Vertex);
+    result.diagnostics.insert(result.diagnostics.end(), v.diagnostics.begin(), v.diagnostics.end());
+    compiled = v.compiled;
+    validated.interface = std::move(v.interface);
+    validated.facts = std::move(v.facts);
+  }
+  if (perFragment) {
+    validated.fragmentText = fragment->text;
+    result.diagnostics.insert(result.diagnostics.end(), fragment->warnings.begin(), fragment->warnings.end());
+    glsl::Validation f =
+        glsl::validateShader(context.glslang, {request.fragmentDisplayPath, fragment->text}, glsl::ShaderStage::Fragment);
+    result.diagnostics.insert(result.diagnostics.end(), f.diagnostics.begin(), f.diagnostics.end());
+    compiled = compiled && f.compiled;
+    if (compiled) {
+      if (std::optional<Diagnostic> unwritten =
+              bind::unwrittenVarying(validated.interface, f.interface, request.fragmentDisplayPath)) {
+        result.diagnostics.push_back(*unwritten);
+        compiled = false;
+      }
+    }
+    validated.interface = bind::pairInterface(validated.interface, f.interface);
+    validated.fragmentFacts = std::move(f.facts);
+  }
   result.timings.validateSeconds = secondsSince(validateStart);
-  result.diagnostics = prepared->warnings;
-  result.diagnostics.insert(result.diagnostics.end(), validation.diagnostics.begin(), validation.diagnostics.end());
-  result.interface = validation.interface;
-  result.facts = validation.facts;
-  if (!validation.compiled) {
+  result.interface = validated.interface;
+  result.facts = validated.facts;
+  result.fragmentFacts = validated.fragmentFacts;
+  if (!compiled) {
     result.status = WorkerStatus::CompileError;
     return result;
   }
 
   onStage("bind");
+  // The output colour is the fragment shader's on the fragment path: its file is the one the messages name.
+  const std::string& outputFile = perFragment ? request.fragmentDisplayPath : request.displayPath;
   Result<bind::Binding> named =
-      bind::bindInterface(validation.interface, request.roles, request.displayPath, request.uniforms, request.derived);
+      bind::bindInterface(validated.interface, request.roles, request.displayPath, request.uniforms, request.derived);
   if (!named) {
     result.status = WorkerStatus::InterfaceError;
     result.diagnostics.insert(result.diagnostics.end(), named.diagnostics().begin(), named.diagnostics().end());
@@ -68,11 +125,12 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
   // An output colour declared but never written: the GL would drop it and say only that the harness's
   // capture has nothing to capture. Say what the student did instead.
   const bind::RoleBinding& output = binding.of(rubric::Role::OutputColour);
-  const bool outputTouched = std::any_of(validation.facts.begin(), validation.facts.end(),
+  const SourceFacts& outputFacts = perFragment ? validated.fragmentFacts : validated.facts;
+  const bool outputTouched = std::any_of(outputFacts.begin(), outputFacts.end(),
                                          [&](const SourceFact& f) { return f.name == output.name; });
   if (output.kind == bind::BindingKind::Output && !outputTouched) {
     result.status = WorkerStatus::InterfaceError;
-    result.diagnostics.push_back({Severity::Error, {request.displayPath, output.line, 0},
+    result.diagnostics.push_back({Severity::Error, {outputFile, output.line, 0},
                                   "your shader never sets " + output.name +
                                       ", the output colour: the harness has no colour to grade",
                                   "assign the lit colour to " + output.name + " in main(), e.g. " + output.name +
@@ -95,7 +153,10 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
 
   const Clock::time_point runStart = Clock::now();
   onStage("gl-compile");
-  const run::ProgramBuildOutcome build = run::buildHarnessProgram(gl, text, request.displayPath, binding);
+  const run::ProgramBuildOutcome build =
+      perFragment ? raster::buildAtlasProgram(gl, validated.vertexText, request.displayPath, validated.fragmentText,
+                                              request.fragmentDisplayPath, binding)
+                  : run::buildHarnessProgram(gl, validated.vertexText, request.displayPath, binding);
   if (!build.program) {
     result.status = WorkerStatus::GlRejected;
     result.diagnostics.insert(result.diagnostics.end(), build.diagnostics.begin(), build.diagnostics.end());
@@ -103,11 +164,15 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
   }
   onStage("gl-draw");
   const LightSpace lightSpace = request.probe.lightSpace;
-  probe::HarnessRunner runner(gl, *build.program, context.scene, lightSpace);
+  // The points the shader is graded at: the scene's vertices, or on the fragment path its sample points.
+  const scene::HarnessScene& points = perFragment ? context.samples : context.scene;
+  std::unique_ptr<probe::ProgramRunner> runner;
+  if (perFragment) runner = std::make_unique<probe::FragmentRunner>(gl, *build.program, context.scene, context.samples, lightSpace);
+  else runner = std::make_unique<probe::HarnessRunner>(gl, *build.program, context.scene, lightSpace);
   // What the names leave open is settled by experiment on the program just built.
-  Result<bind::Binding> settled = probe::settleBinding(std::move(binding), validation.interface, runner, context.scene,
+  Result<bind::Binding> settled = probe::settleBinding(std::move(binding), validated.interface, *runner, points,
                                                        request.probeBase, request.probe, &result.probe);
-  Result<Diagnostics> toggles = settled ? probe::settleToggles(*settled, runner, context.scene, request.probeBase,
+  Result<Diagnostics> toggles = settled ? probe::settleToggles(*settled, *runner, points, request.probeBase,
                                                                request.scenarios, request.probe, request.displayPath)
                                         : Result<Diagnostics>(settled.failure());
   run::HarnessRun harness;
@@ -119,7 +184,7 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
                           {lightSpace, request.probe.fixedPosition, request.probe.fixedColour, request.probe.fixedAmbient});
     settled->notes.insert(settled->notes.end(), toggles->begin(), toggles->end());
     result.binding = std::move(settled).value();
-    harness = run::runScenarios(gl, *build.program, *result.binding, context.scene, request.scenarios, lightSpace);
+    harness = probe::runScenarios(*runner, *result.binding, request.scenarios);
   }
   gl.releaseProgram(build.program->id);
   result.timings.runSeconds = secondsSince(runStart);

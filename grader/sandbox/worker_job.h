@@ -20,6 +20,8 @@ using StageListener = std::function<void(const std::string& stage)>;
 struct WorkerContext {
   const glsl::GlslangProcess& glslang;
   const scene::HarnessScene& scene;
+  /// The fragment path's sample points: scene::fragmentSampleScene(scene).
+  const scene::HarnessScene& samples;
   /// Created on first use (the "gl-context" stage); a shader that fails validation never costs a context.
   std::unique_ptr<gl::GlBackend> backend;
 };

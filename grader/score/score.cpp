@@ -9,6 +9,12 @@ namespace {
 
 using rubric::CriterionCheck;
 
+/// What the compared outputs are: the scene's vertices, or on the fragment path the points sampled in its triangles.
+std::string pointsWord(const scene::HarnessScene& scene) {
+  const bool samples = !scene.objects.empty() && !scene.objects.front().mesh.interpolated.empty();
+  return samples ? "points sampled in the triangles" : "vertices";
+}
+
 std::string objectAt(const scene::HarnessScene& scene, std::size_t vertex) {
   for (std::size_t o = 0; o < scene.objects.size(); ++o)
     if (vertex < scene.firstVertex(o + 1)) return scene.objects[o].name;
@@ -116,7 +122,7 @@ CriterionResult evaluate(const rubric::Criterion& c, const Tolerances& tolerance
       }
       CriterionResult t = passOrFail(c, term->verdict == diagnose::TermVerdict::Right,
                                      "the " + c.term + " term is " + diagnose::termVerdictName(term->verdict) + " (" +
-                                         percent(term->shareWithin) + " of vertices)");
+                                         percent(term->shareWithin) + " of " + pointsWord(scene) + ")");
       applyDeductions(c, evidence, t);
       return t;
     }
@@ -183,13 +189,13 @@ CriterionResult evaluate(const rubric::Criterion& c, const Tolerances& tolerance
     r.explanation += "; worst: " + r.worst->scenarioId + " (" + r.worst->scenarioDescription + "), where your " +
                      (c.check == CriterionCheck::Position ? "gl_Position" : "colour") + " is NaN or infinite at " +
                      std::to_string(r.worst->nonFiniteVertices) + " of " + std::to_string(r.worst->vertices) +
-                     " vertices (a division by zero, normalize() of a zero vector, pow() of a negative number, or a "
+                     " " + pointsWord(scene) + " (a division by zero, normalize() of a zero vector, pow() of a negative number, or a "
                      "value so large it overflows)";
   } else if (r.worst) {
     r.explanation += "; worst: " + r.worst->scenarioId + " (" + r.worst->scenarioDescription + "), " +
                      (c.check == CriterionCheck::Position ? "relative error " : "colour off by ") +
                      number(r.worst->error) + " on the " + r.worst->object + ", " + percent(r.worst->shareWithin) +
-                     " of vertices within tolerance";
+                     " of " + pointsWord(scene) + " within tolerance";
   }
   applyDeductions(c, evidence, r);
   return r;

@@ -1,7 +1,7 @@
 # End-to-end tests run the real executables: they must be built first.
 grader_test(e2e_test
   SOURCES golden_test.cpp bad_input_test.cpp rubric_check_test.cpp batch_test.cpp formats_test.cpp gradescope_test.cpp
-          outside_faults_test.cpp
+          outside_faults_test.cpp fragment_path_test.cpp
           ${PROJECT_SOURCE_DIR}/tests/intake/archive_builder.cpp
   DEPS nlohmann_json::nlohmann_json grader_intake)
 target_compile_definitions(e2e_test PRIVATE GRADER_EXE="$<TARGET_FILE:grader>")

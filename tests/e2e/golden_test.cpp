@@ -134,7 +134,7 @@ TEST(GoldenSanity, EachSampleLivesWithTheRubricItIsGradedWith) {
     }
     ++count;
   }
-  EXPECT_EQ(count, 38u);
+  EXPECT_EQ(count, 47u);
 }
 
 /// What the goldens must say, whatever they were rewritten to: a guard against updating them blindly.
@@ -177,6 +177,12 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
            std::tuple{"camera-light-view-again", "colour", "light-transformed-twice:62"},
            std::tuple{"newer-skeleton-l-not-normalised", "colour", "l-not-normalised:61"},
            std::tuple{"generic-world-space-normal-matrix", "colour", "normal-matrix-no-inverse-transpose:27"},
+           // The fragment path: each stage's mistake at its line, in the file that has it (the fragment shader's
+           // normal, the vertex shader's L or its lighting).
+           std::tuple{"frag-normal-not-renormalised", "colour", "normal-not-renormalised:40"},
+           std::tuple{"frag-l-interpolated", "colour", "l-interpolated:34"},
+           std::tuple{"frag-gouraud", "colour", "lighting-per-vertex:24"},
+           std::tuple{"frag-light-not-in-eye-space", "colour", "light-not-in-eye-space:41"},
        }) {
     const json expectedSets = std::string(fault).empty() ? json::array({json::array()})
                                                          : json::array({json::array({fault})});
@@ -197,7 +203,8 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
   for (const char* correct : {"alba-phong-skeleton", "bernat-phong-compact", "carla-phong-constants",
                               "style-mat4-normal-matrix", "style-newer-skeleton", "style-transpose-inverse",
                               "light101-constants", "uniforms-correct", "camera-light-correct", "exam-yellow-light",
-                              "generic-world-space", "generic-world-space-blinn"}) {
+                              "generic-world-space", "generic-world-space-blinn", "frag-skeleton",
+                              "frag-normalised-twice", "frag-light-in-vs"}) {
     const json o = outcome(correct);
     EXPECT_EQ(o.at("verdict"), "passed") << correct;
     EXPECT_EQ(o.at("diagnosis"), json({{"colour", json::array({json::array()})}, {"position", json::array({json::array()})}}))

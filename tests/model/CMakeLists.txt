@@ -1,1 +1,1 @@
-grader_test(model_test SOURCES lighting_model_test.cpp DEPS grader_model)
+grader_test(model_test SOURCES lighting_model_test.cpp fragment_model_test.cpp DEPS grader_model grader_scene)

@@ -31,7 +31,7 @@ class HtmlReportTest : public testing::Test {
     r.diagnosis = diagnose::Diagnosis{};
     r.diagnosis->colour.matches = {{model::FaultSet{model::FaultId::LNotNormalised}, 0.0}};
     r.diagnosis->position.matches = {{model::FaultSet{}, 0.0}};
-    r.faultLines[model::FaultId::LNotNormalised] = 3;
+    r.faultLines[model::FaultId::LNotNormalised] = {r.shaderPath, 3, 0};
     r.diagnostics.push_back({Severity::Warning, {r.shaderPath, 2, 0}, "a 'quoted' <thing> & more", "a hint"});
     return r;
   }

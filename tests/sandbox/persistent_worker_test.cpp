@@ -26,7 +26,7 @@ class PersistentWorkerTest : public testing::Test {
     Result<rubric::Rubric> rubric = rubric::builtInRubric(rubric::kDefaultRubricId);
     ASSERT_TRUE(rubric.ok());
     const std::vector<Scenario> all = rubric::rubricScenarios(*rubric, scene);
-    correct = {std::string(GRADER_SOURCE_DIR) + "/reference/phong.vert", "phong.vert", rubric->roles,
+    correct = {std::string(GRADER_SOURCE_DIR) + "/reference/phong.vert", "phong.vert", "", "", rubric->roles,
                rubric->uniforms, {all.begin(), all.begin() + 2}, {}, {}, all.front()};
     // A local array this large makes llvmpipe's first draw take far longer than any limit (PLATFORM-NOTES.md).
     std::ifstream in(correct.shaderFile);

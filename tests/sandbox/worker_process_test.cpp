@@ -35,7 +35,7 @@ class WorkerProcessTest : public testing::Test {
   }
 
   fs::path dir;
-  WorkerRequest request{"/dev/null", "a.vert", {}, {}, {}, {}, {}, {}};
+  WorkerRequest request{"/dev/null", "a.vert", "", "", {}, {}, {}, {}, {}, {}};
 };
 
 TEST_F(WorkerProcessTest, AWorkerThatSpendsItsProcessorTimeHasTimedOut) {

@@ -1,0 +1,126 @@
+// The fragment path's cost, as ratios measured in one run (medians over the repetitions):
+//
+//   worker job / GL floor   the worker's whole job for a vertex + fragment pair (read, prepare, glslang
+//                           validate of both stages, bind, GL compile + link of the pair as the atlas runs it,
+//                           every scenario's atlas draw, read-back and gl_Position capture) against the bare GL
+//                           work for the same pair: compile + link, and every scenario's draw, read-back and
+//                           capture, with the draws prepared beforehand.
+//   full grading / floor    the worker job plus the grader side (pipeline::judgeOutputs: reference at every
+//                           sample point, compare, diagnosis, checks, per-term split, score).
+//   class throughput        `grader grade` of the lab-3.2-fragment rubric's sample students on 2 workers
+//                           (--no-html), in submissions per second.
+//
+// Usage: fragment_bench [repetitions]   (default 9). Run the release build.
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench/measure.h"
+#include "grader/pipeline/grade_submission.h"
+#include "grader/raster/atlas_run.h"
+#include "grader/rubric/load.h"
+#include "grader/run/harness_run.h"
+#include "grader/sandbox/worker_job.h"
+#include "grader/scene/fragment_samples.h"
+
+namespace {
+
+using namespace grader;
+using bench::median;
+using bench::runProcess;
+using bench::seconds;
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+  const int repetitions = argc > 1 ? std::max(3, std::atoi(argv[1])) : 9;
+  const std::string source = GRADER_SOURCE_DIR;
+  const std::string rubricFile = source + "/rubrics/lab-3.2-fragment.toml";
+  const std::string student = source + "/rubrics/examples/lab-3.2-fragment/frag-skeleton/Lab3-2/shaders/basicLlumShader";
+  const std::string vertex = read(student + ".vert"), fragment = read(student + ".frag");
+
+  const rubric::Rubric rubric = *rubric::loadRubricFile(rubricFile);
+  const pipeline::GradingSetup setup = pipeline::makeGradingSetup(rubric, GRADER_WORKER_EXE);
+  const scene::HarnessScene scene = scene::makeHarnessScene();
+  const scene::HarnessScene& samples = setup.scene;
+  const glsl::GlslangProcess glslang;
+  sandbox::WorkerContext context{glslang, scene, samples, nullptr};
+  const sandbox::WorkerRequest request{student + ".vert", "basicLlumShader.vert", student + ".frag",
+                                       "basicLlumShader.frag", rubric.roles, rubric.uniforms, setup.scenarios,
+                                       rubric.derived, setup.probe, setup.probeBase};
+  sandbox::WorkerResult warm = sandbox::performJob(context, request, [](const std::string&) {});
+  if (warm.status != sandbox::WorkerStatus::Ok) {
+    std::fprintf(stderr, "the sample did not run: %s\n", sandbox::workerStatusName(warm.status));
+    return 1;
+  }
+  gl::GlBackend& backend = *context.backend;
+
+  std::vector<double> job, floor, graderSide, fullGrading, throughput;
+  for (int i = 0; i < repetitions; ++i) {
+    const auto measureFloor = [&] {
+      floor.push_back(seconds([&] {
+        const run::ProgramBuildOutcome build =
+            raster::buildAtlasProgram(backend, vertex, "a.vert", fragment, "a.frag", *warm.binding);
+        (void)raster::captureScenarios(backend, *build.program, *warm.binding, scene, samples, setup.scenarios,
+                                       rubric.lightSpace);
+        backend.releaseProgram(build.program->id);
+      }));
+    };
+    sandbox::WorkerResult result;
+    const auto measureJob = [&] {
+      job.push_back(seconds([&] { result = sandbox::performJob(context, request, [](const std::string&) {}); }));
+    };
+    if (i % 2 == 0) {
+      measureFloor();
+      measureJob();
+    } else {
+      measureJob();
+      measureFloor();
+    }
+    graderSide.push_back(seconds([&] {
+      pipeline::SubmissionResult judged;
+      pipeline::judgeOutputs(setup, result, judged);
+      if (judged.score.points != rubric.totalPoints) std::fprintf(stderr, "unexpected score %g\n", judged.score.points);
+    }));
+    fullGrading.push_back(job.back() + graderSide.back());
+  }
+  const std::string classFolder = source + "/rubrics/examples/lab-3.2-fragment";
+  std::size_t students = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(classFolder)) students += entry.is_directory() ? 1 : 0;
+  const std::string out = "/tmp/fragment-bench-" + std::to_string(::getpid());
+  for (int i = 0; i < std::max(3, repetitions / 3); ++i) {
+    std::filesystem::remove_all(out);
+    const double s = seconds([&] {
+      runProcess({GRADER_EXE, "grade", classFolder, "--rubric", rubricFile, "--workers", "2", "--no-html", "-q", "--out", out},
+                 true);
+    });
+    throughput.push_back(static_cast<double>(students) / s);
+  }
+  std::filesystem::remove_all(out);
+
+  const double floorMedian = median(floor);
+  std::printf("fragment path, %d repetitions (medians), %zu scenarios x %zu sample points:\n", repetitions,
+              setup.scenarios.size(), samples.vertexCount());
+  std::printf("  worker job (pair)           %8.1f ms\n", median(job) * 1e3);
+  std::printf("  GL floor (same pair)        %8.1f ms\n", floorMedian * 1e3);
+  std::printf("  ratio job / floor           %8.2f   (goal <= 1.3)\n", median(job) / floorMedian);
+  std::printf("  grader side (judgeOutputs)  %8.1f ms = %.2f of the floor\n", median(graderSide) * 1e3,
+              median(graderSide) / floorMedian);
+  std::printf("  full grading / floor        %8.2f   (goal <= 1.3)\n", median(fullGrading) / floorMedian);
+  std::printf("  class of %zu pairs on 2 workers: %.2f submissions/s\n", students, median(throughput));
+  return 0;
+}

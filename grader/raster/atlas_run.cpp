@@ -1,0 +1,191 @@
+#include "grader/raster/atlas_run.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "grader/glsl/info_log.h"
+#include "grader/scene/fragment_samples.h"
+
+namespace grader::raster {
+namespace {
+
+/// A triangle's legs in the atlas: scene::kSampleLeg pixels, so that a sample's weights (a / leg, b / leg) are
+/// a pixel centre (scene::SampleSlot).
+constexpr int kLeg = scene::kSampleLeg;
+
+std::size_t triangleCount(const scene::Mesh& mesh) { return mesh.triangles.size() / 3; }
+
+/// The lower-left pixel of cell `cell`, in GL's window coordinates (y up).
+std::array<int, 2> cellOrigin(std::size_t cell) {
+  return {static_cast<int>(cell % kCellsPerRow) * kCellPixels, static_cast<int>(cell / kCellsPerRow) * kCellPixels};
+}
+
+/// The batch of one object unrolled to one vertex per triangle corner (each corner of a cell is another
+/// vertex), with the atlas position of each corner as the harness's own attribute.
+gl::DrawBatch unrolled(const gl::DrawBatch& indexed, std::size_t firstCell, AtlasSize atlas) {
+  gl::DrawBatch out;
+  out.uniforms = indexed.uniforms;
+  const std::size_t corners = indexed.triangles.size();
+  out.vertexCount = static_cast<int>(corners);
+  for (const gl::VertexAttribute& attribute : indexed.attributes) {
+    gl::VertexAttribute flat{attribute.name, attribute.components, {}};
+    const auto n = static_cast<std::size_t>(attribute.components);
+    flat.data.reserve(corners * n);
+    for (const std::uint32_t vertex : indexed.triangles)
+      flat.data.insert(flat.data.end(), attribute.data.begin() + static_cast<std::ptrdiff_t>(vertex * n),
+                       attribute.data.begin() + static_cast<std::ptrdiff_t>((vertex + 1) * n));
+    out.attributes.push_back(std::move(flat));
+  }
+  gl::VertexAttribute atlasPosition{"grader_atlas", 2, {}};
+  atlasPosition.data.reserve(corners * 2);
+  for (std::size_t t = 0; t * 3 < corners; ++t) {
+    const std::array<int, 2> origin = cellOrigin(firstCell + t);
+    const double x0 = origin[0] + 0.5, y0 = origin[1] + 0.5;
+    for (const auto [dx, dy] : {std::array<int, 2>{0, 0}, {kLeg, 0}, {0, kLeg}}) {
+      atlasPosition.data.push_back(static_cast<float>((x0 + dx) / atlas.width * 2.0 - 1.0));
+      atlasPosition.data.push_back(static_cast<float>((y0 + dy) / atlas.height * 2.0 - 1.0));
+    }
+  }
+  out.attributes.push_back(std::move(atlasPosition));
+  return out;
+}
+
+/// The line of source text where `#version` is, 1-based, or 0 when there is none.
+int versionLine(const std::string& source) {
+  int line = 1;
+  std::size_t lineStart = 0;
+  while (lineStart < source.size()) {
+    std::size_t at = source.find_first_not_of(" \t", lineStart);
+    if (at != std::string::npos && source[at] == '#') {
+      at = source.find_first_not_of(" \t", at + 1);
+      if (at != std::string::npos && source.compare(at, 7, "version") == 0) return line;
+    }
+    const std::size_t end = source.find('\n', lineStart);
+    if (end == std::string::npos) break;
+    lineStart = end + 1;
+    ++line;
+  }
+  return 0;
+}
+
+}  // namespace
+
+AtlasSize atlasSize(const scene::HarnessScene& scene) {
+  std::size_t cells = 0;
+  for (const scene::HarnessObject& object : scene.objects) cells += triangleCount(object.mesh);
+  const std::size_t rows = (cells + kCellsPerRow - 1) / kCellsPerRow;
+  return {kCellsPerRow * kCellPixels, static_cast<int>(std::max<std::size_t>(rows, 1)) * kCellPixels};
+}
+
+std::string atlasVertexShader(const std::string& studentSource) {
+  std::string text = studentSource;
+  const int version = versionLine(text);
+  const std::string rename = "#define main grader_student_main\n";
+  if (version == 0) {
+    text = "#version 330 core\n" + rename + "#line 1\n" + text;
+  } else {
+    std::size_t at = 0;
+    for (int line = 1; line <= version; ++line) {
+      const std::size_t end = text.find('\n', at);
+      at = end == std::string::npos ? text.size() : end + 1;
+    }
+    if (at == text.size() && (text.empty() || text.back() != '\n')) text += '\n', at = text.size();
+    text.insert(at, rename + "#line " + std::to_string(version + 1) + "\n");
+  }
+  if (!text.empty() && text.back() != '\n') text += '\n';
+  text +=
+      "#undef main\n"
+      "// The grader's harness: runs your main(), keeps your gl_Position and draws each triangle in its own cell.\n"
+      "in vec2 grader_atlas;\n"
+      "out vec4 grader_clip;\n"
+      "void main()\n"
+      "{\n"
+      "    grader_student_main();\n"
+      "    grader_clip = gl_Position;\n"
+      "    gl_Position = vec4(grader_atlas, 0.0, 1.0);\n"
+      "}\n";
+  return text;
+}
+
+std::vector<InterfaceVariable> fragmentOutputs(const bind::Binding& binding) {
+  std::vector<InterfaceVariable> outputs = run::capturedOutputs(binding);
+  if (outputs.size() > 1) outputs.resize(1);  // the atlas reads the colour at location 0
+  return outputs;
+}
+
+run::ProgramBuildOutcome buildAtlasProgram(gl::GlBackend& backend, const std::string& vertexSource,
+                                           const std::string& vertexFile, const std::string& fragmentSource,
+                                           const std::string& fragmentFile, const bind::Binding& binding) {
+  run::ProgramBuildOutcome outcome;
+  const gl::ProgramSource source{atlasVertexShader(vertexSource), run::withVersionDirective(fragmentSource),
+                                 {"grader_clip"}};
+  const gl::ProgramBuild build = backend.buildProgram(source);
+  if (build.program) {
+    outcome.program = run::BuiltProgram{*build.program, fragmentOutputs(binding)};
+    return outcome;
+  }
+  outcome.diagnostics = glsl::parseMesaLog(build.vertexLog, vertexFile);
+  const Diagnostics fragment = glsl::parseMesaLog(build.fragmentLog, fragmentFile);
+  outcome.diagnostics.insert(outcome.diagnostics.end(), fragment.begin(), fragment.end());
+  // Link errors are between the stages (a varying one reads and the other never writes): the fragment
+  // shader's side, where the value is missing.
+  const Diagnostics link = glsl::parseMesaLog(build.linkLog, fragmentFile);
+  outcome.diagnostics.insert(outcome.diagnostics.end(), link.begin(), link.end());
+  if (outcome.diagnostics.empty())
+    outcome.diagnostics.push_back({Severity::Error, {fragmentFile, 0, 0}, "the GL rejected the shader pair", ""});
+  return outcome;
+}
+
+Result<std::vector<run::CapturedScenario>> captureScenarios(gl::GlBackend& backend, const run::BuiltProgram& program,
+                                                            const bind::Binding& binding,
+                                                            const scene::HarnessScene& scene,
+                                                            const scene::HarnessScene& samples,
+                                                            const std::vector<Scenario>& scenarios,
+                                                            LightSpace lightSpace) {
+  const AtlasSize atlas = atlasSize(scene);
+  const gl::RenderTarget target{atlas.width, atlas.height, {0.0f, 0.0f, 0.0f, 1.0f}, true};
+  const std::vector<std::vector<gl::DrawBatch>> indexed = run::harnessDrawBatches(binding, scene, scenarios, lightSpace);
+  std::vector<run::CapturedScenario> captured;
+  captured.reserve(scenarios.size());
+  for (const std::vector<gl::DrawBatch>& scenarioBatches : indexed) {
+    std::vector<gl::DrawBatch> batches;
+    std::size_t firstCell = 0;
+    for (std::size_t o = 0; o < scenarioBatches.size(); ++o) {
+      batches.push_back(unrolled(scenarioBatches[o], firstCell, atlas));
+      firstCell += triangleCount(scene.objects[o].mesh);
+    }
+    Result<gl::Image> image = backend.render(program.id, batches, target);
+    if (!image) return image.failure();
+
+    run::CapturedScenario scenario;
+    scenario.colours.resize(program.outputs.empty() ? 0 : 1);
+    firstCell = 0;
+    for (std::size_t o = 0; o < batches.size(); ++o) {
+      Result<gl::Capture> clip = backend.capture(program.id, batches[o]);
+      if (!clip) return clip.failure();
+      const std::vector<float>& corners = clip->varyings.front().values;  // vec4 per unrolled corner
+      const scene::Mesh& mesh = samples.objects[o].mesh;
+      for (const scene::Interpolated& sample : mesh.interpolated) {
+        glm::dvec4 position(0.0);
+        for (int c = 0; c < 3; ++c)
+          position += sample.weights[c] * glm::dvec4(glm::make_vec4(&corners[(3 * sample.triangle + c) * 4]));
+        scenario.clipPositions.push_back(position);
+        if (scenario.colours.empty()) continue;
+        const std::array<int, 2> origin = cellOrigin(firstCell + sample.triangle);
+        const int a = static_cast<int>(std::lround(sample.weights[1] * kLeg));
+        const int b = static_cast<int>(std::lround(sample.weights[2] * kLeg));
+        const int x = origin[0] + a;
+        const int row = atlas.height - 1 - (origin[1] + b);  // Image rows go top-down
+        const float* rgba = &image->rgba[4 * (static_cast<std::size_t>(row) * atlas.width + x)];
+        scenario.colours[0].emplace_back(rgba[0], rgba[1], rgba[2]);
+      }
+      firstCell += triangleCount(scene.objects[o].mesh);
+    }
+    captured.push_back(std::move(scenario));
+  }
+  return captured;
+}
+
+}  // namespace grader::raster

@@ -1,0 +1,1 @@
+grader_test(raster_test SOURCES atlas_run_test.cpp DEPS grader_raster grader_probe grader_model grader_compare grader_rubric)

@@ -1,0 +1,138 @@
+// The fragment path's run stage: the reference pair (reference/phong-fragment.{vert,frag}) drawn in the atlas
+// gives, at every sample point of every scenario, the colours the CPU model computes there (the per-pixel
+// reference is exact, up to float rounding); the student's vertex shader keeps its line numbers when wrapped.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "grader/bind/binding.h"
+#include "grader/compare/compare.h"
+#include "grader/glsl/validate.h"
+#include "grader/model/lighting_model.h"
+#include "grader/probe/probe.h"
+#include "grader/raster/atlas_run.h"
+#include "grader/rubric/load.h"
+#include "grader/scene/fragment_samples.h"
+#include "grader/scene/scenarios.h"
+
+namespace grader::raster {
+namespace {
+
+std::string readSource(const std::string& relative) {
+  std::ifstream in(std::string(GRADER_SOURCE_DIR) + "/" + relative);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class AtlasRun : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    glslang_ = std::make_unique<glsl::GlslangProcess>();
+    Result<std::unique_ptr<gl::GlBackend>> backend = gl::createOsMesaBackend();
+    ASSERT_TRUE(backend.ok()) << backend.diagnostics().front().message;
+    backend_ = std::move(backend).value();
+  }
+  static void TearDownTestSuite() {
+    backend_.reset();
+    glslang_.reset();
+  }
+
+  /// The outputs of the pair at the samples in `toRun`, with the pair's binding by name.
+  std::vector<VertexOutputs> runPair(const std::string& vertexPath, const std::string& fragmentPath,
+                                     const std::vector<Scenario>& toRun) {
+    const std::string vertex = readSource(vertexPath), fragment = readSource(fragmentPath);
+    const glsl::Validation v = glsl::validateShader(*glslang_, {vertexPath, vertex}, glsl::ShaderStage::Vertex);
+    const glsl::Validation f = glsl::validateShader(*glslang_, {fragmentPath, fragment}, glsl::ShaderStage::Fragment);
+    EXPECT_TRUE(v.compiled && f.compiled);
+    Result<bind::Binding> bound = bind::bindInterface(bind::pairInterface(v.interface, f.interface), rubric.roles, vertexPath);
+    EXPECT_TRUE(bound.ok());
+    if (!bound.ok()) return {};
+    const run::ProgramBuildOutcome build = buildAtlasProgram(*backend_, vertex, vertexPath, fragment, fragmentPath, *bound);
+    EXPECT_TRUE(build.program) << (build.diagnostics.empty() ? "" : build.diagnostics.front().message);
+    if (!build.program) return {};
+    probe::FragmentRunner runner(*backend_, *build.program, scene, samples, LightSpace::World);
+    run::HarnessRun run = probe::runScenarios(runner, *bound, toRun);
+    backend_->releaseProgram(build.program->id);
+    EXPECT_EQ(run.status, run::RunStatus::Ok) << (run.diagnostics.empty() ? "" : run.diagnostics.front().message);
+    return run.outputs;
+  }
+
+  static std::unique_ptr<glsl::GlslangProcess> glslang_;
+  static std::unique_ptr<gl::GlBackend> backend_;
+  rubric::Rubric rubric = *rubric::loadRubricFile(std::string(GRADER_SOURCE_DIR) + "/rubrics/lab-3.2-fragment.toml");
+  scene::HarnessScene scene = scene::makeHarnessScene();
+  scene::HarnessScene samples = scene::fragmentSampleScene(scene);
+  std::vector<Scenario> scenarios = rubric::rubricScenarios(rubric, scene);
+};
+
+std::unique_ptr<glsl::GlslangProcess> AtlasRun::glslang_;
+std::unique_ptr<gl::GlBackend> AtlasRun::backend_;
+
+TEST_F(AtlasRun, TheReferencePairMatchesTheModelAtEverySampleOfEveryScenario) {
+  const std::vector<VertexOutputs> outputs =
+      runPair("reference/phong-fragment.vert", "reference/phong-fragment.frag", scenarios);
+  ASSERT_EQ(outputs.size(), scenarios.size());
+  const model::ReferenceSettings reference = rubric::referenceSettings(rubric, {});
+  ASSERT_TRUE(reference.perFragment);
+  double largestColour = 0.0, largestPosition = 0.0;
+  for (std::size_t s = 0; s < scenarios.size(); ++s) {
+    const VertexOutputs expected = model::evaluateScenario(samples, scenarios[s], reference);
+    ASSERT_EQ(outputs[s].size(), expected.size());
+    ASSERT_EQ(expected.size(), samples.vertexCount());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      const glm::dvec3 d = glm::abs(glm::clamp(outputs[s].colour[i], 0.0, 1.0) - glm::clamp(expected.colour[i], 0.0, 1.0));
+      largestColour = std::max({largestColour, d.x, d.y, d.z});
+      const glm::dvec4 p = glm::abs(outputs[s].clipPosition[i] - expected.clipPosition[i]) /
+                           glm::max(glm::dvec4(1.0), glm::abs(expected.clipPosition[i]));
+      largestPosition = std::max({largestPosition, p.x, p.y, p.z, p.w});
+    }
+  }
+  // What the closing note quotes: the per-pixel reference against Mesa drawing the reference pair.
+  std::printf("largest difference over %zu scenarios x %zu samples: colour %.3g, position %.3g (relative)\n",
+              scenarios.size(), samples.vertexCount(), largestColour, largestPosition);
+  EXPECT_LT(largestColour, kReferenceAgreement);
+  EXPECT_LT(largestPosition, kReferenceAgreement);
+}
+
+TEST_F(AtlasRun, TheOutputsAreNotTrivial) {
+  const std::vector<VertexOutputs> outputs =
+      runPair("reference/phong-fragment.vert", "reference/phong-fragment.frag", {scenarios.front()});
+  ASSERT_EQ(outputs.size(), 1u);
+  double darkest = 1e9, brightest = 0.0;
+  for (const glm::dvec3& c : outputs[0].colour) {
+    darkest = std::min(darkest, c.x + c.y + c.z);
+    brightest = std::max(brightest, c.x + c.y + c.z);
+  }
+  EXPECT_LT(darkest, 0.3);
+  EXPECT_GT(brightest, 2.0);
+}
+
+TEST(AtlasVertexShader, RenamesTheStudentsMainAndKeepsTheirLineNumbers) {
+  const std::string wrapped = atlasVertexShader("#version 330 core\nin vec3 vertex;\nvoid main() { gl_Position = vec4(vertex, 1.0); }\n");
+  EXPECT_EQ(wrapped.rfind("#version 330 core\n#define main grader_student_main\n#line 2\nin vec3 vertex;\n", 0), 0u);
+  EXPECT_THAT(wrapped, testing::HasSubstr("#undef main\n"));
+  EXPECT_THAT(wrapped, testing::HasSubstr("grader_clip = gl_Position;"));
+  // Without #version: 330, and line 1 is the student's first.
+  EXPECT_EQ(atlasVertexShader("void main() {}").rfind("#version 330 core\n#define main grader_student_main\n#line 1\nvoid main() {}\n", 0), 0u);
+  // A #version after comments, and a file without a final newline.
+  EXPECT_EQ(atlasVertexShader("// x\n#version 330 core").rfind("// x\n#version 330 core\n#define main grader_student_main\n#line 3\n", 0), 0u);
+}
+
+TEST_F(AtlasRun, AGlErrorInTheVertexShaderIsAtTheStudentsLine) {
+  // Line 3 holds an error only the GL sees (glslang is not asked here).
+  const std::string vertex = "#version 330 core\nin vec3 vertex;\nvoid main() { gl_Position = nope; }\n";
+  const std::string fragment = "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n";
+  bind::Binding binding;
+  const run::ProgramBuildOutcome build = buildAtlasProgram(*backend_, vertex, "a.vert", fragment, "a.frag", binding);
+  ASSERT_FALSE(build.program);
+  ASSERT_FALSE(build.diagnostics.empty());
+  EXPECT_EQ(build.diagnostics.front().where.file, "a.vert");
+  EXPECT_EQ(build.diagnostics.front().where.line, 3);
+}
+
+}  // namespace
+}  // namespace grader::raster
