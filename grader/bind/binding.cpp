@@ -278,12 +278,16 @@ bool Binding::lightFromUniforms() const {
 
 namespace {
 
+/// The file a declaration's line is in: its own (the fragment shader's, on the fragment path), else `file`.
+const std::string& inFile(const std::string& own, const std::string& file) { return own.empty() ? file : own; }
+
 void bindFrom(RoleBinding& b, const InterfaceVariable& v, BindingKind kind, Evidence evidence) {
   b.kind = kind;
   b.name = v.name;
   b.type = v.type;
   b.live = v.live;
   b.line = v.line;
+  b.file = v.file;
   b.constant.clear();
   b.evidence = evidence;
 }
@@ -295,7 +299,14 @@ void eraseValue(std::vector<T>& values, const T& value) {
 
 }  // namespace
 
-ShaderInterface pairInterface(const ShaderInterface& vertex, const ShaderInterface& fragment) {
+ShaderInterface pairInterface(const ShaderInterface& vertex, const ShaderInterface& fragmentStage,
+                              const std::string& fragmentFile) {
+  // Every declaration of the fragment shader says so, for the messages that name its line.
+  ShaderInterface fragment = fragmentStage;
+  for (auto* list : {&fragment.inputs, &fragment.uniforms, &fragment.outputs})
+    for (InterfaceVariable& v : *list) v.file = fragmentFile;
+  for (ConstantGlobal& c : fragment.constants) c.file = fragmentFile;
+  for (CodeConstant& c : fragment.codeConstants) c.file = fragmentFile;
   ShaderInterface pair;
   pair.inputs = vertex.inputs;
   pair.uniforms = vertex.uniforms;
@@ -358,7 +369,7 @@ Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<r
                                          ? std::string(given).rfind("vec", 0) == 0
                                          : u.type == GlslType::Float && std::string(given) == "float";
       if (!convertible) {
-        errors.push_back({Severity::Error, {file, u.line, 0},
+        errors.push_back({Severity::Error, {inFile(u.file, file), u.line, 0},
                           "uniform '" + u.name + "' is a " + u.typeName + ", but the rubric's formula for it (" +
                               d.formula.text() + ") gives a " + given,
                           "declare '" + u.name + "' as a " + given + ", as the program computes it"});
@@ -402,6 +413,7 @@ Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<r
         b.type = c->type;
         b.constant = c->value;
         b.line = c->line;
+        b.file = c->file;
         b.evidence = Evidence::Name;
       }
     }
@@ -414,7 +426,7 @@ Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<r
     if (spec == nullptr || binding.of(role).kind != BindingKind::Absent) continue;
     const InterfaceVariable* wrong = wronglyTyped(isAttributeRole(role) ? shader.inputs : shader.uniforms, spec->names, role);
     if (wrong == nullptr || taken.count(wrong->name) > 0) continue;
-    binding.notes.push_back({Severity::Warning, {file, wrong->line, 0},
+    binding.notes.push_back({Severity::Warning, {inFile(wrong->file, file), wrong->line, 0},
                              "'" + wrong->name + "' is a " + wrong->typeName + ", so the harness cannot give it the " +
                                  rubric::roleDescription(role) + " (a " + typesText(typesFor(role)) + ")",
                              "declare '" + wrong->name + "' as " + glslTypeName(typesFor(role).front())});
@@ -425,11 +437,11 @@ Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<r
     if (taken.count(u.name) > 0) continue;
     const auto setting = std::find_if(uniforms.begin(), uniforms.end(),
                                       [&](const rubric::UniformSetting& s) { return s.name == u.name; });
-    ExtraUniform extra{u.name, u.type, u.line, {}, u.live};
+    ExtraUniform extra{u.name, u.type, u.line, {}, u.live, u.file};
     if (setting != uniforms.end()) {
       const int needed = u.type == GlslType::Bool || u.type == GlslType::Int ? 1 : componentCount(u.type);
       if (needed != static_cast<int>(setting->value.size())) {
-        errors.push_back({Severity::Error, {file, u.line, 0},
+        errors.push_back({Severity::Error, {inFile(u.file, file), u.line, 0},
                           "uniform '" + u.name + "' is a " + u.typeName + ", but the rubric gives it " +
                               std::to_string(setting->value.size()) + " number(s)",
                           "the rubric's [interface.uniforms] must match the shader's declaration"});
@@ -455,7 +467,7 @@ Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<r
     if (c.value.empty() || (c.type != GlslType::Vec3 && c.type != GlslType::Vec4 && c.type != GlslType::Float)) continue;
     const bool known = std::any_of(binding.constants.begin(), binding.constants.end(),
                                    [&](const CodeConstant& k) { return k.type == c.type && k.value == c.value; });
-    if (!known) binding.constants.push_back({c.type, c.value, c.line});
+    if (!known) binding.constants.push_back({c.type, c.value, c.line, {}});
   }
   // The roles no name binds that something left could play: an open input, an open uniform, or (for a light
   // role) a value the shader holds.
@@ -487,7 +499,7 @@ Result<Binding> bindInterface(const ShaderInterface& shader, const std::vector<r
   const RoleBinding& normal = binding.of(Role::Normal);
   const bool normalUnused = normalBound && !normal.live;
   if (required(Role::Normal) && (normalUnused || (!normalBound && freeVectors <= (positionBound ? 0u : 1u)))) {
-    errors.push_back({Severity::Error, {file, normalUnused ? normal.line : 0, 0},
+    errors.push_back({Severity::Error, {normalUnused ? inFile(normal.file, file) : file, normalUnused ? normal.line : 0, 0},
                       normalUnused ? "your shader declares the vertex normal '" + normal.name +
                                          "' but never reads it: lighting needs the normal at every vertex"
                                    : "your shader reads no vertex normal: the harness looks for a second `in vec3` "
@@ -532,6 +544,7 @@ void bindConstant(Binding& binding, Role role, const CodeConstant& constant, Evi
   b.type = constant.type;
   b.constant = constant.value;
   b.line = constant.line;
+  b.file = constant.file;
   b.live = true;
   b.evidence = evidence;
   eraseValue(binding.open.roles, role);
@@ -576,25 +589,25 @@ void addBindingNotes(Binding& binding, const std::string& file, const NoteSettin
                          (b.role == Role::LightColour && settings.fixedColour) ||
                          (b.role == Role::AmbientLight && settings.fixedAmbient);
       binding.notes.push_back(
-          {Severity::Note, {file, b.line, 0},
+          {Severity::Note, {inFile(b.file, file), b.line, 0},
            fixed ? what + " is " + held + " in your shader: the exercise fixes it, so your shader is graded against "
                           "the exercise's value"
                  : what + " is " + held + " in your shader, not a uniform the program sets: the harness cannot change "
                           "it, so the scenarios that " + scenariosOf(b.role) + " were graded with your value",
            ""});
     } else if (b.kind != BindingKind::Absent && !b.live) {
-      binding.notes.push_back({Severity::Warning, {file, b.line, 0}, "'" + b.name + "' (" + what + ") is declared but never used", ""});
+      binding.notes.push_back({Severity::Warning, {inFile(b.file, file), b.line, 0}, "'" + b.name + "' (" + what + ") is declared but never used", ""});
     } else if (b.evidence == Evidence::Experiment) {
       if (const std::optional<Role> named = roleTheNameSays(b); named)
         binding.notes.push_back(
-            {Severity::Warning, {file, b.line, 0},
+            {Severity::Warning, {inFile(b.file, file), b.line, 0},
              "'" + b.name + "' is used as " + what + " (that is what makes your shader match the reference), but its "
                  "name says the " + rubric::roleDescription(*named) + ". It was graded as your shader uses it; if your "
                  "program sends the " + rubric::roleDescription(*named) + " in '" + b.name + "', your shader has the "
                  "two mixed up",
              ""});
     } else if (b.evidence == Evidence::Hint) {
-      binding.notes.push_back({Severity::Note, {file, b.line, 0},
+      binding.notes.push_back({Severity::Note, {inFile(b.file, file), b.line, 0},
                                "'" + b.name + "' was taken for " + what + " by its name: no assignment the harness "
                                    "tried made your shader match the reference, so this is a guess",
                                ""});
@@ -603,7 +616,7 @@ void addBindingNotes(Binding& binding, const std::string& file, const NoteSettin
   for (const Role role : {Role::LightColour, Role::AmbientLight}) {
     const RoleBinding& b = binding.of(role);
     if (b.kind != BindingKind::Uniform || b.type != GlslType::Float) continue;
-    binding.notes.push_back({Severity::Note, {file, b.line, 0},
+    binding.notes.push_back({Severity::Note, {inFile(b.file, file), b.line, 0},
                              "'" + b.name + "' (the " + rubric::roleDescription(role) + ") is one float, a grey light: "
                                  "the scenarios that give it a colour were graded with that colour's grey (the mean "
                                  "of its components), as your program could only send a grey",
@@ -611,7 +624,7 @@ void addBindingNotes(Binding& binding, const std::string& file, const NoteSettin
   }
   if (binding.of(rubric::Role::LightPositionEye).kind == BindingKind::Uniform && settings.lightSpace == LightSpace::World) {
     const RoleBinding& b = binding.of(rubric::Role::LightPositionEye);
-    binding.notes.push_back({Severity::Note, {file, b.line, 0},
+    binding.notes.push_back({Severity::Note, {inFile(b.file, file), b.line, 0},
                              "your shader uses '" + b.name + "' as a light position already in eye space (SCO), "
                                  "without view: it was graded as if your program sends view * posFocus, as the lab "
                                  "allows. If your MyGLWidget sends it in world space (SCA), multiply it by view in "
@@ -624,7 +637,7 @@ void addBindingNotes(Binding& binding, const std::string& file, const NoteSettin
     const std::string tg = model.kind == BindingKind::Uniform ? model.name : "TG";
     const std::string formula = b.type == GlslType::Mat3 ? "inverse(transpose(mat3(" + tg + ")))"
                                                          : "inverse(transpose(" + tg + "))";
-    binding.notes.push_back({Severity::Note, {file, b.line, 0},
+    binding.notes.push_back({Severity::Note, {inFile(b.file, file), b.line, 0},
                              "your shader lights in world space, so '" + b.name + "' was driven with the world-space "
                                  "normal matrix, " + formula + ": your program must send that one (with the "
                                  "eye-space one, view included, your lighting would not match the reference)",
@@ -637,7 +650,7 @@ void addBindingNotes(Binding& binding, const std::string& file, const NoteSettin
   for (const ExtraUniform& e : binding.extraUniforms) {
     if (!e.live || !e.value.empty()) continue;  // the rubric says what a uniform it gives a value is
     const bool toggle = e.type == GlslType::Bool || e.type == GlslType::Int;
-    binding.notes.push_back({Severity::Note, {file, e.line, 0},
+    binding.notes.push_back({Severity::Note, {inFile(e.file, file), e.line, 0},
                              toggle ? "uniform '" + e.name + "' is no role of the lab's interface: the harness sets it to 0"
                                     : "uniform '" + e.name + "' plays no role the harness could find (it tried each "
                                           "role a " + glslTypeName(e.type) + " can play): it was set to 0",

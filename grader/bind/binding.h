@@ -47,6 +47,7 @@ struct RoleBinding {
   std::vector<double> constant;   ///< the value, when kind == Constant
   int line = 0;                   ///< declaration line (a Constant: the first line that holds it)
   Evidence evidence = Evidence::None;
+  std::string file;               ///< the file of `line` when not the vertex shader (InterfaceVariable::file)
 };
 
 /// A uniform the shader declares that is no role: the harness sets it to the rubric's value, or to zero.
@@ -56,6 +57,7 @@ struct ExtraUniform {
   int line = 0;
   std::vector<double> value;  ///< the rubric's value; empty: zero
   bool live = true;
+  std::string file;  ///< the file of `line` when not the vertex shader
 };
 
 /// A uniform the rubric says the program derives ([interface.derived]): the harness computes it with the
@@ -111,7 +113,8 @@ struct Binding {
 /// The interface of a vertex + fragment pair as the binding sees it: the vertex shader's inputs, the uniforms of
 /// both stages (one per name: the GL links a uniform declared in both as one), the fragment shader's outputs,
 /// and the constants of both.
-ShaderInterface pairInterface(const ShaderInterface& vertex, const ShaderInterface& fragment);
+ShaderInterface pairInterface(const ShaderInterface& vertex, const ShaderInterface& fragment,
+                              const std::string& fragmentFile);
 
 /// A varying the fragment shader reads and the vertex shader has no output of: an error at the fragment
 /// shader's declaration (the GL would not link the pair), in the student's terms. None when every live input of

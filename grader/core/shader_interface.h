@@ -15,6 +15,9 @@ struct InterfaceVariable {
   std::string typeName;  ///< as glslang spells it, for messages ("vec3", "float[4]", "sampler2D")
   int line = 0;          ///< declaration line in the student's file (1-based; 0 unknown)
   bool live = true;      ///< false when declared but never used (the linker drops it)
+  /// The file it is declared in when not the graded (vertex) shader: on the fragment path, the fragment shader's
+  /// (bind::pairInterface). Empty: the vertex shader.
+  std::string file;
 };
 
 /// A global (non-uniform, non-input) variable whose initialiser is a compile-time constant, or a
@@ -25,6 +28,7 @@ struct ConstantGlobal {
   std::vector<double> value;
   int line = 0;
   bool isConst = false;  ///< declared with the `const` qualifier
+  std::string file;      ///< as InterfaceVariable::file
 };
 
 /// A constant the code that runs holds, after glslang's folding: a literal (`vec3(0.2)`), a `#define`, a
@@ -35,6 +39,7 @@ struct CodeConstant {
   GlslType type = GlslType::Other;  ///< Float, Vec3 or Vec4
   std::vector<double> value;        ///< componentCount(type) numbers
   int line = 0;                     ///< the first line that holds it
+  std::string file;                 ///< as InterfaceVariable::file
 };
 
 struct ShaderInterface {

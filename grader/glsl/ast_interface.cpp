@@ -182,7 +182,7 @@ class CodeConstantFinder : public glslang::TIntermTraverser {
     if (std::any_of(value.begin(), value.end(), [](double v) { return !std::isfinite(v); })) return;
     for (const CodeConstant& c : constants)
       if (c.type == grader && c.value == value) return;
-    constants.push_back({grader, std::move(value), node->getLoc().line});
+    constants.push_back({grader, std::move(value), node->getLoc().line, {}});
   }
 };
 
@@ -221,7 +221,7 @@ void addStructMembers(const std::string& prefix, const glslang::TType& type, int
       continue;
     }
     const std::string spelling = glslSpelling(memberType);
-    into.push_back({name, graderType(memberType, spelling), spelling, line, liveMembers.contains(name)});
+    into.push_back({name, graderType(memberType, spelling), spelling, line, liveMembers.contains(name), {}});
   }
 }
 
@@ -261,12 +261,12 @@ ShaderInterface readShaderInterface(const glslang::TIntermediate& ast, const gls
     const std::string spelling = glslSpelling(type);
     const GlslType harnessType = graderType(type, spelling);
     const auto variable = [&](const NameSet& liveNames) {
-      return InterfaceVariable{name, harnessType, spelling, lineOf(name, 0), liveNames.contains(name)};
+      return InterfaceVariable{name, harnessType, spelling, lineOf(name, 0), liveNames.contains(name), {}};
     };
     const auto constant = [&](std::vector<double> value, int fallbackLine, bool isConst) {
       if (harnessType == GlslType::Other || static_cast<int>(value.size()) != componentCount(harnessType))
         value.clear();
-      return ConstantGlobal{name, harnessType, std::move(value), lineOf(name, fallbackLine), isConst};
+      return ConstantGlobal{name, harnessType, std::move(value), lineOf(name, fallbackLine), isConst, {}};
     };
 
     switch (type.getQualifier().storage) {

@@ -329,7 +329,7 @@ class Search {
       const GlslType type = r.type;
       r = bind::RoleBinding{};
       r.role = role;
-      without.extraUniforms.push_back({name, type, 0, {}, true});
+      without.extraUniforms.push_back({name, type, 0, {}, true, {}});
       Result<std::vector<run::CapturedScenario>> captured = runner_.run(without, *step.probes);
       if (!captured) return captured.failure();
       ++report_.experiments;
@@ -708,32 +708,32 @@ Result<Diagnostics> settleToggles(bind::Binding& binding, ProgramRunner& runner,
     };
     const std::string is = extra.name + " = ";
     if (*givenExplains && !*otherExplains) {
-      notes.push_back({Severity::Warning, {file, extra.line, 0},
+      notes.push_back({Severity::Warning, {extra.file.empty() ? file : extra.file, extra.line, 0},
                        "uniform '" + extra.name + "' changes what your shader computes: with " + is + text(given) +
                            " it matches the reference and was graded so; with " + is + text(other) + " it does not, "
                            "and the rubric does not say what that value must do, so that branch was not graded "
                            "(your instructor may look at it)",
                        ""});
     } else if (!*givenExplains && *otherExplains && givenByRubric) {
-      notes.push_back({Severity::Note, {file, extra.line, 0},
+      notes.push_back({Severity::Note, {extra.file.empty() ? file : extra.file, extra.line, 0},
                        "uniform '" + extra.name + "' changes what your shader computes: it was graded with " + is +
                            text(given) + ", the value the rubric gives it (with " + is + text(other) + " your "
                            "shader would compute the lab's lighting)",
                        ""});
     } else if (!*givenExplains && *otherExplains) {
       extra.value = {other};
-      notes.push_back({Severity::Note, {file, extra.line, 0},
+      notes.push_back({Severity::Note, {extra.file.empty() ? file : extra.file, extra.line, 0},
                        "uniform '" + extra.name + "' changes what your shader computes: it was graded with " + is +
                            text(other) + ", the value with which it computes the lab's lighting (with " + is +
                            text(given) + " it does not, and the rubric does not say what that value must do)",
                        ""});
     } else if (*givenExplains) {
-      notes.push_back({Severity::Note, {file, extra.line, 0},
+      notes.push_back({Severity::Note, {extra.file.empty() ? file : extra.file, extra.line, 0},
                        "uniform '" + extra.name + "' changes how your shader computes, and with either value it "
                            "matches the reference: it was graded with " + is + text(given),
                        ""});
     } else {
-      notes.push_back({Severity::Note, {file, extra.line, 0},
+      notes.push_back({Severity::Note, {extra.file.empty() ? file : extra.file, extra.line, 0},
                        "uniform '" + extra.name + "' changes what your shader computes, and the rubric does not say "
                            "what each of its values must do: it was graded with " + is + text(given) + " only",
                        ""});

@@ -133,6 +133,10 @@ std::vector<ScenarioPictures> makePictures(const pipeline::GradingSetup& setup, 
                                            int size, std::size_t limit) {
   std::vector<ScenarioPictures> pictures;
   if (!result.reference || result.outputs.size() != setup.scenarios.size()) return pictures;
+  // The fragment path's outputs are at sample points, not at a mesh's vertices: no triangles to draw them on.
+  // Its pictures must come from the GL drawing the pair (not built yet): none rather than a wrong one.
+  for (const scene::HarnessObject& object : setup.scene.objects)
+    if (!object.mesh.interpolated.empty()) return pictures;
   std::vector<std::pair<std::size_t, std::string>> chosen;
   std::set<std::size_t> taken;
   const auto choose = [&](std::optional<std::size_t> s, const std::string& why) {

@@ -66,7 +66,7 @@ struct ScenarioPictures {
 
 /// The pictures worth showing for `result` (a shader that ran): the worst scenario of each failed
 /// criterion, then reference views (the base scene, a camera orbit, a moved light), at most `limit`. Empty
-/// when the shader did not run.
+/// when the shader did not run, and on the fragment path (its outputs are at sample points, not vertices).
 std::vector<ScenarioPictures> makePictures(const pipeline::GradingSetup& setup, const pipeline::SubmissionResult& result,
                                            int size = 256, std::size_t limit = 3);
 

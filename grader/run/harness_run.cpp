@@ -207,7 +207,7 @@ std::string harnessFragmentShader(const std::string& name, GlslType type) {
 
 std::vector<InterfaceVariable> capturedOutputs(const bind::Binding& binding) {
   const bind::RoleBinding& output = binding.of(Role::OutputColour);
-  if (output.kind == bind::BindingKind::Output) return {{output.name, output.type, glslTypeName(output.type), output.line, output.live}};
+  if (output.kind == bind::BindingKind::Output) return {{output.name, output.type, glslTypeName(output.type), output.line, output.live, {}}};
   std::vector<InterfaceVariable> outputs;
   for (const InterfaceVariable& out : binding.outputs)
     if (out.live) outputs.push_back(out);

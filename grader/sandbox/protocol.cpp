@@ -64,7 +64,7 @@ std::vector<InterfaceVariable> variablesFrom(const json& j) {
   std::vector<InterfaceVariable> out;
   for (const json& v : j)
     out.push_back({v.at("name").get<std::string>(), typeFrom(v.at("type")), v.at("typeName").get<std::string>(),
-                   v.at("line").get<int>(), v.at("live").get<bool>()});
+                   v.at("line").get<int>(), v.at("live").get<bool>(), {}});
   return out;
 }
 
@@ -88,9 +88,9 @@ ShaderInterface interfaceFrom(const json& j) {
   for (const json& c : j.at("constants"))
     s.constants.push_back({c.at("name").get<std::string>(), typeFrom(c.at("type")),
                            c.at("value").get<std::vector<double>>(), c.at("line").get<int>(),
-                           c.at("const").get<bool>()});
+                           c.at("const").get<bool>(), {}});
   for (const json& c : j.at("codeConstants"))
-    s.codeConstants.push_back({typeFrom(c.at("type")), c.at("value").get<std::vector<double>>(), c.at("line").get<int>()});
+    s.codeConstants.push_back({typeFrom(c.at("type")), c.at("value").get<std::vector<double>>(), c.at("line").get<int>(), {}});
   return s;
 }
 
@@ -171,7 +171,7 @@ bind::Binding bindingFrom(const json& j) {
                                                                                     : bind::NormalMatrixSpace::Eye;
   for (const json& e : j.at("extraUniforms"))
     b.extraUniforms.push_back({e.at("name").get<std::string>(), typeFrom(e.at("type")), e.at("line").get<int>(),
-                               e.at("value").get<std::vector<double>>(), e.at("live").get<bool>()});
+                               e.at("value").get<std::vector<double>>(), e.at("live").get<bool>(), {}});
   for (const json& d : j.at("derived"))
     b.derived.push_back({d.at("name").get<std::string>(), typeFrom(d.at("type")), d.at("line").get<int>(),
                          formulaFrom(d.at("formula"))});

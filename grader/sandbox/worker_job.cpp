@@ -99,7 +99,7 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
         compiled = false;
       }
     }
-    validated.interface = bind::pairInterface(validated.interface, f.interface);
+    validated.interface = bind::pairInterface(validated.interface, f.interface, request.fragmentDisplayPath);
     validated.fragmentFacts = std::move(f.facts);
   }
   result.timings.validateSeconds = secondsSince(validateStart);

@@ -12,7 +12,7 @@ using rubric::Role;
 using testing::HasSubstr;
 
 InterfaceVariable var(std::string name, GlslType type, int line, bool live = true) {
-  return {std::move(name), type, glslTypeName(type), line, live};
+  return {std::move(name), type, glslTypeName(type), line, live, {}};
 }
 
 /// The interface of the lab's skeleton, as the validate stage reflects it.
@@ -67,9 +67,9 @@ TEST(Binding, MatchesNamesIgnoringCaseWhenNoExactNameExists) {
 TEST(Binding, ReadsLightConstantsFromTheShader) {
   ShaderInterface s = labInterface();
   s.uniforms.resize(3);  // proj, view, TG only
-  s.constants = {{"colFocus", GlslType::Vec3, {0.8, 0.8, 0.8}, 16, false},
-                 {"llumAmbient", GlslType::Vec3, {0.2, 0.2, 0.2}, 17, false},
-                 {"posFocus", GlslType::Vec3, {1, 0, 1}, 18, true}};
+  s.constants = {{"colFocus", GlslType::Vec3, {0.8, 0.8, 0.8}, 16, false, {}},
+                 {"llumAmbient", GlslType::Vec3, {0.2, 0.2, 0.2}, 17, false, {}},
+                 {"posFocus", GlslType::Vec3, {1, 0, 1}, 18, true, {}}};
   Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
   ASSERT_TRUE(b.ok()) << formatDiagnostic(b.diagnostics().front());
   EXPECT_EQ(b->of(Role::AmbientLight).kind, BindingKind::Constant);
@@ -104,7 +104,7 @@ TEST(Binding, ANameOutsideTheListsIsLeftOpenForTheExperiment) {
 TEST(Binding, TheShadersConstantsAreCandidatesForTheLightRoles) {
   ShaderInterface s = labInterface();
   s.uniforms.resize(5);  // no llumAmbient: the shader writes vec3(0.2) * matamb
-  s.codeConstants = {{GlslType::Vec3, {0.2, 0.2, 0.2}, 40}, {GlslType::Float, {1.0}, 41}};
+  s.codeConstants = {{GlslType::Vec3, {0.2, 0.2, 0.2}, 40, {}}, {GlslType::Float, {1.0}, 41, {}}};
   Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
   ASSERT_TRUE(b.ok()) << formatDiagnostic(b.diagnostics().front());
   EXPECT_THAT(b->open.roles, testing::Contains(Role::AmbientLight));
@@ -197,8 +197,8 @@ TEST(Binding, AFloatLightColourIsAGreyLight) {
 
 TEST(Binding, AUniformArrayIsBoundByItsNameThroughItsFirstElement) {
   ShaderInterface s = labInterface();
-  s.uniforms[3] = {"posFocus[0]", GlslType::Vec3, "vec3[1]", 15, true};
-  s.uniforms[4] = {"colFocus[0]", GlslType::Vec3, "vec3[1]", 16, true};
+  s.uniforms[3] = {"posFocus[0]", GlslType::Vec3, "vec3[1]", 15, true, {}};
+  s.uniforms[4] = {"colFocus[0]", GlslType::Vec3, "vec3[1]", 16, true, {}};
   Result<Binding> b = bindInterface(s, labRoles(), "a.vert");
   ASSERT_TRUE(b.ok());
   EXPECT_EQ(b->of(Role::LightPosition).name, "posFocus[0]");

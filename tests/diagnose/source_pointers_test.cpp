@@ -14,7 +14,7 @@ using Kind = SourceFact::Kind;
 class SourcePointers : public testing::Test {
  protected:
   SourcePointers() {
-    for (rubric::Role role : rubric::allRoles()) binding.roles.push_back({role, bind::BindingKind::Absent, "", GlslType::Other, true, {}, 0});
+    for (rubric::Role role : rubric::allRoles()) binding.roles.push_back({role, bind::BindingKind::Absent, "", GlslType::Other, true, {}, 0, {}, {}});
     const auto bindAs = [&](rubric::Role role, const char* name, bind::BindingKind kind) {
       binding.roles[static_cast<std::size_t>(role)].name = name;
       binding.roles[static_cast<std::size_t>(role)].kind = kind;

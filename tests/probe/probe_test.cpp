@@ -156,7 +156,7 @@ class FakeStudentBackend : public gl::GlBackend {
 };
 
 InterfaceVariable var(const std::string& name, GlslType type, int line = 1) {
-  return {name, type, glslTypeName(type), line, true};
+  return {name, type, glslTypeName(type), line, true, {}};
 }
 
 /// The interface a shader written with `n` declares (plus `extraConstants` in its code).
@@ -257,9 +257,9 @@ TEST_F(ProbeTest, AnAmbientLightWrittenInlineIsTheShadersConstant) {
   StudentNames names;
   names.ambientConstant = glm::dvec3(0.2);
   // The code holds other constants too: 1.0 (vec4(vertex, 1.0)), 0.0, and a decoy colour.
-  const Binding b = settle(names, interfaceOf(names, {{GlslType::Float, {1.0}, 30},
-                                                      {GlslType::Vec3, {0.5, 0.5, 0.5}, 31},
-                                                      {GlslType::Float, {0.2}, 42}}));
+  const Binding b = settle(names, interfaceOf(names, {{GlslType::Float, {1.0}, 30, {}},
+                                                      {GlslType::Vec3, {0.5, 0.5, 0.5}, 31, {}},
+                                                      {GlslType::Float, {0.2}, 42, {}}}));
   EXPECT_TRUE(report_.explained);
   const bind::RoleBinding& ambient = b.of(Role::AmbientLight);
   EXPECT_EQ(ambient.kind, BindingKind::Constant);
@@ -271,9 +271,9 @@ TEST_F(ProbeTest, AConstantLightPositionAndColourAreFound) {
   StudentNames names;
   names.lightPositionConstant = glm::dvec3(3.0, 6.0, 6.0);
   names.lightColourConstant = glm::dvec3(0.8);
-  const Binding b = settle(names, interfaceOf(names, {{GlslType::Vec4, {3.0, 6.0, 6.0, 1.0}, 20},
-                                                      {GlslType::Vec3, {0.8, 0.8, 0.8}, 21},
-                                                      {GlslType::Float, {1.0}, 22}}));
+  const Binding b = settle(names, interfaceOf(names, {{GlslType::Vec4, {3.0, 6.0, 6.0, 1.0}, 20, {}},
+                                                      {GlslType::Vec3, {0.8, 0.8, 0.8}, 21, {}},
+                                                      {GlslType::Float, {1.0}, 22, {}}}));
   EXPECT_TRUE(report_.explained);
   EXPECT_EQ(b.of(Role::LightPosition).kind, BindingKind::Constant);
   EXPECT_EQ(b.of(Role::LightPosition).constant, (std::vector<double>{3, 6, 6}));

@@ -48,7 +48,7 @@ class AtlasRun : public testing::Test {
     const glsl::Validation v = glsl::validateShader(*glslang_, {vertexPath, vertex}, glsl::ShaderStage::Vertex);
     const glsl::Validation f = glsl::validateShader(*glslang_, {fragmentPath, fragment}, glsl::ShaderStage::Fragment);
     EXPECT_TRUE(v.compiled && f.compiled);
-    Result<bind::Binding> bound = bind::bindInterface(bind::pairInterface(v.interface, f.interface), rubric.roles, vertexPath);
+    Result<bind::Binding> bound = bind::bindInterface(bind::pairInterface(v.interface, f.interface, fragmentPath), rubric.roles, vertexPath);
     EXPECT_TRUE(bound.ok());
     if (!bound.ok()) return {};
     const run::ProgramBuildOutcome build = buildAtlasProgram(*backend_, vertex, vertexPath, fragment, fragmentPath, *bound);

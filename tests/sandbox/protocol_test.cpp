@@ -46,13 +46,13 @@ WorkerResult sampleResult() {
   WorkerResult r;
   r.status = WorkerStatus::Ok;
   r.diagnostics = {{Severity::Warning, {"a.vert", 3, 7}, "unused", "remove it"}};
-  r.interface.uniforms = {{"posFocus", GlslType::Vec4, "vec4", 12, true}};
-  r.interface.constants = {{"llumAmbient", GlslType::Vec3, {0.2, 0.2, 0.2}, 9, false}};
+  r.interface.uniforms = {{"posFocus", GlslType::Vec4, "vec4", 12, true, {}}};
+  r.interface.constants = {{"llumAmbient", GlslType::Vec3, {0.2, 0.2, 0.2}, 9, false, {}}};
   bind::Binding b;
-  for (rubric::Role role : rubric::allRoles()) b.roles.push_back({role, bind::BindingKind::Absent, "", GlslType::Other, true, {}, 0});
+  for (rubric::Role role : rubric::allRoles()) b.roles.push_back({role, bind::BindingKind::Absent, "", GlslType::Other, true, {}, 0, {}, {}});
   b.roles[static_cast<std::size_t>(rubric::Role::AmbientLight)] = {rubric::Role::AmbientLight, bind::BindingKind::Constant,
-                                                                   "llumAmbient", GlslType::Vec3, true, {0.2, 0.2, 0.2}, 9};
-  b.extraUniforms = {{"stripes", GlslType::Int, 14, {4.0}}};
+                                                                   "llumAmbient", GlslType::Vec3, true, {0.2, 0.2, 0.2}, 9, {}, {}};
+  b.extraUniforms = {{"stripes", GlslType::Int, 14, {4.0}, true, {}}};
   b.normalMatrixSpace = bind::NormalMatrixSpace::World;
   r.binding = b;
   r.glDescription = "4.5 (Core Profile) Mesa";
