@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstring>
 #include <fstream>
+#include <tuple>
 
 #include <unistd.h>
 
@@ -183,12 +184,19 @@ void judgeWith(const GradingSetup& setup, const sandbox::WorkerResult& worker, c
 void judgeOutputs(const GradingSetup& setup, const sandbox::WorkerResult& worker, SubmissionResult& result) {
   model::ReferenceSettings reference = rubric::referenceSettings(setup.rubric, worker.binding->lightConstants());
   judgeWith(setup, worker, reference, result);
-  // The other ways of being right (model::correctVariants): a shader is graded against the one it fares best with.
+  // The other ways of being right (model::correctVariants): a shader is graded against the one that explains it
+  // best: the one it matches; else the one under which the fewest named faults explain its colours (a shader that
+  // normalises N per vertex and has one mistake is that mistake under that variant only); else the most points.
+  const auto fit = [](const SubmissionResult& r) {
+    const diagnose::OutputDiagnosis& colour = r.diagnosis->colour;
+    const std::size_t faults = colour.explained() ? colour.matches.front().faults.size() : 3;
+    return std::tuple(r.score.passedAll() ? 0 : 1, faults, -r.score.points);
+  };
   const std::vector<model::ReferenceSettings> variants = model::correctVariants(reference);
   for (std::size_t v = 1; v < variants.size() && !result.score.passedAll(); ++v) {
     SubmissionResult alternative = result;
     judgeWith(setup, worker, variants[v], alternative);
-    if (alternative.score.points > result.score.points) {
+    if (fit(alternative) < fit(result)) {
       result = std::move(alternative);
       reference = variants[v];
     }

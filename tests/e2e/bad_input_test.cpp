@@ -246,7 +246,7 @@ TEST(Grade, EachRubricsExamplesGetTheirExpectedGradesFromTheReadmesCommand) {
     fs::remove_all(out);
     ++classes;
   }
-  EXPECT_EQ(classes, 8u);
+  EXPECT_EQ(classes, 10u);
 }
 
 TEST_F(BadInput, GradeOfAFolderWithoutSubmissionsIsAUsageError) {

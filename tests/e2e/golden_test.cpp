@@ -134,7 +134,7 @@ TEST(GoldenSanity, EachSampleLivesWithTheRubricItIsGradedWith) {
     }
     ++count;
   }
-  EXPECT_EQ(count, 47u);
+  EXPECT_EQ(count, 51u);
 }
 
 /// What the goldens must say, whatever they were rewritten to: a guard against updating them blindly.
@@ -183,6 +183,8 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
            std::tuple{"frag-l-interpolated", "colour", "l-interpolated:34"},
            std::tuple{"frag-gouraud", "colour", "lighting-per-vertex:24"},
            std::tuple{"frag-light-not-in-eye-space", "colour", "light-not-in-eye-space:41"},
+           std::tuple{"frag-camera-light-view-again", "colour", "light-transformed-twice:41"},
+           std::tuple{"frag-newer-skeleton-not-renormalised", "colour", "normal-not-renormalised:51"},
        }) {
     const json expectedSets = std::string(fault).empty() ? json::array({json::array()})
                                                          : json::array({json::array({fault})});
@@ -204,7 +206,8 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
                               "style-mat4-normal-matrix", "style-newer-skeleton", "style-transpose-inverse",
                               "light101-constants", "uniforms-correct", "camera-light-correct", "exam-yellow-light",
                               "generic-world-space", "generic-world-space-blinn", "frag-skeleton",
-                              "frag-normalised-twice", "frag-light-in-vs"}) {
+                              "frag-normalised-twice", "frag-light-in-vs", "frag-camera-light-correct",
+                              "frag-newer-skeleton"}) {
     const json o = outcome(correct);
     EXPECT_EQ(o.at("verdict"), "passed") << correct;
     EXPECT_EQ(o.at("diagnosis"), json({{"colour", json::array({json::array()})}, {"position", json::array({json::array()})}}))
