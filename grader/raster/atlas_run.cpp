@@ -12,8 +12,19 @@ namespace grader::raster {
 namespace {
 
 /// A triangle's legs in the atlas: scene::kSampleLeg pixels, so that a sample's weights (a / leg, b / leg) are
-/// a pixel centre (scene::SampleSlot).
+/// a pixel centre (scene::SampleSlot); half that for a triangle whose samples all fall on the coarser grid (the
+/// small triangles' halfway points), which then costs the fragment shader a quarter of the pixels.
 constexpr int kLeg = scene::kSampleLeg;
+
+/// The leg of every triangle of `samples`' object, from the weights of its samples.
+std::vector<int> triangleLegs(const scene::Mesh& samples, std::size_t triangles) {
+  std::vector<int> legs(triangles, kLeg / 2);
+  for (const scene::Interpolated& s : samples.interpolated) {
+    const auto coarse = [](double w) { return std::abs(w * (kLeg / 2) - std::round(w * (kLeg / 2))) < 1e-9; };
+    if (!coarse(s.weights[1]) || !coarse(s.weights[2])) legs[s.triangle] = kLeg;
+  }
+  return legs;
+}
 
 std::size_t triangleCount(const scene::Mesh& mesh) { return mesh.triangles.size() / 3; }
 
@@ -24,7 +35,8 @@ std::array<int, 2> cellOrigin(std::size_t cell) {
 
 /// The batch of one object unrolled to one vertex per triangle corner (each corner of a cell is another
 /// vertex), with the atlas position of each corner as the harness's own attribute.
-gl::DrawBatch unrolled(const gl::DrawBatch& indexed, std::size_t firstCell, AtlasSize atlas) {
+gl::DrawBatch unrolled(const gl::DrawBatch& indexed, std::size_t firstCell, const std::vector<int>& legs,
+                       AtlasSize atlas) {
   gl::DrawBatch out;
   out.uniforms = indexed.uniforms;
   const std::size_t corners = indexed.triangles.size();
@@ -43,7 +55,8 @@ gl::DrawBatch unrolled(const gl::DrawBatch& indexed, std::size_t firstCell, Atla
   for (std::size_t t = 0; t * 3 < corners; ++t) {
     const std::array<int, 2> origin = cellOrigin(firstCell + t);
     const double x0 = origin[0] + 0.5, y0 = origin[1] + 0.5;
-    for (const auto [dx, dy] : {std::array<int, 2>{0, 0}, {kLeg, 0}, {0, kLeg}}) {
+    const int leg = legs[t];
+    for (const auto [dx, dy] : {std::array<int, 2>{0, 0}, {leg, 0}, {0, leg}}) {
       atlasPosition.data.push_back(static_cast<float>((x0 + dx) / atlas.width * 2.0 - 1.0));
       atlasPosition.data.push_back(static_cast<float>((y0 + dy) / atlas.height * 2.0 - 1.0));
     }
@@ -146,6 +159,9 @@ Result<std::vector<run::CapturedScenario>> captureScenarios(gl::GlBackend& backe
                                                             LightSpace lightSpace) {
   const AtlasSize atlas = atlasSize(scene);
   const gl::RenderTarget target{atlas.width, atlas.height, {0.0f, 0.0f, 0.0f, 1.0f}, true};
+  std::vector<std::vector<int>> legs;
+  for (std::size_t o = 0; o < scene.objects.size(); ++o)
+    legs.push_back(triangleLegs(samples.objects[o].mesh, triangleCount(scene.objects[o].mesh)));
   const std::vector<std::vector<gl::DrawBatch>> indexed = run::harnessDrawBatches(binding, scene, scenarios, lightSpace);
   std::vector<run::CapturedScenario> captured;
   captured.reserve(scenarios.size());
@@ -153,7 +169,7 @@ Result<std::vector<run::CapturedScenario>> captureScenarios(gl::GlBackend& backe
     std::vector<gl::DrawBatch> batches;
     std::size_t firstCell = 0;
     for (std::size_t o = 0; o < scenarioBatches.size(); ++o) {
-      batches.push_back(unrolled(scenarioBatches[o], firstCell, atlas));
+      batches.push_back(unrolled(scenarioBatches[o], firstCell, legs[o], atlas));
       firstCell += triangleCount(scene.objects[o].mesh);
     }
     Result<gl::Image> image = backend.render(program.id, batches, target);
@@ -174,8 +190,9 @@ Result<std::vector<run::CapturedScenario>> captureScenarios(gl::GlBackend& backe
         scenario.clipPositions.push_back(position);
         if (scenario.colours.empty()) continue;
         const std::array<int, 2> origin = cellOrigin(firstCell + sample.triangle);
-        const int a = static_cast<int>(std::lround(sample.weights[1] * kLeg));
-        const int b = static_cast<int>(std::lround(sample.weights[2] * kLeg));
+        const int leg = legs[o][sample.triangle];
+        const int a = static_cast<int>(std::lround(sample.weights[1] * leg));
+        const int b = static_cast<int>(std::lround(sample.weights[2] * leg));
         const int x = origin[0] + a;
         const int row = atlas.height - 1 - (origin[1] + b);  // Image rows go top-down
         const float* rgba = &image->rgba[4 * (static_cast<std::size_t>(row) * atlas.width + x)];
