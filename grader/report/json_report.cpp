@@ -127,6 +127,8 @@ json resultJson(const pipeline::SubmissionResult& r, const ReportContext& contex
       json role{{"role", rubric::roleKey(b.role)}, {"kind", bind::bindingKindName(b.kind)}, {"name", b.name},
                 {"type", glslTypeName(b.type)}, {"line", b.line}, {"foundBy", bind::evidenceName(b.evidence)}};
       if (b.kind == bind::BindingKind::Constant) role["value"] = b.constant;
+      // On the fragment path a declaration may be the fragment shader's: its file (else the vertex shader's).
+      role["file"] = b.file.empty() ? r.shaderPath : b.file;
       binding.push_back(std::move(role));
     }
     for (const bind::DerivedBinding& d : r.binding->derived)

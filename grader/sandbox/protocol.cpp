@@ -132,14 +132,14 @@ json bindingJson(const bind::Binding& b) {
   for (const bind::RoleBinding& r : b.roles)
     roles.push_back({{"role", rubric::roleKey(r.role)}, {"kind", bind::bindingKindName(r.kind)}, {"name", r.name},
                      {"type", glslTypeName(r.type)}, {"live", r.live}, {"constant", r.constant}, {"line", r.line},
-                     {"evidence", bind::evidenceName(r.evidence)}});
+                     {"file", r.file}, {"evidence", bind::evidenceName(r.evidence)}});
   json derived = json::array();
   for (const bind::DerivedBinding& d : b.derived)
     derived.push_back({{"name", d.name}, {"type", glslTypeName(d.type)}, {"line", d.line}, {"formula", d.formula.text()}});
   json extras = json::array();
   for (const bind::ExtraUniform& e : b.extraUniforms)
     extras.push_back({{"name", e.name}, {"type", glslTypeName(e.type)}, {"line", e.line}, {"value", e.value},
-                      {"live", e.live}});
+                      {"live", e.live}, {"file", e.file}});
   return {{"roles", roles},
           {"normalMatrixSpace", b.normalMatrixSpace == bind::NormalMatrixSpace::World ? "world" : "eye"},
           {"extraUniforms", extras},
@@ -161,6 +161,7 @@ bind::Binding bindingFrom(const json& j) {
     rb.live = r.at("live").get<bool>();
     rb.constant = r.at("constant").get<std::vector<double>>();
     rb.line = r.at("line").get<int>();
+    rb.file = r.at("file").get<std::string>();
     const std::string evidence = r.at("evidence").get<std::string>();
     for (bind::Evidence e : {bind::Evidence::None, bind::Evidence::Name, bind::Evidence::Experiment, bind::Evidence::Hint})
       if (evidence == bind::evidenceName(e)) rb.evidence = e;
@@ -171,7 +172,8 @@ bind::Binding bindingFrom(const json& j) {
                                                                                     : bind::NormalMatrixSpace::Eye;
   for (const json& e : j.at("extraUniforms"))
     b.extraUniforms.push_back({e.at("name").get<std::string>(), typeFrom(e.at("type")), e.at("line").get<int>(),
-                               e.at("value").get<std::vector<double>>(), e.at("live").get<bool>(), {}});
+                               e.at("value").get<std::vector<double>>(), e.at("live").get<bool>(),
+                               e.at("file").get<std::string>()});
   for (const json& d : j.at("derived"))
     b.derived.push_back({d.at("name").get<std::string>(), typeFrom(d.at("type")), d.at("line").get<int>(),
                          formulaFrom(d.at("formula"))});

@@ -96,6 +96,12 @@ TEST(FragmentPath, AFragmentShaderMistakeIsReportedInItsFileInEveryFormat) {
   EXPECT_EQ(fault.at("id"), "normal-not-renormalised");
   EXPECT_EQ(fault.at("file"), file);
   EXPECT_EQ(fault.at("line"), 40);
+  // The light's uniforms are the fragment shader's declarations: the binding names that file.
+  for (const json& role : report.at("binding")) {
+    if (role.at("role") == "light_position") {
+      EXPECT_EQ(role.at("file"), file);
+    }
+  }
   const CliRun text = runGrader("check --rubric " + kRubric + " " + shellQuote(sample.string()));
   EXPECT_THAT(text.out, HasSubstr("at " + file + ":40"));
   EXPECT_THAT(text.out, HasSubstr("(Lab3-2/shaders/basicLlumShader.vert + " + file + ")"));
