@@ -167,6 +167,16 @@ bool perFragmentOnly(FaultId fault) { return faultInfo(fault).family == FaultFam
 
 bool affectsPositionOnly(FaultId fault) { return faultInfo(fault).point == MutationPoint::Position; }
 
+const FaultSet& perFragmentFaults() {
+  static const FaultSet faults = [] {
+    FaultSet set;
+    for (const Row& row : kRows)
+      if (row.family == FaultFamily::Stage) set.add(row.id);
+    return set;
+  }();
+  return faults;
+}
+
 std::vector<FaultId> FaultSet::list() const {
   std::vector<FaultId> faults;
   for (std::size_t i = 0; i < kFaultCount; ++i)

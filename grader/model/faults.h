@@ -182,9 +182,14 @@ class FaultSet {
   std::size_t size() const { return bits_.count(); }
   std::vector<FaultId> list() const;
   bool operator==(const FaultSet& other) const = default;
+  /// Whether the two sets share a fault.
+  bool intersects(const FaultSet& other) const { return (bits_ & other.bits_).any(); }
 
  private:
   std::bitset<kFaultCount> bits_;
 };
+
+/// Every fault perFragmentOnly() is true of.
+const FaultSet& perFragmentFaults();
 
 }  // namespace grader::model

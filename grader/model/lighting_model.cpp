@@ -47,9 +47,7 @@ Light effectiveLight(const Scenario& scenario, const LightConstants& constants) 
 ObjectShader::ObjectShader(const ObjectPose& object, const Scenario& scenario, const ReferenceSettings& settings)
     : material_(object.material), settings_(settings) {
   const FaultSet& f = settings.faults;
-  perFragmentFault_ = f.has(FaultId::LightingPerVertex) || f.has(FaultId::NormalNotRenormalised) ||
-                      f.has(FaultId::LInterpolated) || f.has(FaultId::LInterpolatedNotRenormalised) ||
-                      f.has(FaultId::VInterpolated);
+  perFragmentFault_ = f.intersects(perFragmentFaults());
   const glm::dmat4& view = scenario.view;
   const glm::dmat4& proj = scenario.projection;
   const glm::dmat4& model = object.model;

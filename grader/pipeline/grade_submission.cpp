@@ -103,11 +103,12 @@ OutsideFault killedFromOutside(const sandbox::WorkerRun& run) {
 /// The worker's own answer that it could not do the job (WorkerStatus::InternalError, DrawFailed): an unreadable
 /// shader file is the instructor's permissions, anything else the grader's or the GL's.
 OutsideFault workerFailed(const SubmissionResult& result, const std::string& error) {
-  if (::access(result.shaderFile.c_str(), R_OK) != 0 && errno == EACCES) {
+  for (const auto& [file, shown] : {std::pair{result.shaderFile, result.shaderPath}, {result.fragmentFile, result.fragmentPath}}) {
+    if (file.empty() || ::access(file.c_str(), R_OK) == 0 || errno != EACCES) continue;
     return {FaultOrigin::Instructor,
-            "cannot read " + result.shaderFile.string() + " (" + std::strerror(EACCES) +
+            "cannot read " + file.string() + " (" + std::strerror(EACCES) +
                 "): give the grader read access to the submissions (chmod -R a+rX), then run again with --resume",
-            "the grader could not read your shader " + result.shaderPath + ": this is a problem of the grading "
+            "the grader could not read your shader " + shown + ": this is a problem of the grading "
             "machine, not of your work, and it will be graded again"};
   }
   return {FaultOrigin::Grader, "the grader's worker failed on this submission: " + error + "; run again with --resume",
@@ -253,9 +254,10 @@ bool isGraded(Verdict verdict) {
 
 GradingSetup makeGradingSetup(rubric::Rubric rubric, std::string workerExecutable) {
   GradingSetup setup{std::move(rubric), scene::makeHarnessScene(), {}, std::move(workerExecutable), {}, {}};
-  setup.scenarios = rubric::rubricScenarios(setup.rubric, setup.scene);
-  setup.scene = rubric::gradingScene(setup.rubric, setup.scene);
   const rubric::Rubric& r = setup.rubric;
+  setup.scenarios = rubric::rubricScenarios(r, setup.scene);
+  setup.probeBase = scene::defaultScenarios(setup.scene, r.light, r.lightSpace).front();
+  setup.scene = rubric::gradingScene(r, setup.scene);
   setup.probe.models = {r.lightingModel};
   setup.probe.models.insert(setup.probe.models.end(), r.acceptedModels.begin(), r.acceptedModels.end());
   setup.probe.lightSpace = r.lightSpace;
@@ -266,7 +268,6 @@ GradingSetup makeGradingSetup(rubric::Rubric rubric, std::string workerExecutabl
   setup.probe.lightMayBeSentInEyeSpace = r.lightMayBeSentInEyeSpace;
   setup.probe.perFragment = r.perFragment();
   setup.probe.tolerances = r.tolerances;
-  setup.probeBase = scene::defaultScenarios(setup.scene, r.light, r.lightSpace).front();
   return setup;
 }
 

@@ -455,24 +455,7 @@ Result<std::vector<run::CapturedScenario>> FragmentRunner::run(const bind::Bindi
 }
 
 run::HarnessRun runScenarios(ProgramRunner& runner, const bind::Binding& binding, const std::vector<Scenario>& scenarios) {
-  run::HarnessRun run;
-  const std::vector<InterfaceVariable>& outputs = runner.outputs();
-  if (outputs.empty()) {
-    run.status = run::RunStatus::DrawFailed;
-    run.diagnostics.push_back({Severity::Error, {}, "the program has no output colour to capture", ""});
-    return run;
-  }
-  std::size_t output = 0;
-  for (std::size_t o = 0; o < outputs.size(); ++o)
-    if (outputs[o].name == binding.of(rubric::Role::OutputColour).name) output = o;
-  Result<std::vector<run::CapturedScenario>> captured = runner.run(binding, scenarios);
-  if (!captured) {
-    run.status = run::RunStatus::DrawFailed;
-    run.diagnostics = captured.diagnostics();
-    return run;
-  }
-  for (const run::CapturedScenario& c : *captured) run.outputs.push_back(run::outputsOf(c, output));
-  return run;
+  return run::collectOutputs(runner.run(binding, scenarios), runner.outputs(), binding);
 }
 
 ProbeScenarios makeProbeScenarios(const Scenario& base, const ProbeSettings& settings) {

@@ -65,24 +65,6 @@ gl::DrawBatch unrolled(const gl::DrawBatch& indexed, std::size_t firstCell, cons
   return out;
 }
 
-/// The line of source text where `#version` is, 1-based, or 0 when there is none.
-int versionLine(const std::string& source) {
-  int line = 1;
-  std::size_t lineStart = 0;
-  while (lineStart < source.size()) {
-    std::size_t at = source.find_first_not_of(" \t", lineStart);
-    if (at != std::string::npos && source[at] == '#') {
-      at = source.find_first_not_of(" \t", at + 1);
-      if (at != std::string::npos && source.compare(at, 7, "version") == 0) return line;
-    }
-    const std::size_t end = source.find('\n', lineStart);
-    if (end == std::string::npos) break;
-    lineStart = end + 1;
-    ++line;
-  }
-  return 0;
-}
-
 }  // namespace
 
 AtlasSize atlasSize(const scene::HarnessScene& scene) {
@@ -94,7 +76,7 @@ AtlasSize atlasSize(const scene::HarnessScene& scene) {
 
 std::string atlasVertexShader(const std::string& studentSource) {
   std::string text = studentSource;
-  const int version = versionLine(text);
+  const int version = run::versionDirectiveLine(text);
   const std::string rename = "#define main grader_student_main\n";
   if (version == 0) {
     text = "#version 330 core\n" + rename + "#line 1\n" + text;

@@ -175,19 +175,25 @@ class BatchBuilder {
 
 }  // namespace
 
-std::string withVersionDirective(const std::string& source) {
+int versionDirectiveLine(const std::string& source) {
+  int line = 1;
   std::size_t lineStart = 0;
   while (lineStart < source.size()) {
     std::size_t at = source.find_first_not_of(" \t", lineStart);
     if (at != std::string::npos && source[at] == '#') {
       at = source.find_first_not_of(" \t", at + 1);
-      if (at != std::string::npos && source.compare(at, 7, "version") == 0) return source;
+      if (at != std::string::npos && source.compare(at, 7, "version") == 0) return line;
     }
     const std::size_t end = source.find('\n', lineStart);
     if (end == std::string::npos) break;
     lineStart = end + 1;
+    ++line;
   }
-  return "#version 330 core\n#line 1\n" + source;
+  return 0;
+}
+
+std::string withVersionDirective(const std::string& source) {
+  return versionDirectiveLine(source) > 0 ? source : "#version 330 core\n#line 1\n" + source;
 }
 
 std::string harnessFragmentShader(const std::string& name, GlslType type) {
@@ -310,21 +316,30 @@ VertexOutputs outputsOf(const CapturedScenario& captured, std::size_t output) {
   return outputs;
 }
 
-HarnessRun runScenarios(gl::GlBackend& backend, const BuiltProgram& program, const bind::Binding& binding,
-                        const scene::HarnessScene& scene, const std::vector<Scenario>& scenarios, LightSpace lightSpace) {
+HarnessRun collectOutputs(const Result<std::vector<CapturedScenario>>& captured,
+                          const std::vector<InterfaceVariable>& outputs, const bind::Binding& binding) {
   HarnessRun run;
-  std::size_t output = 0;
-  const bind::RoleBinding& bound = binding.of(Role::OutputColour);
-  for (std::size_t o = 0; o < program.outputs.size(); ++o)
-    if (program.outputs[o].name == bound.name) output = o;
-  Result<std::vector<CapturedScenario>> captured = captureScenarios(backend, program, binding, scene, scenarios, lightSpace);
   if (!captured) {
     run.status = RunStatus::DrawFailed;
     run.diagnostics = captured.diagnostics();
     return run;
   }
+  if (outputs.empty()) {
+    run.status = RunStatus::DrawFailed;
+    run.diagnostics.push_back({Severity::Error, {}, "the program has no output colour to capture", ""});
+    return run;
+  }
+  std::size_t output = 0;
+  for (std::size_t o = 0; o < outputs.size(); ++o)
+    if (outputs[o].name == binding.of(Role::OutputColour).name) output = o;
   for (const CapturedScenario& c : *captured) run.outputs.push_back(outputsOf(c, output));
   return run;
+}
+
+HarnessRun runScenarios(gl::GlBackend& backend, const BuiltProgram& program, const bind::Binding& binding,
+                        const scene::HarnessScene& scene, const std::vector<Scenario>& scenarios, LightSpace lightSpace) {
+  return collectOutputs(captureScenarios(backend, program, binding, scene, scenarios, lightSpace), program.outputs,
+                        binding);
 }
 
 HarnessRun runScenarios(gl::GlBackend& backend, const std::string& vertexSource, const std::string& file,

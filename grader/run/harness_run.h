@@ -25,6 +25,8 @@ std::string harnessFragmentShader(const std::string& name, GlslType type);
 /// "#version 330 core" and "#line 1" in front (Mesa would compile it as GLSL 1.10, where the lab's `in`
 /// and `out` do not exist), so the GL's line numbers stay the student's.
 std::string withVersionDirective(const std::string& source);
+/// The 1-based line of `source`'s #version directive, or 0 when it has none.
+int versionDirectiveLine(const std::string& source);
 
 enum class RunStatus {
   Ok,
@@ -86,6 +88,11 @@ Result<std::vector<CapturedScenario>> captureScenarios(gl::GlBackend& backend, c
 /// The outputs of one captured scenario as the grader compares them: the colour `output` (an index of
 /// BuiltProgram::outputs) and gl_Position.
 VertexOutputs outputsOf(const CapturedScenario& captured, std::size_t output);
+
+/// The outputs of every captured scenario under `binding`: the bound output colour (of `outputs`, the captured
+/// ones), and gl_Position; DrawFailed with the GL's error, or when nothing was captured.
+HarnessRun collectOutputs(const Result<std::vector<CapturedScenario>>& captured,
+                          const std::vector<InterfaceVariable>& outputs, const bind::Binding& binding);
 
 /// Told "gl-compile" before the GL compiles the shader and "gl-draw" before the first draw.
 using RunStageListener = std::function<void(const std::string& stage)>;

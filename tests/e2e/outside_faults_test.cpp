@@ -187,6 +187,26 @@ TEST_F(OutsideFaults, UnreadablePartsAreTheInstructorsToFixNotTheStudentsZero) {
     EXPECT_THAT(gradebookRow(after, id), testing::StartsWith(std::string(id) + "," + id + ",10.00,10.00,")) << after;
 }
 
+TEST_F(OutsideFaults, AnUnreadableFragmentShaderIsTheInstructorsToFixNotTheStudentsZero) {
+  // The fragment path reads a second file: the worker cannot, and says only "cannot read"; whose doing that is
+  // comes from the file's permissions, as for the vertex shader.
+  const GraderCommand grader(true);
+  const fs::path source = GRADER_SOURCE_DIR;
+  const fs::path shaders = classFolder() / "anna" / "shaders";
+  writeFile(shaders / "basicLlumShader.vert", readFile(source / "reference/phong-fragment.vert"));
+  writeFile(shaders / "basicLlumShader.frag", readFile(source / "reference/phong-fragment.frag"));
+  testing_support::handOver(root());
+  fs::permissions(shaders / "basicLlumShader.frag", fs::perms::none);
+  const std::string rubric = shellQuote((source / "rubrics/lab-3.2-fragment.toml").string());
+  const CliRun run = grader.run(grade(classFolder(), out(), "--rubric " + rubric));
+  EXPECT_EQ(run.exitCode, 2) << run.err;
+  EXPECT_THAT(gradebookRow(readFile(out() / "gradebook.csv"), "anna"), testing::StartsWith("anna,anna,,10.00,"))
+      << "an empty grade, never a zero";
+  EXPECT_THAT(run.out, HasSubstr("cannot read " + (shaders / "basicLlumShader.frag").string() + " (Permission denied)"));
+  const std::string report = readFile(out() / "students" / "anna" / "report.txt");
+  EXPECT_THAT(report, HasSubstr("the grader could not read your shader shaders/basicLlumShader.frag"));
+}
+
 // --- 5. A worker killed from outside -------------------------------------------------------------------------
 
 TEST_F(OutsideFaults, AWorkerKilledFromOutsideIsNotTheStudentsCrash) {
