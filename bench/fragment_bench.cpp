@@ -58,10 +58,10 @@ int main(int argc, char** argv) {
   const scene::HarnessScene scene = scene::makeHarnessScene();
   const scene::HarnessScene& samples = setup.scene;
   const glsl::GlslangProcess glslang;
-  sandbox::WorkerContext context{glslang, scene, samples, nullptr};
+  sandbox::WorkerContext context{glslang, scene, samples, nullptr, std::nullopt};
   const sandbox::WorkerRequest request{student + ".vert", "basicLlumShader.vert", student + ".frag",
                                        "basicLlumShader.frag", rubric.roles, rubric.uniforms, setup.scenarios,
-                                       rubric.derived, setup.probe, setup.probeBase};
+                                       rubric.derived, setup.probe, setup.probeBase, std::nullopt, 256};
   sandbox::WorkerResult warm = sandbox::performJob(context, request, [](const std::string&) {});
   if (warm.status != sandbox::WorkerStatus::Ok) {
     std::fprintf(stderr, "the sample did not run: %s\n", sandbox::workerStatusName(warm.status));

@@ -73,9 +73,9 @@ int main(int argc, char** argv) {
   const pipeline::GradingSetup setup = pipeline::makeGradingSetup(rubric, GRADER_WORKER_EXE);
   const glsl::GlslangProcess glslang;
   const grader::scene::HarnessScene samples = grader::scene::fragmentSampleScene(scene);
-  sandbox::WorkerContext context{glslang, scene, samples, nullptr};
+  sandbox::WorkerContext context{glslang, scene, samples, nullptr, std::nullopt};
   const sandbox::WorkerRequest request{sample, "basicLlumShader.vert", "", "", rubric.roles, rubric.uniforms, scenarios,
-                                       rubric.derived, setup.probe, setup.probeBase};
+                                       rubric.derived, setup.probe, setup.probeBase, std::nullopt, 256};
 
   // Warm the worker as a batch would be: glslang's tables and the GL context exist before the first job.
   sandbox::WorkerResult warm = sandbox::performJob(context, request, [](const std::string&) {});

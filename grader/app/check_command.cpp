@@ -1,5 +1,6 @@
 #include "grader/app/check_command.h"
 
+#include <algorithm>
 #include <iostream>
 
 #include "grader/app/exit_codes.h"
@@ -53,7 +54,9 @@ int runCheck(const CheckOptions& options) {
   }
   std::variant<Grading, ExitCode> prepared = prepareGrading(options.rubric);
   if (const ExitCode* failed = std::get_if<ExitCode>(&prepared)) return toInt(*failed);
-  const Grading& grading = std::get<Grading>(prepared);
+  Grading& grading = std::get<Grading>(prepared);
+  grading.setup.pictures = std::any_of(destinations->begin(), destinations->end(),
+                                       [](const ReportDestination& d) { return d.format == ReportFormat::Html; });
   const pipeline::SubmissionResult result = pipeline::gradeLab(grading.setup, options.path);
   // Not graded for a reason outside the student's work: the report says so to the student; whoever runs the
   // check also learns what failed and what to do.

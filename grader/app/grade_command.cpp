@@ -136,7 +136,8 @@ int runGrade(const GradeOptions& options) {
   }
   std::variant<Grading, ExitCode> prepared = prepareGrading(options.rubric);
   if (const ExitCode* failed = std::get_if<ExitCode>(&prepared)) return toInt(*failed);
-  const Grading& grading = std::get<Grading>(prepared);
+  Grading& grading = std::get<Grading>(prepared);
+  grading.setup.pictures = options.html;
   const pipeline::GradingSetup& setup = grading.setup;
   const report::ReportContext context{setup.rubric, grading.catalogue, reportLanguage(options.output, setup.rubric)};
   // A worksheet the grader cannot use is a usage error before any grading.

@@ -45,7 +45,7 @@ int main() {
   const grader::glsl::GlslangProcess glslang;
   const grader::scene::HarnessScene scene = grader::scene::makeHarnessScene();
   const grader::scene::HarnessScene samples = grader::scene::fragmentSampleScene(scene);
-  WorkerContext context{glslang, scene, samples, nullptr};
+  WorkerContext context{glslang, scene, samples, nullptr, std::nullopt};
   const std::string glslangVersion = grader::glsl::glslangVersion();
   for (;;) {
     std::string header, body;
@@ -67,8 +67,11 @@ int main() {
       });
     }
     result.environment = {glslangVersion, grader::peakResidentKiB()};
-    if (result.status == WorkerStatus::Ok && !writeAll(encodeFrame(FrameKind::Outputs, encodeOutputs(result.outputs))))
+    if (result.status == WorkerStatus::Ok && request && request->pictureBinding) {
+      if (!writeAll(encodeFrame(FrameKind::Pictures, encodePictures(result.pictures)))) return 1;
+    } else if (result.status == WorkerStatus::Ok && !writeAll(encodeFrame(FrameKind::Outputs, encodeOutputs(result.outputs)))) {
       return 1;
+    }
     if (!writeAll(encodeFrame(FrameKind::Result, encodeResult(result)))) return 1;
   }
 }

@@ -1,4 +1,5 @@
 #include "grader/pipeline/grade_submission.h"
+#include "grader/pipeline/pictures.h"
 
 #include <cerrno>
 #include <chrono>
@@ -253,8 +254,9 @@ bool isGraded(Verdict verdict) {
 }
 
 GradingSetup makeGradingSetup(rubric::Rubric rubric, std::string workerExecutable) {
-  GradingSetup setup{std::move(rubric), scene::makeHarnessScene(), {}, std::move(workerExecutable), {}, {}};
+  GradingSetup setup{std::move(rubric), scene::makeHarnessScene(), {}, std::move(workerExecutable), {}, {}, {}, false};
   const rubric::Rubric& r = setup.rubric;
+  setup.harnessScene = setup.scene;
   setup.scenarios = rubric::rubricScenarios(r, setup.scene);
   setup.probeBase = scene::defaultScenarios(setup.scene, r.light, r.lightSpace).front();
   setup.scene = rubric::gradingScene(r, setup.scene);
@@ -369,7 +371,8 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
 
   const sandbox::WorkerRequest request{located->file.string(), located->displayPath, result.fragmentFile.string(),
                                        result.fragmentPath, rubric.roles, rubric.uniforms,
-                                       setup.scenarios, rubric.derived, setup.probe, setup.probeBase};
+                                       setup.scenarios, rubric.derived, setup.probe, setup.probeBase, std::nullopt,
+                                       kPictureSize};
   sandbox::WorkerRun run = worker.run(request);
   result.seconds = run.seconds;
 
@@ -439,6 +442,7 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
     case sandbox::WorkerStatus::Ok:
       judgeOutputs(setup, job, result);
       result.outputs = std::move(job.outputs);  // kept for pictures
+      if (setup.pictures && rubric.perFragment()) drawFragmentPictures(setup, request, result, worker);
       break;
     case sandbox::WorkerStatus::InvalidSource:
       finishNotRun(result, rubric, Verdict::InvalidShader, firstError(job.diagnostics));

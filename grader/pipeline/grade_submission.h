@@ -18,6 +18,7 @@
 #include "grader/sandbox/worker_process.h"
 #include "grader/core/diagnostic.h"
 #include "grader/core/outside_fault.h"
+#include "grader/core/pixel_picture.h"
 #include "grader/core/scenario.h"
 #include "grader/diagnose/fault_matching.h"
 #include "grader/diagnose/metamorphic.h"
@@ -59,6 +60,11 @@ struct GradingSetup {
   /// default set's base scenario under the rubric's light).
   probe::ProbeSettings probe;
   Scenario probeBase;
+  /// The harness scene itself (its vertices); `scene` on the vertex path.
+  scene::HarnessScene harnessScene;
+  /// Reports with pictures will be written (report.html): on the fragment path a graded pair is then drawn
+  /// again, for its pictures, by a second worker job (pipeline/pictures.h).
+  bool pictures = false;
 };
 
 GradingSetup makeGradingSetup(rubric::Rubric rubric, std::string workerExecutable);
@@ -100,6 +106,10 @@ struct SubmissionResult {
   /// against (the rubric's, or an accepted model's), for pictures. Not reported as such.
   std::vector<VertexOutputs> outputs;
   std::optional<model::ReferenceSettings> reference;
+  /// The fragment path's pictures as the GL drew them (GradingSetup::pictures), in pictureChoices() order; or
+  /// why there are none. Not reported as such.
+  std::vector<PixelPicture> pixelPictures;
+  std::string picturesProblem;
   std::string glDescription;
   /// Set (with verdict InternalError) when the submission was not graded for a reason outside the student's
   /// work: the worker was starved by a busy machine or killed from outside, could not start or answered badly,

@@ -224,10 +224,18 @@ Result<std::string> htmlReport(const pipeline::SubmissionResult& result, const R
   if (!checks.empty()) out += "<h2>Checks</h2>\n<ul>\n" + checks + "</ul>\n";
 
   if (!pictures.empty()) {
-    out += fmt::format("<h2>Pictures</h2>\n<p class=\"muted\">Your shader's colours beside the reference's, drawn the "
-                       "same way from the per-vertex outputs. Difference: black where they agree, brightest where "
-                       "they differ by {:g} or more; magenta in your picture marks colours that are NaN or infinite.</p>\n",
-                       kHeatMapFullScale);
+    const std::string drawn =
+        result.fragmentPath.empty()
+            ? "drawn the same way from the per-vertex outputs"
+            : "per pixel, as your program draws the pair (where your gl_Position puts the scene), the reference "
+              "computed at the very points of the surfaces your fragment shader was run at";
+    out += fmt::format("<h2>Pictures</h2>\n<p class=\"muted\">Your shader's colours beside the reference's, {}. "
+                       "Difference: black where they agree, brightest where they differ by {:g} or more; magenta in "
+                       "your picture marks colours that are NaN or infinite.</p>\n",
+                       escapeHtml(drawn), kHeatMapFullScale);
+  } else if (!result.picturesProblem.empty()) {
+    out += "<h2>Pictures</h2>\n<p class=\"muted\">No pictures: " + escapeHtml(result.picturesProblem) +
+           ". Your grade does not depend on them.</p>\n";
   }
   for (const ScenarioPictures& p : pictures) {
     out += "<h3>" + escapeHtml(p.description) + " <span class=\"muted\">(" + escapeHtml(p.scenarioId) + "; " +

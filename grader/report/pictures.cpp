@@ -8,9 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
 
 #include "grader/model/lighting_model.h"
+#include "grader/scene/fragment_samples.h"
 
 namespace grader::report {
 namespace {
@@ -129,31 +129,70 @@ Picture heatMap(const Picture& student, const Picture& reference) {
   return out;
 }
 
+PixelPictures drawPixelPictures(const scene::HarnessScene& harnessScene, const Scenario& scenario,
+                                const model::ReferenceSettings& reference, const PixelPicture& drawn) {
+  const std::size_t pixels = drawn.pixels();
+  PixelPictures out{{drawn.size, drawn.size, {}}, {drawn.size, drawn.size, {}}};
+  out.student.rgb.resize(3 * pixels);
+  out.reference.rgb.resize(3 * pixels);
+  // Each object's surface points, in pixel order; where[p] is pixel p's object and index among them.
+  std::vector<std::vector<scene::SurfacePoint>> points(harnessScene.objects.size());
+  std::vector<std::pair<int, std::size_t>> where(pixels, {-1, 0});
+  for (std::size_t p = 0; p < pixels; ++p) {
+    const float* s = &drawn.surface[4 * p];
+    const auto object = static_cast<int>(std::lround(s[3]));
+    const double triangle = std::round(s[2]);
+    if (object < 0 || static_cast<std::size_t>(object) >= points.size() || triangle < 0.0) continue;
+    const glm::dvec3 weights(1.0 - s[0] - s[1], s[0], s[1]);
+    where[p] = {object, points[static_cast<std::size_t>(object)].size()};
+    points[static_cast<std::size_t>(object)].push_back({static_cast<std::uint32_t>(triangle), weights});
+  }
+  const scene::HarnessScene samples = scene::samplesAt(harnessScene, points);
+  const VertexOutputs expected = model::evaluateScenario(samples, scenario, reference);
+  for (std::size_t p = 0; p < pixels; ++p) {
+    float* student = &out.student.rgb[3 * p];
+    float* ref = &out.reference.rgb[3 * p];
+    const auto [object, index] = where[p];
+    if (object < 0 || index >= samples.objects[static_cast<std::size_t>(object)].mesh.positions.size()) {
+      std::copy(kPictureBackground, kPictureBackground + 3, student);
+      std::copy(kPictureBackground, kPictureBackground + 3, ref);
+      continue;
+    }
+    const glm::dvec3 colour(drawn.colour[3 * p], drawn.colour[3 * p + 1], drawn.colour[3 * p + 2]);
+    if (finite(colour)) {
+      for (int c = 0; c < 3; ++c) student[c] = static_cast<float>(std::clamp(colour[c], 0.0, 1.0));
+    } else {
+      std::copy(kNonFiniteColour, kNonFiniteColour + 3, student);
+    }
+    const glm::dvec3& r = expected.colour[samples.firstVertex(static_cast<std::size_t>(object)) + index];
+    for (int c = 0; c < 3; ++c) ref[c] = static_cast<float>(std::clamp(r[c], 0.0, 1.0));
+  }
+  return out;
+}
+
 std::vector<ScenarioPictures> makePictures(const pipeline::GradingSetup& setup, const pipeline::SubmissionResult& result,
                                            int size, std::size_t limit) {
   std::vector<ScenarioPictures> pictures;
-  if (!result.reference || result.outputs.size() != setup.scenarios.size()) return pictures;
-  // The fragment path's outputs are at sample points, not at a mesh's vertices: no triangles to draw them on.
-  // Its pictures must come from the GL drawing the pair (not built yet): none rather than a wrong one.
-  for (const scene::HarnessObject& object : setup.scene.objects)
-    if (!object.mesh.interpolated.empty()) return pictures;
-  std::vector<std::pair<std::size_t, std::string>> chosen;
-  std::set<std::size_t> taken;
-  const auto choose = [&](std::optional<std::size_t> s, const std::string& why) {
-    if (s && chosen.size() < limit && taken.insert(*s).second) chosen.emplace_back(*s, why);
-  };
-  for (const score::CriterionResult& c : result.score.criteria)
-    if (!c.passed && c.worst) choose(findScenario(setup.scenarios, c.worst->scenarioId), "the worst case of '" + c.title + "'");
-  for (const char* view : {"base", "camera-orbit-60", "light-left"})
-    choose(findScenario(setup.scenarios, view), "a reference view");
-  for (const auto& [s, why] : chosen) {
-    const VertexOutputs expected = model::evaluateScenario(setup.scene, setup.scenarios[s], *result.reference);
+  const bool perPixel = setup.rubric.perFragment();
+  for (const pipeline::PictureChoice& choice : pipeline::pictureChoices(setup, result, limit)) {
+    const Scenario& scenario = setup.scenarios[choice.scenario];
     ScenarioPictures p;
-    p.scenarioId = setup.scenarios[s].id;
-    p.description = setup.scenarios[s].description;
-    p.why = why;
-    p.student = drawOutputs(setup.scene, result.outputs[s], size, size);
-    p.reference = drawOutputs(setup.scene, expected, size, size);
+    p.scenarioId = scenario.id;
+    p.description = scenario.description;
+    p.why = choice.why;
+    if (perPixel) {
+      // The fragment path's outputs are at sample points, not a mesh's vertices: its pictures are the GL's.
+      const auto drawn = std::find_if(result.pixelPictures.begin(), result.pixelPictures.end(),
+                                      [&](const PixelPicture& d) { return d.scenarioId == scenario.id; });
+      if (drawn == result.pixelPictures.end()) continue;
+      PixelPictures both = drawPixelPictures(setup.harnessScene, scenario, *result.reference, *drawn);
+      p.student = std::move(both.student);
+      p.reference = std::move(both.reference);
+    } else {
+      const VertexOutputs expected = model::evaluateScenario(setup.scene, scenario, *result.reference);
+      p.student = drawOutputs(setup.scene, result.outputs[choice.scenario], size, size);
+      p.reference = drawOutputs(setup.scene, expected, size, size);
+    }
     p.difference = heatMap(p.student, p.reference);
     p.comparison = comparePictures(p.student, p.reference);
     pictures.push_back(std::move(p));

@@ -11,9 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "grader/core/pixel_picture.h"
 #include "grader/core/result.h"
 #include "grader/core/vertex_outputs.h"
+#include "grader/model/lighting_model.h"
 #include "grader/pipeline/grade_submission.h"
+#include "grader/pipeline/pictures.h"
 #include "grader/scene/harness_scene.h"
 
 namespace grader::report {
@@ -24,9 +27,6 @@ struct Picture {
   int height = 0;
   std::vector<float> rgb;  ///< 3 * width * height
 };
-
-/// Background of every picture: dark grey, apart from black (a common wrong colour) and the heat map's zero.
-inline constexpr float kPictureBackground[3] = {0.16f, 0.16f, 0.18f};
 
 /// Pixel colour of a vertex whose colour is NaN or infinite, so that the student sees where.
 inline constexpr float kNonFiniteColour[3] = {1.0f, 0.0f, 1.0f};
@@ -64,11 +64,21 @@ struct ScenarioPictures {
   PictureComparison comparison;
 };
 
-/// The pictures worth showing for `result` (a shader that ran): the worst scenario of each failed
-/// criterion, then reference views (the base scene, a camera orbit, a moved light), at most `limit`. Empty
-/// when the shader did not run, and on the fragment path (its outputs are at sample points, not vertices).
+/// The fragment path's pictures of one scenario from what the GL drew (core/pixel_picture.h): the student's
+/// colours as the framebuffer shows them, and the reference evaluated by the CPU model at each pixel's surface
+/// point (triangle and weights), so both show the same pixels of the same surfaces. Pixels with no surface are
+/// the background in both.
+struct PixelPictures {
+  Picture student;
+  Picture reference;
+};
+PixelPictures drawPixelPictures(const scene::HarnessScene& harnessScene, const Scenario& scenario,
+                                const model::ReferenceSettings& reference, const PixelPicture& drawn);
+
+/// The pictures worth showing for `result` (a shader that ran), pipeline::pictureChoices(): on the vertex path
+/// drawn from its outputs, on the fragment path from result.pixelPictures. Empty when the shader did not run.
 std::vector<ScenarioPictures> makePictures(const pipeline::GradingSetup& setup, const pipeline::SubmissionResult& result,
-                                           int size = 256, std::size_t limit = 3);
+                                           int size = pipeline::kPictureSize, std::size_t limit = 3);
 
 /// Encodes `picture` as PNG (8 bits per channel) with OpenImageIO.
 Result<std::string> encodePng(const Picture& picture);

@@ -289,7 +289,7 @@ std::string encodeRequest(const WorkerRequest& request) {
   for (const rubric::UniformSetting& u : request.uniforms) uniforms.push_back({{"name", u.name}, {"value", u.value}});
   json derived = json::array();
   for (const rubric::DerivedUniform& d : request.derived) derived.push_back({{"name", d.name}, {"formula", d.formula.text()}});
-  return json{{"shaderFile", request.shaderFile},
+  json j{{"shaderFile", request.shaderFile},
               {"displayPath", request.displayPath},
               {"fragmentFile", request.fragmentFile},
               {"fragmentDisplayPath", request.fragmentDisplayPath},
@@ -298,8 +298,10 @@ std::string encodeRequest(const WorkerRequest& request) {
               {"scenarios", scenarios},
               {"derived", derived},
               {"probe", probeSettingsJson(request.probe)},
-              {"probeBase", scenarioJson(request.probeBase)}}
-      .dump(-1, ' ', false, json::error_handler_t::replace);
+              {"probeBase", scenarioJson(request.probeBase)},
+              {"pictureSize", request.pictureSize}};
+  if (request.pictureBinding) j["pictureBinding"] = bindingJson(*request.pictureBinding);
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 Result<WorkerRequest> decodeRequest(std::string_view text) {
@@ -321,6 +323,9 @@ Result<WorkerRequest> decodeRequest(std::string_view text) {
     for (const json& d : j.at("derived")) request.derived.push_back({d.at("name").get<std::string>(), formulaFrom(d.at("formula"))});
     request.probe = probeSettingsFrom(j.at("probe"));
     request.probeBase = scenarioFrom(j.at("probeBase"));
+    request.pictureSize = j.at("pictureSize").get<int>();
+    if (request.pictureSize < 1 || request.pictureSize > kMaxPictureSize) return fail("worker request's picture size is out of range");
+    if (j.contains("pictureBinding")) request.pictureBinding = bindingFrom(j.at("pictureBinding"));
     return request;
   } catch (const std::exception& e) {
     return fail(std::string("malformed worker request: ") + e.what());
@@ -354,6 +359,15 @@ std::string encodeOutputs(const std::vector<VertexOutputs>& outputs) {
   return std::string(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(float));
 }
 
+std::string encodePictures(const std::vector<PixelPicture>& pictures) {
+  std::string bytes;
+  for (const PixelPicture& p : pictures) {
+    bytes.append(reinterpret_cast<const char*>(p.colour.data()), p.colour.size() * sizeof(float));
+    bytes.append(reinterpret_cast<const char*>(p.surface.data()), p.surface.size() * sizeof(float));
+  }
+  return bytes;
+}
+
 std::string encodeFrame(FrameKind kind, std::string_view payload) {
   std::string frame(5, '\0');
   frame[0] = static_cast<char>(kind);
@@ -373,7 +387,7 @@ std::uint32_t littleEndian32(std::string_view bytes) {
 
 bool knownFrameKind(char kind) {
   return kind == static_cast<char>(FrameKind::Stage) || kind == static_cast<char>(FrameKind::Result) ||
-         kind == static_cast<char>(FrameKind::Outputs);
+         kind == static_cast<char>(FrameKind::Outputs) || kind == static_cast<char>(FrameKind::Pictures);
 }
 
 }  // namespace
@@ -408,10 +422,11 @@ ResponseScan scanResponse(std::string_view stream) {
   return scan;
 }
 
-Result<WorkerResult> decodeResponse(std::string_view stream, std::size_t scenarioCount, std::size_t vertexCount,
+Result<WorkerResult> decodeResponse(std::string_view stream, const WorkerRequest& request, std::size_t vertexCount,
                                     std::string& lastStage) {
+  const std::size_t scenarioCount = request.scenarios.size();
   std::optional<WorkerResult> result;
-  std::optional<std::string_view> outputs;
+  std::optional<std::string_view> outputs, pictures;
   std::size_t at = 0;
   while (at < stream.size()) {
     if (stream.size() - at < 5) return fail("worker response ends inside a frame header");
@@ -425,6 +440,8 @@ Result<WorkerResult> decodeResponse(std::string_view stream, std::size_t scenari
       lastStage = std::string(payload);
     } else if (kind == static_cast<char>(FrameKind::Outputs)) {
       outputs = payload;
+    } else if (kind == static_cast<char>(FrameKind::Pictures)) {
+      pictures = payload;
     } else if (kind == static_cast<char>(FrameKind::Result)) {
       try {
         const json j = json::parse(payload);
@@ -453,7 +470,23 @@ Result<WorkerResult> decodeResponse(std::string_view stream, std::size_t scenari
     }
   }
   if (!result) return fail("worker response has no result");
-  if (result->status == WorkerStatus::Ok) {
+  if (result->status == WorkerStatus::Ok && request.pictureBinding) {
+    const auto size = static_cast<std::size_t>(request.pictureSize);
+    const std::size_t perPicture = size * size * 7;
+    const std::size_t expected = scenarioCount * perPicture * sizeof(float);
+    if (!pictures || pictures->size() != expected) {
+      return fail("worker pictures have " + std::to_string(pictures ? pictures->size() : 0) + " bytes, expected " +
+                  std::to_string(expected));
+    }
+    for (std::size_t s = 0; s < scenarioCount; ++s) {
+      PixelPicture p{request.scenarios[s].id, request.pictureSize, std::vector<float>(size * size * 3),
+                     std::vector<float>(size * size * 4)};
+      const char* from = pictures->data() + s * perPicture * sizeof(float);
+      std::memcpy(p.colour.data(), from, p.colour.size() * sizeof(float));
+      std::memcpy(p.surface.data(), from + p.colour.size() * sizeof(float), p.surface.size() * sizeof(float));
+      result->pictures.push_back(std::move(p));
+    }
+  } else if (result->status == WorkerStatus::Ok) {
     if (!result->binding) return fail("worker result is ok but has no binding");
     const std::size_t expected = scenarioCount * vertexCount * kFloatsPerVertex * sizeof(float);
     if (!outputs || outputs->size() != expected) {

@@ -9,8 +9,10 @@
 ///                the worker dies, the last stage tells the student what crashed or hung.
 ///   'R' result   JSON of WorkerResult without outputs (encodeResult)
 ///   'O' outputs  per scenario, per vertex: 3 colour + 4 clip-position float32 values, native byte order
-/// A response ends with its 'R' frame (an 'O' frame comes before it when status is Ok); the worker then waits
-/// for the next request.
+///   'P' pictures a picture job's: per scenario, per pixel 3 colour float32 values, then per pixel 4 surface
+///                float32 values (core/pixel_picture.h), native byte order
+/// A response ends with its 'R' frame (an 'O' or 'P' frame comes before it when status is Ok); the worker then
+/// waits for the next request.
 
 #include <cstdint>
 #include <string>
@@ -22,6 +24,7 @@
 #include "grader/core/scenario.h"
 #include "grader/core/shader_interface.h"
 #include "grader/core/source_facts.h"
+#include "grader/core/pixel_picture.h"
 #include "grader/core/vertex_outputs.h"
 #include "grader/probe/settings.h"
 #include "grader/rubric/rubric.h"
@@ -43,7 +46,15 @@ struct WorkerRequest {
   /// from (the default set's base scenario under the rubric's light).
   probe::ProbeSettings probe;
   Scenario probeBase;
+  /// Set for a picture job (the fragment path's pictures for report.html, asked after grading): the pair is drawn
+  /// with this binding, the graded result's, for each of `scenarios`, pictureSize pixels square, where the
+  /// student's gl_Position puts the scene. Nothing is graded or bound; the answer holds pictures only.
+  std::optional<bind::Binding> pictureBinding;
+  int pictureSize = 256;
 };
+
+/// Largest picture a picture job draws.
+inline constexpr int kMaxPictureSize = 1024;
 
 enum class WorkerStatus {
   Ok,              ///< validated, bound and ran every scenario
@@ -79,9 +90,10 @@ struct WorkerResult {
   WorkerTimings timings;
   WorkerEnvironment environment;
   std::vector<VertexOutputs> outputs;  ///< per scenario when Ok (travels in the 'O' frame)
+  std::vector<PixelPicture> pictures;  ///< a picture job's, per scenario when Ok (travels in the 'P' frame)
 };
 
-enum class FrameKind : char { Stage = 'S', Result = 'R', Outputs = 'O' };
+enum class FrameKind : char { Stage = 'S', Result = 'R', Outputs = 'O', Pictures = 'P' };
 
 std::string encodeRequest(const WorkerRequest& request);
 Result<WorkerRequest> decodeRequest(std::string_view json);
@@ -92,6 +104,7 @@ constexpr std::uint32_t kMaxRequestBytes = 64u << 20;
 
 std::string encodeResult(const WorkerResult& result);  ///< without outputs
 std::string encodeOutputs(const std::vector<VertexOutputs>& outputs);
+std::string encodePictures(const std::vector<PixelPicture>& pictures);
 std::string encodeFrame(FrameKind kind, std::string_view payload);
 
 /// How far a worker's response has come in `stream` (the bytes read so far for one job).
@@ -102,9 +115,10 @@ struct ResponseScan {
 };
 ResponseScan scanResponse(std::string_view stream);
 
-/// Decodes a whole response stream (ending with its 'R' frame). `vertexCount` and `scenarioCount` check the 'O' frame's size.
-/// `lastStage` receives the last 'S' frame even when decoding fails.
-Result<WorkerResult> decodeResponse(std::string_view stream, std::size_t scenarioCount, std::size_t vertexCount,
+/// Decodes a whole response stream (ending with its 'R' frame) to `request`. `vertexCount` and the request's
+/// scenarios check the size of the 'O' frame, or of a picture job's 'P' frame. `lastStage` receives the last
+/// 'S' frame even when decoding fails.
+Result<WorkerResult> decodeResponse(std::string_view stream, const WorkerRequest& request, std::size_t vertexCount,
                                     std::string& lastStage);
 
 }  // namespace grader::sandbox

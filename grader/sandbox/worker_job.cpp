@@ -11,6 +11,7 @@
 #include "grader/glsl/source.h"
 #include "grader/probe/probe.h"
 #include "grader/raster/atlas_run.h"
+#include "grader/raster/pixel_pictures.h"
 #include "grader/run/harness_run.h"
 
 namespace grader::sandbox {
@@ -57,9 +58,73 @@ struct Validated {
   SourceFacts fragmentFacts;
 };
 
+/// The GL context, created on first use (the "gl-context" stage); false with `result` saying why not.
+bool ensureBackend(WorkerContext& context, WorkerResult& result, const StageListener& onStage) {
+  if (!context.backend) {
+    onStage("gl-context");
+    Result<std::unique_ptr<gl::GlBackend>> backend = gl::createOsMesaBackend();
+    if (!backend) {
+      result.status = WorkerStatus::InternalError;
+      result.diagnostics.insert(result.diagnostics.end(), backend.diagnostics().begin(), backend.diagnostics().end());
+      return false;
+    }
+    context.backend = std::move(backend).value();
+  }
+  result.glDescription = context.backend->description();
+  return true;
+}
+
+/// The fragment path's pictures of a pair that was graded (so it compiles, links and runs): the pair drawn as
+/// the student's program would draw it, and the surface pass (raster/pixel_pictures.h).
+WorkerResult performPictureJob(WorkerContext& context, const WorkerRequest& request, const StageListener& onStage) {
+  onStage("read");
+  WorkerResult result;
+  std::optional<glsl::PreparedSource> vertex = readShader(request.shaderFile, request.displayPath, result);
+  if (!vertex) return result;
+  std::optional<glsl::PreparedSource> fragment = readShader(request.fragmentFile, request.fragmentDisplayPath, result);
+  if (!fragment) return result;
+  if (!ensureBackend(context, result, onStage)) return result;
+  gl::GlBackend& gl = *context.backend;
+  const Clock::time_point runStart = Clock::now();
+  onStage("gl-compile");
+  if (!context.surfaceProgram) {
+    const gl::ProgramBuild surface = gl.buildProgram(raster::surfaceProgram());
+    if (!surface.program) {
+      result.status = WorkerStatus::InternalError;
+      result.diagnostics.push_back({Severity::Error, {}, "the grader's surface pass does not compile: " + surface.vertexLog +
+                                                             surface.fragmentLog + surface.linkLog, ""});
+      return result;
+    }
+    context.surfaceProgram = *surface.program;
+  }
+  const run::ProgramBuildOutcome build = raster::buildPictureProgram(gl, vertex->text, request.displayPath, fragment->text,
+                                                                     request.fragmentDisplayPath);
+  if (!build.program) {
+    result.status = WorkerStatus::GlRejected;
+    result.diagnostics = build.diagnostics;
+    return result;
+  }
+  onStage("gl-draw");
+  Result<std::vector<PixelPicture>> pictures =
+      raster::drawPixelPictures(gl, build.program->id, *context.surfaceProgram, *request.pictureBinding, context.scene,
+                                request.scenarios, request.probe.lightSpace, request.pictureSize,
+                                glm::vec3(kPictureBackground[0], kPictureBackground[1], kPictureBackground[2]));
+  gl.releaseProgram(build.program->id);
+  result.timings.runSeconds = secondsSince(runStart);
+  if (!pictures) {
+    result.status = WorkerStatus::DrawFailed;
+    result.diagnostics = pictures.diagnostics();
+    return result;
+  }
+  result.status = WorkerStatus::Ok;
+  result.pictures = std::move(pictures).value();
+  return result;
+}
+
 }  // namespace
 
 WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, const StageListener& onStage) {
+  if (request.pictureBinding) return performPictureJob(context, request, onStage);
   const bool perFragment = !request.fragmentFile.empty();
   onStage("read");
   WorkerResult refused;
@@ -138,17 +203,7 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
     return result;
   }
 
-  if (!context.backend) {
-    onStage("gl-context");
-    Result<std::unique_ptr<gl::GlBackend>> backend = gl::createOsMesaBackend();
-    if (!backend) {
-      result.status = WorkerStatus::InternalError;
-      result.diagnostics.insert(result.diagnostics.end(), backend.diagnostics().begin(), backend.diagnostics().end());
-      return result;
-    }
-    context.backend = std::move(backend).value();
-  }
-  result.glDescription = context.backend->description();
+  if (!ensureBackend(context, result, onStage)) return result;
   gl::GlBackend& gl = *context.backend;
 
   const Clock::time_point runStart = Clock::now();

@@ -3,6 +3,8 @@
 /// grader-worker executable (it pulls in glslang and OSMesa).
 
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "grader/sandbox/protocol.h"
@@ -24,8 +26,11 @@ struct WorkerContext {
   const scene::HarnessScene& samples;
   /// Created on first use (the "gl-context" stage); a shader that fails validation never costs a context.
   std::unique_ptr<gl::GlBackend> backend;
+  /// The fragment path's surface pass (raster/pixel_pictures.h), built on the first picture job.
+  std::optional<gl::ProgramId> surfaceProgram;
 };
 
+/// A grading job, or a picture job when request.pictureBinding is set.
 WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, const StageListener& onStage);
 
 }  // namespace grader::sandbox

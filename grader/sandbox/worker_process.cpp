@@ -384,7 +384,7 @@ WorkerRun WorkerProcess::runOnce(const WorkerRequest& request, bool lastJob) {
 
   if (scan.state == ResponseScan::State::Complete) {
     Result<WorkerResult> decoded =
-        decodeResponse(std::string_view(response).substr(0, scan.size), request.scenarios.size(), vertexCount_, run.lastStage);
+        decodeResponse(std::string_view(response).substr(0, scan.size), request, vertexCount_, run.lastStage);
     if (decoded && response.size() == scan.size) {
       ++jobs_;
       run.exit = WorkerExit::Finished;

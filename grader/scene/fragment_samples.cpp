@@ -19,6 +19,32 @@ std::vector<SampleSlot> makeSlots() {
   return slots;
 }
 
+/// Triangle `t` of `mesh`: its corners, with no weights yet.
+Interpolated cornersOf(const Mesh& mesh, std::uint32_t t) {
+  Interpolated corners;
+  corners.triangle = t;
+  for (int c = 0; c < 3; ++c) {
+    corners.positions[c] = mesh.positions[mesh.triangles[3 * t + c]];
+    corners.normals[c] = mesh.normals[mesh.triangles[3 * t + c]];
+  }
+  return corners;
+}
+
+/// Adds the point of `corners`' triangle at `weights` to a mesh of samples: its position and normal the
+/// weighted sums of the corners' (the normal not renormalised, as a GL interpolates it).
+void addSample(Mesh& samples, const Interpolated& corners, const glm::dvec3& weights) {
+  Interpolated sample = corners;
+  sample.weights = weights;
+  glm::dvec3 position(0.0), normal(0.0);
+  for (int c = 0; c < 3; ++c) {
+    position += weights[c] * corners.positions[c];
+    normal += weights[c] * corners.normals[c];
+  }
+  samples.positions.push_back(position);
+  samples.normals.push_back(normal);
+  samples.interpolated.push_back(sample);
+}
+
 }  // namespace
 
 glm::dvec3 SampleSlot::weights() const {
@@ -53,28 +79,28 @@ HarnessScene fragmentSampleScene(const HarnessScene& scene) {
     HarnessObject sampled{object.name, {}, object.model, object.material};
     const Mesh& mesh = object.mesh;
     for (std::uint32_t t = 0; t * 3 < mesh.triangles.size(); ++t) {
-      Interpolated corners;
-      corners.triangle = t;
+      const Interpolated corners = cornersOf(mesh, t);
       std::array<glm::dvec3, 3> world{};
-      for (int c = 0; c < 3; ++c) {
-        corners.positions[c] = mesh.positions[mesh.triangles[3 * t + c]];
-        corners.normals[c] = mesh.normals[mesh.triangles[3 * t + c]];
-        world[c] = glm::dvec3(object.model * glm::dvec4(corners.positions[c], 1.0));
-      }
+      for (int c = 0; c < 3; ++c) world[c] = glm::dvec3(object.model * glm::dvec4(corners.positions[c], 1.0));
       const double area = 0.5 * glm::length(glm::cross(world[1] - world[0], world[2] - world[0]));
       const auto count = std::max(kMinSamples, static_cast<std::size_t>(std::ceil(area / kAreaPerSample)));
-      for (const int slot : triangleSlots(t, count)) {
-        Interpolated sample = corners;
-        sample.weights = sampleSlots()[static_cast<std::size_t>(slot)].weights();
-        glm::dvec3 position(0.0), normal(0.0);
-        for (int c = 0; c < 3; ++c) {
-          position += sample.weights[c] * sample.positions[c];
-          normal += sample.weights[c] * sample.normals[c];
-        }
-        sampled.mesh.positions.push_back(position);
-        sampled.mesh.normals.push_back(normal);
-        sampled.mesh.interpolated.push_back(sample);
-      }
+      for (const int slot : triangleSlots(t, count))
+        addSample(sampled.mesh, corners, sampleSlots()[static_cast<std::size_t>(slot)].weights());
+    }
+    samples.objects.push_back(std::move(sampled));
+  }
+  return samples;
+}
+
+HarnessScene samplesAt(const HarnessScene& scene, const std::vector<std::vector<SurfacePoint>>& points) {
+  HarnessScene samples;
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    const HarnessObject& object = scene.objects[o];
+    HarnessObject sampled{object.name, {}, object.model, object.material};
+    if (o < points.size()) {
+      for (const SurfacePoint& point : points[o])
+        if (point.triangle * 3 + 2 < object.mesh.triangles.size())
+          addSample(sampled.mesh, cornersOf(object.mesh, point.triangle), point.weights);
     }
     samples.objects.push_back(std::move(sampled));
   }

@@ -34,4 +34,13 @@ std::vector<int> triangleSlots(std::uint32_t triangle, std::size_t count);
 /// triangle 0, then 1, ...). Deterministic.
 HarnessScene fragmentSampleScene(const HarnessScene& scene);
 
+/// A point of a triangle: its index in its object's mesh, and the barycentric weights of its corners.
+struct SurfacePoint {
+  std::uint32_t triangle = 0;
+  glm::dvec3 weights{1.0 / 3.0};
+};
+/// A scene of samples of `scene` at given points: points[o] are object o's (a picture's pixels), in order.
+/// Points of a triangle the mesh does not have are left out.
+HarnessScene samplesAt(const HarnessScene& scene, const std::vector<std::vector<SurfacePoint>>& points);
+
 }  // namespace grader::scene

@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <cstdio>
 #include <sstream>
+#include <vector>
 
 #include "cli_runner.h"
 
@@ -184,10 +186,31 @@ void main()
 
 class CorrectStyle : public testing::TestWithParam<std::string> {};
 
-TEST_P(CorrectStyle, GetsFullMarks) {
-  const json report = checkJson(kSource / "tests/e2e/fragment-styles" / GetParam());
+/// The "pixels that differ: N of M" figures of an HTML report's pictures, in order.
+std::vector<std::pair<long, long>> picturesDiffering(const std::string& html) {
+  std::vector<std::pair<long, long>> figures;
+  for (std::size_t at = html.find("pixels that differ: "); at != std::string::npos;
+       at = html.find("pixels that differ: ", at + 1)) {
+    long off = 0, of = 0;
+    if (std::sscanf(html.c_str() + at, "pixels that differ: %ld of %ld", &off, &of) == 2) figures.emplace_back(off, of);
+  }
+  return figures;
+}
+
+TEST_P(CorrectStyle, GetsFullMarksAndPicturesThatAgreeWithTheReferenceAtEveryPixel) {
+  const fs::path html = fs::temp_directory_path() / ("grader-style-" + GetParam() + "-" + std::to_string(::getpid()) + ".html");
+  const json report = checkJson(kSource / "tests/e2e/fragment-styles" / GetParam(), "--format html=" + shellQuote(html.string()));
   EXPECT_EQ(report.at("verdict"), "passed") << report.dump(1);
   EXPECT_EQ(report.at("points"), 10.0);
+  // Per pixel, as the student's program draws the pair: the reference at the same surface points agrees
+  // within one 8-bit level everywhere, whatever the style.
+  const std::vector<std::pair<long, long>> figures = picturesDiffering(read(html));
+  fs::remove(html);
+  ASSERT_FALSE(figures.empty());
+  for (const auto& [off, of] : figures) {
+    EXPECT_EQ(off, 0);
+    EXPECT_EQ(of, 256 * 256);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(FragmentStyles, CorrectStyle,
@@ -198,6 +221,21 @@ INSTANTIATE_TEST_SUITE_P(FragmentStyles, CorrectStyle,
                            for (char c : style.param) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
                            return name;
                          });
+
+TEST(FragmentPath, PicturesPerPixelShowWhereGouraudShadingDiffersFromPhongShading) {
+  // Lit per vertex, colour interpolated: the pictures, drawn per pixel by the GL, differ from the reference
+  // where the highlights are; a text report draws no pictures at all (no second worker job).
+  const fs::path html = fs::temp_directory_path() / ("grader-gouraud-" + std::to_string(::getpid()) + ".html");
+  const fs::path sample = kSource / "rubrics/examples/lab-3.2-fragment/frag-gouraud";
+  const CliRun run = runGrader("check --rubric " + kRubric + " --format html=" + shellQuote(html.string()) + " " +
+                               shellQuote(sample.string()));
+  const std::string page = read(html);
+  fs::remove(html);
+  EXPECT_THAT(page, HasSubstr("per pixel, as your program draws the pair"));
+  const std::vector<std::pair<long, long>> figures = picturesDiffering(page);
+  ASSERT_EQ(figures.size(), 3u);
+  for (const auto& [off, of] : figures) EXPECT_GT(off, 1000) << "of " << of;
+}
 
 TEST(FragmentPath, AVertexRubricStillGradesOnlyTheVertexShader) {
   // The default rubric grades lighting per vertex: a pair whose vertex shader passes the geometry on is not a

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+
+#include <glm/gtc/type_ptr.hpp>
 #include <sstream>
 
 #include "grader/bind/binding.h"
@@ -14,6 +16,7 @@
 #include "grader/model/lighting_model.h"
 #include "grader/probe/probe.h"
 #include "grader/raster/atlas_run.h"
+#include "grader/raster/pixel_pictures.h"
 #include "grader/rubric/load.h"
 #include "grader/scene/fragment_samples.h"
 #include "grader/scene/scenarios.h"
@@ -109,6 +112,69 @@ TEST_F(AtlasRun, TheOutputsAreNotTrivial) {
   }
   EXPECT_LT(darkest, 0.3);
   EXPECT_GT(brightest, 2.0);
+}
+
+TEST_F(AtlasRun, PicturesPerPixelCoverWhatTheStudentsDrawCoversAndAgreeWithTheModelThere) {
+  // The reference pair drawn as a program draws it, and the surface pass at the clip positions it produced:
+  // every pixel the pair coloured has a surface point, every other pixel is the background, and the model at
+  // those points is the pair's colour (so a heat map shows the shaders' difference alone).
+  const std::string vertexPath = "reference/phong-fragment.vert", fragmentPath = "reference/phong-fragment.frag";
+  const std::string vertex = readSource(vertexPath), fragment = readSource(fragmentPath);
+  const glsl::Validation v = glsl::validateShader(*glslang_, {vertexPath, vertex}, glsl::ShaderStage::Vertex);
+  const glsl::Validation f = glsl::validateShader(*glslang_, {fragmentPath, fragment}, glsl::ShaderStage::Fragment);
+  Result<bind::Binding> bound = bind::bindInterface(bind::pairInterface(v.interface, f.interface, fragmentPath), rubric.roles, vertexPath);
+  ASSERT_TRUE(bound.ok());
+  const run::ProgramBuildOutcome build = buildPictureProgram(*backend_, vertex, vertexPath, fragment, fragmentPath);
+  ASSERT_TRUE(build.program);
+  const gl::ProgramBuild surface = backend_->buildProgram(surfaceProgram());
+  ASSERT_TRUE(surface.program) << surface.vertexLog << surface.fragmentLog << surface.linkLog;
+  const glm::vec3 background(0.25f, 0.5f, 0.75f);  // no colour the pair makes
+  constexpr int kSize = 128;
+  Result<std::vector<PixelPicture>> pictures = drawPixelPictures(*backend_, build.program->id, *surface.program, *bound,
+                                                                 scene, scenarios, LightSpace::World, kSize, background);
+  backend_->releaseProgram(build.program->id);
+  backend_->releaseProgram(*surface.program);
+  ASSERT_TRUE(pictures.ok()) << pictures.diagnostics().front().message;
+  ASSERT_EQ(pictures->size(), scenarios.size());
+  const model::ReferenceSettings reference = rubric::referenceSettings(rubric, {});
+  double largest = 0.0;
+  std::size_t covered = 0, wrongBackground = 0;
+  for (std::size_t s = 0; s < scenarios.size(); ++s) {
+    const PixelPicture& picture = (*pictures)[s];
+    EXPECT_EQ(picture.scenarioId, scenarios[s].id);
+    ASSERT_EQ(picture.colour.size(), 3u * kSize * kSize);
+    ASSERT_EQ(picture.surface.size(), 4u * kSize * kSize);
+    std::vector<std::vector<scene::SurfacePoint>> points(scene.objects.size());
+    std::vector<std::size_t> pixelOf;
+    for (std::size_t p = 0; p < picture.pixels(); ++p) {
+      const float* at = &picture.surface[4 * p];
+      const glm::vec3 colour = glm::make_vec3(&picture.colour[3 * p]);
+      if (at[3] < 0.0f) {
+        wrongBackground += colour != background;
+        continue;
+      }
+      points[static_cast<std::size_t>(at[3])].push_back(
+          {static_cast<std::uint32_t>(at[2]), glm::dvec3(1.0 - at[0] - at[1], at[0], at[1])});
+    }
+    // The model's colour at every point, object by object, against the pair's colour at that pixel.
+    const scene::HarnessScene atPixels = scene::samplesAt(scene, points);
+    const VertexOutputs expected = model::evaluateScenario(atPixels, scenarios[s], reference);
+    std::vector<std::size_t> next(scene.objects.size(), 0);
+    for (std::size_t p = 0; p < picture.pixels(); ++p) {
+      const float* at = &picture.surface[4 * p];
+      if (at[3] < 0.0f) continue;
+      const auto o = static_cast<std::size_t>(at[3]);
+      const glm::dvec3 model = glm::clamp(expected.colour[atPixels.firstVertex(o) + next[o]++], 0.0, 1.0);
+      const glm::dvec3 d = glm::abs(glm::clamp(glm::dvec3(glm::make_vec3(&picture.colour[3 * p])), 0.0, 1.0) - model);
+      largest = std::max({largest, d.x, d.y, d.z});
+      ++covered;
+    }
+  }
+  std::printf("pictures: %zu scenarios x %d^2 pixels, %zu covered, largest difference %.3g\n", scenarios.size(), kSize,
+              covered, largest);
+  EXPECT_EQ(wrongBackground, 0u);
+  EXPECT_GT(covered, scenarios.size() * kSize * kSize / 4);
+  EXPECT_LT(largest, kReferenceAgreement);
 }
 
 TEST(AtlasVertexShader, RenamesTheStudentsMainAndKeepsTheirLineNumbers) {

@@ -16,7 +16,9 @@
 #include "grader/glsl/validate.h"
 #include "grader/model/lighting_model.h"
 #include "grader/rubric/load.h"
+#include "grader/pipeline/pictures.h"
 #include "grader/run/harness_run.h"
+#include "grader/scene/fragment_samples.h"
 
 namespace grader::report {
 namespace {
@@ -96,6 +98,57 @@ TEST_F(PicturesTest, NonFiniteColoursShowInMagentaAndBadPositionsAreLeftOut) {
   for (glm::dvec4& p : outputs.clipPosition) p = glm::dvec4(std::nan(""));
   const Picture empty = drawOutputs(scene, outputs, 64, 64);
   for (std::size_t p = 0; p < empty.rgb.size(); p += 3) ASSERT_EQ(empty.rgb[p], kPictureBackground[0]);
+}
+
+TEST_F(PicturesTest, PerPixelPicturesShowTheReferenceAtTheSurfacePointsTheGlDrew) {
+  // A 2 x 2 picture as a picture job returns it: pixel 0 on the floor, pixel 1 on the sphere with a NaN
+  // colour, pixels 2 and 3 on no surface (one of them a fragment the shader discarded).
+  const rubric::Rubric fragment = *rubric::loadRubricFile(std::string(GRADER_SOURCE_DIR) + "/rubrics/lab-3.2-fragment.toml");
+  const model::ReferenceSettings reference = rubric::referenceSettings(fragment, {});
+  const std::size_t floor = 3, sphere = 0;
+  PixelPicture drawn{"base", 2, {}, {}};
+  drawn.colour = {0.3f, 0.2f, 0.1f, std::nanf(""), 0.0f, 0.0f, kPictureBackground[0], kPictureBackground[1],
+                  kPictureBackground[2], 0.9f, 0.9f, 0.9f};
+  drawn.surface = {0.25f, 0.25f, 3.0f, static_cast<float>(floor), 0.5f, 0.1f, 7.0f, static_cast<float>(sphere),
+                   0.0f, 0.0f, -1.0f, -1.0f, 0.0f, 0.0f, -1.0f, -1.0f};
+  ASSERT_EQ(scene.objects[floor].name, "floor");
+  const PixelPictures both = drawPixelPictures(scene, scenarios[base], reference, drawn);
+  ASSERT_EQ(both.student.rgb.size(), 12u);
+  // The floor's point: the student's colour as they wrote it; the reference the model's at that very point.
+  EXPECT_FLOAT_EQ(both.student.rgb[0], 0.3f);
+  const scene::HarnessScene point = scene::samplesAt(scene, {{}, {}, {}, {{3, {0.5, 0.25, 0.25}}}});
+  const glm::dvec3 expected = glm::clamp(model::evaluateScenario(point, scenarios[base], reference).colour[0], 0.0, 1.0);
+  EXPECT_NEAR(both.reference.rgb[0], expected.x, 1e-6);
+  EXPECT_NEAR(both.reference.rgb[2], expected.z, 1e-6);
+  // NaN in magenta; no surface: the background in both, whatever the colour buffer held.
+  EXPECT_EQ(both.student.rgb[3], kNonFiniteColour[0]);
+  EXPECT_EQ(both.student.rgb[4], kNonFiniteColour[1]);
+  EXPECT_GT(both.reference.rgb[3] + both.reference.rgb[4] + both.reference.rgb[5], 0.0f);
+  for (std::size_t i = 6; i < 12; ++i) {
+    EXPECT_EQ(both.student.rgb[i], kPictureBackground[i % 3]) << i;
+    EXPECT_EQ(both.reference.rgb[i], kPictureBackground[i % 3]) << i;
+  }
+}
+
+TEST_F(PicturesTest, APictureJobThatFailsLeavesTheGradeAndSaysWhyThereAreNoPictures) {
+  // A graded fragment-path result whose picture job cannot run (no worker): no pictures, a reason, and the
+  // score untouched.
+  pipeline::GradingSetup setup = pipeline::makeGradingSetup(
+      *rubric::loadRubricFile(std::string(GRADER_SOURCE_DIR) + "/rubrics/lab-3.2-fragment.toml"), "/nonexistent/grader-worker");
+  setup.pictures = true;
+  pipeline::SubmissionResult result;
+  result.verdict = pipeline::Verdict::Passed;
+  result.score.points = result.score.maxPoints = 10.0;
+  result.reference = rubric::referenceSettings(setup.rubric, {});
+  result.outputs.resize(setup.scenarios.size());
+  result.binding = bind::Binding{};
+  sandbox::WorkerProcess worker(setup.workerExecutable, pipeline::workerLimits(setup), setup.scene.vertexCount());
+  sandbox::WorkerRequest request;
+  pipeline::drawFragmentPictures(setup, request, result, worker);
+  EXPECT_TRUE(result.pixelPictures.empty());
+  EXPECT_THAT(result.picturesProblem, testing::HasSubstr("failed-to-start"));
+  EXPECT_EQ(result.score.points, 10.0);
+  EXPECT_TRUE(makePictures(setup, result).empty());
 }
 
 TEST_F(PicturesTest, APictureIsAPng) {

@@ -27,7 +27,7 @@ class PersistentWorkerTest : public testing::Test {
     ASSERT_TRUE(rubric.ok());
     const std::vector<Scenario> all = rubric::rubricScenarios(*rubric, scene);
     correct = {std::string(GRADER_SOURCE_DIR) + "/reference/phong.vert", "phong.vert", "", "", rubric->roles,
-               rubric->uniforms, {all.begin(), all.begin() + 2}, {}, {}, all.front()};
+               rubric->uniforms, {all.begin(), all.begin() + 2}, {}, {}, all.front(), std::nullopt, 256};
     // A local array this large makes llvmpipe's first draw take far longer than any limit (PLATFORM-NOTES.md).
     std::ifstream in(correct.shaderFile);
     std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};

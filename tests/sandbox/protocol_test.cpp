@@ -60,6 +60,17 @@ WorkerResult sampleResult() {
   return r;
 }
 
+/// A request of `scenarios` scenarios (only their count and ids matter to a response).
+WorkerRequest requestOf(std::size_t scenarios) {
+  WorkerRequest request;
+  for (std::size_t s = 0; s < scenarios; ++s) {
+    Scenario scenario;
+    scenario.id = "s" + std::to_string(s);
+    request.scenarios.push_back(scenario);
+  }
+  return request;
+}
+
 std::string responseOf(const WorkerResult& r) {
   return encodeFrame(FrameKind::Stage, "validate") + encodeFrame(FrameKind::Stage, "gl-draw") +
          encodeFrame(FrameKind::Outputs, encodeOutputs(r.outputs)) + encodeFrame(FrameKind::Result, encodeResult(r));
@@ -68,7 +79,7 @@ std::string responseOf(const WorkerResult& r) {
 TEST(Protocol, ResponsesRoundTrip) {
   const WorkerResult r = sampleResult();
   std::string stage;
-  Result<WorkerResult> back = decodeResponse(responseOf(r), 1, 2, stage);
+  Result<WorkerResult> back = decodeResponse(responseOf(r), requestOf(1), 2, stage);
   ASSERT_TRUE(back.ok()) << back.diagnostics().front().message;
   EXPECT_EQ(stage, "gl-draw");
   EXPECT_EQ(back->status, WorkerStatus::Ok);
@@ -87,12 +98,48 @@ TEST(Protocol, ResponsesRoundTrip) {
 TEST(Protocol, TruncatedOrMissizedResponsesAreErrorsThatKeepTheLastStage) {
   const std::string full = responseOf(sampleResult());
   std::string stage;
-  Result<WorkerResult> truncated = decodeResponse(full.substr(0, full.size() - 10), 1, 2, stage);
+  Result<WorkerResult> truncated = decodeResponse(full.substr(0, full.size() - 10), requestOf(1), 2, stage);
   ASSERT_FALSE(truncated.ok());
   EXPECT_THAT(truncated.diagnostics()[0].message, HasSubstr("ends inside a frame"));
   EXPECT_EQ(stage, "gl-draw");
-  EXPECT_FALSE(decodeResponse(full, 1, 3, stage).ok());  // the outputs hold 2 vertices, not 3
-  EXPECT_FALSE(decodeResponse(encodeFrame(FrameKind::Stage, "validate"), 1, 2, stage).ok());
+  EXPECT_FALSE(decodeResponse(full, requestOf(1), 3, stage).ok());  // the outputs hold 2 vertices, not 3
+  EXPECT_FALSE(decodeResponse(encodeFrame(FrameKind::Stage, "validate"), requestOf(1), 2, stage).ok());
+}
+
+TEST(Protocol, PictureJobsRoundTrip) {
+  // A picture job: the graded result's binding travels in the request; the answer is two pictures of 2x2 pixels.
+  WorkerRequest request = requestOf(2);
+  request.pictureBinding = sampleResult().binding;
+  request.pictureSize = 2;
+  Result<WorkerRequest> asked = decodeRequest(encodeRequest(request));
+  ASSERT_TRUE(asked.ok()) << asked.diagnostics().front().message;
+  ASSERT_TRUE(asked->pictureBinding);
+  EXPECT_EQ(asked->pictureBinding->extraUniforms[0].name, "stripes");
+  EXPECT_EQ(asked->pictureSize, 2);
+
+  WorkerResult r;
+  r.status = WorkerStatus::Ok;
+  for (int s = 0; s < 2; ++s) {
+    PixelPicture p{"s" + std::to_string(s), 2, {}, {}};
+    for (int i = 0; i < 12; ++i) p.colour.push_back(static_cast<float>(s * 100 + i));
+    for (int i = 0; i < 16; ++i) p.surface.push_back(static_cast<float>(-s * 100 - i));
+    r.pictures.push_back(p);
+  }
+  const std::string response = encodeFrame(FrameKind::Pictures, encodePictures(r.pictures)) +
+                               encodeFrame(FrameKind::Result, encodeResult(r));
+  std::string stage;
+  Result<WorkerResult> back = decodeResponse(response, request, 2, stage);
+  ASSERT_TRUE(back.ok()) << back.diagnostics().front().message;
+  ASSERT_EQ(back->pictures.size(), 2u);
+  EXPECT_EQ(back->pictures[1].scenarioId, "s1");
+  EXPECT_EQ(back->pictures[1].colour[11], 111.0f);
+  EXPECT_EQ(back->pictures[1].surface[15], -115.0f);
+  EXPECT_EQ(back->pictures[0].surface[0], 0.0f);
+  // Missized pictures are the worker's failure.
+  request.pictureSize = 3;
+  EXPECT_FALSE(decodeResponse(response, request, 2, stage).ok());
+  request.pictureSize = 0;
+  EXPECT_FALSE(decodeRequest(encodeRequest(request)).ok());
 }
 
 }  // namespace

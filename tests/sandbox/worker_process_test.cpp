@@ -35,7 +35,7 @@ class WorkerProcessTest : public testing::Test {
   }
 
   fs::path dir;
-  WorkerRequest request{"/dev/null", "a.vert", "", "", {}, {}, {}, {}, {}, {}};
+  WorkerRequest request{"/dev/null", "a.vert", "", "", {}, {}, {}, {}, {}, {}, std::nullopt, 256};
 };
 
 TEST_F(WorkerProcessTest, AWorkerThatSpendsItsProcessorTimeHasTimedOut) {
