@@ -123,13 +123,44 @@ namespace {
 
 /// Where the source shows `fault`. On the fragment path the lighting is the fragment shader's, and the
 /// transforms of the vertex, the normal and gl_Position the vertex shader's: each is looked for there first.
+/// On the fragment path, whether a fault of the normal or of the lit vertex is in the fragment stage, from what
+/// the vertex shader hands on (WorkerResult::varyings): it is when the fragment shader reads the normal (the
+/// vertex) in eye space, as it should be. A vertex shader that hands it on in another space says nothing by
+/// itself: the fragment shader may bring it to eye space.
+bool inFragmentStageByVaryings(model::FaultId fault, const std::vector<VaryingFact>& varyings) {
+  const model::MutationPoint point = model::faultInfo(fault).point;
+  using M = model::MutationPoint;
+  const bool normal = point == M::NormalMatrix || point == M::NormalProduct || point == M::NormalSign;
+  const bool vertex = point == M::VertexSpace || point == M::VertexW;
+  return std::any_of(varyings.begin(), varyings.end(), [&](const VaryingFact& v) {
+    return v.readByFragment && ((normal && v.meaning == VaryingMeaning::EyeNormal) ||
+                                (vertex && v.meaning == VaryingMeaning::EyePosition));
+  });
+}
+
 std::optional<SourceLocation> faultLocation(model::FaultId fault, const sandbox::WorkerResult& worker,
                                             const SubmissionResult& result) {
+  // In the fragment shader the normal and the vertex are the varyings that hold them (when the transform feedback
+  // found which), not the vertex shader's attributes.
+  bind::Binding fragmentBinding = *worker.binding;
+  for (const VaryingFact& v : worker.varyings) {
+    if (!v.readByFragment) continue;
+    const bool normal = v.meaning == VaryingMeaning::EyeNormal || v.meaning == VaryingMeaning::EyeNormalNoInverseTranspose ||
+                        v.meaning == VaryingMeaning::WorldNormal || v.meaning == VaryingMeaning::ObjectNormal;
+    const bool position = v.meaning == VaryingMeaning::EyePosition || v.meaning == VaryingMeaning::WorldPosition ||
+                          v.meaning == VaryingMeaning::ObjectPosition;
+    for (bind::RoleBinding& role : fragmentBinding.roles)
+      if ((normal && role.role == rubric::Role::Normal) || (position && role.role == rubric::Role::Position)) role.name = v.name;
+  }
   const auto in = [&](const SourceFacts& facts, const std::string& file) -> std::optional<SourceLocation> {
-    if (std::optional<int> line = diagnose::faultLine(fault, facts, *worker.binding)) return SourceLocation{file, *line, 0};
+    const bind::Binding& names = &facts == &worker.fragmentFacts ? fragmentBinding : *worker.binding;
+    if (std::optional<int> line = diagnose::faultLine(fault, facts, names)) return SourceLocation{file, *line, 0};
     return std::nullopt;
   };
   if (result.fragmentPath.empty()) return in(worker.facts, result.shaderPath);
+  // The transform feedback of the vertex stage showed the normal (the vertex) handed on right: the fault is where
+  // the fragment shader uses it.
+  if (inFragmentStageByVaryings(fault, worker.varyings)) return in(worker.fragmentFacts, result.fragmentPath);
   const bool vertexStage = diagnose::faultStage(fault) == diagnose::Stage::Vertex;
   std::optional<SourceLocation> first = vertexStage ? in(worker.facts, result.shaderPath)
                                                     : in(worker.fragmentFacts, result.fragmentPath);
@@ -137,6 +168,34 @@ std::optional<SourceLocation> faultLocation(model::FaultId fault, const sandbox:
   // too (the lighting may be in the vertex shader, a transform in the fragment shader).
   if (first || model::faultInfo(fault).family == model::FaultFamily::Stage) return first;
   return vertexStage ? in(worker.fragmentFacts, result.fragmentPath) : in(worker.facts, result.shaderPath);
+}
+
+/// On the fragment path, when the colours are wrong: what the vertex shader hands the fragment shader (the
+/// vertex and the normal, in which space), so the student knows which stage to look at.
+Diagnostics varyingNotes(const std::vector<VaryingFact>& varyings, const std::string& vertexFile) {
+  Diagnostics notes;
+  std::string right;
+  for (const VaryingFact& v : varyings) {
+    if (!v.readByFragment || v.meaning == VaryingMeaning::Other) continue;
+    if (v.meaning == VaryingMeaning::EyePosition || v.meaning == VaryingMeaning::EyeNormal) {
+      right += (right.empty() ? "" : "; ") + v.name + ", " + varyingMeaningWords(v.meaning);
+    } else {
+      const std::string consequence =
+          v.meaning == VaryingMeaning::EyeNormalNoInverseTranspose
+              ? ": under a non-uniform scale that is not the normal's direction in eye space (SCO)"
+              : ", not in eye space (SCO): unless the fragment shader brings it there, the lighting mixes spaces";
+      notes.push_back({Severity::Note, {vertexFile, v.line, 0},
+                       "your vertex shader hands the fragment shader " + v.name + " holding " +
+                           varyingMeaningWords(v.meaning) + " at every vertex" + consequence,
+                       ""});
+    }
+  }
+  if (!right.empty())
+    notes.insert(notes.begin(), {Severity::Note, {vertexFile, 0, 0},
+                                 "your vertex shader hands the fragment shader, right at every vertex in every "
+                                 "scenario: " + right,
+                                 ""});
+  return notes;
 }
 
 /// Judges the worker's outputs against `reference`, filling the judgement's fields of `result`.
@@ -218,6 +277,12 @@ void judgeOutputs(const GradingSetup& setup, const sandbox::WorkerResult& worker
     }
   }
   const bool passed = result.score.passedAll();
+  const bool coloursWrong = std::any_of(result.scenarios.begin(), result.scenarios.end(),
+                                        [](const ScenarioSummary& s) { return !s.colourMatches; });
+  if (coloursWrong) {
+    const Diagnostics notes = varyingNotes(worker.varyings, result.shaderPath);
+    result.diagnostics.insert(result.diagnostics.end(), notes.begin(), notes.end());
+  }
   result.verdict = passed ? Verdict::Passed : Verdict::Failed;
   std::size_t failedCriteria = 0;
   for (const score::CriterionResult& c : result.score.criteria) failedCriteria += c.passed ? 0 : 1;

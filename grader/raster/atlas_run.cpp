@@ -110,12 +110,21 @@ std::vector<InterfaceVariable> fragmentOutputs(const bind::Binding& binding) {
   return outputs;
 }
 
+std::vector<InterfaceVariable> meantVaryings(const ShaderInterface& vertex) {
+  std::vector<InterfaceVariable> varyings;
+  for (const InterfaceVariable& out : vertex.outputs)
+    if (out.live && (out.type == GlslType::Vec3 || out.type == GlslType::Vec4) && varyings.size() < kMaxMeantVaryings)
+      varyings.push_back(out);
+  return varyings;
+}
+
 run::ProgramBuildOutcome buildAtlasProgram(gl::GlBackend& backend, const std::string& vertexSource,
                                            const std::string& vertexFile, const std::string& fragmentSource,
-                                           const std::string& fragmentFile, const bind::Binding& binding) {
+                                           const std::string& fragmentFile, const bind::Binding& binding,
+                                           const std::vector<InterfaceVariable>& varyings) {
   run::ProgramBuildOutcome outcome;
-  const gl::ProgramSource source{atlasVertexShader(vertexSource), run::withVersionDirective(fragmentSource),
-                                 {"grader_clip"}};
+  gl::ProgramSource source{atlasVertexShader(vertexSource), run::withVersionDirective(fragmentSource), {"grader_clip"}};
+  for (const InterfaceVariable& v : varyings) source.capturedVaryings.push_back(v.name);
   const gl::ProgramBuild build = backend.buildProgram(source);
   if (build.program) {
     outcome.program = run::BuiltProgram{*build.program, fragmentOutputs(binding)};
@@ -185,6 +194,98 @@ Result<std::vector<run::CapturedScenario>> captureScenarios(gl::GlBackend& backe
     captured.push_back(std::move(scenario));
   }
   return captured;
+}
+
+namespace {
+
+/// The meanings a varying may have, as a set of bits.
+using Meanings = unsigned;
+constexpr Meanings bit(VaryingMeaning m) { return 1u << static_cast<unsigned>(m); }
+constexpr Meanings kPositions = bit(VaryingMeaning::EyePosition) | bit(VaryingMeaning::WorldPosition) |
+                                bit(VaryingMeaning::ObjectPosition);
+constexpr Meanings kNormals = bit(VaryingMeaning::EyeNormal) | bit(VaryingMeaning::EyeNormalNoInverseTranspose) |
+                              bit(VaryingMeaning::WorldNormal) | bit(VaryingMeaning::ObjectNormal);
+
+bool samePoint(const glm::dvec3& a, const glm::dvec3& b) {
+  for (int c = 0; c < 3; ++c)
+    if (!(std::abs(a[c] - b[c]) <= 1e-4 * std::max(1.0, std::abs(b[c])))) return false;
+  return true;
+}
+
+/// Same direction as `b` (a normal, never of length 0 where it is a normal at all).
+bool sameDirection(const glm::dvec3& a, const glm::dvec3& b) {
+  const double la = glm::length(a), lb = glm::length(b);
+  if (lb < 1e-6) return true;
+  if (!std::isfinite(la) || la < 1e-6) return false;
+  return glm::dot(a, b) / (la * lb) >= 1.0 - 1e-5;
+}
+
+}  // namespace
+
+Result<std::vector<VaryingFact>> varyingMeanings(gl::GlBackend& backend, const run::BuiltProgram& program,
+                                                 const bind::Binding& binding, const scene::HarnessScene& scene,
+                                                 const std::vector<Scenario>& scenarios, LightSpace lightSpace,
+                                                 const std::vector<InterfaceVariable>& varyings,
+                                                 const ShaderInterface& fragment) {
+  std::vector<Meanings> left(varyings.size(), kPositions | kNormals);
+  for (std::size_t k = 0; k < varyings.size(); ++k)
+    if (varyings[k].type == GlslType::Vec3) left[k] &= kPositions | kNormals;
+  const AtlasSize atlas = atlasSize(scene);
+  const std::vector<std::vector<gl::DrawBatch>> indexed = run::harnessDrawBatches(binding, scene, scenarios, lightSpace);
+  for (std::size_t s = 0; s < scenarios.size(); ++s) {
+    std::size_t firstCell = 0;
+    for (std::size_t o = 0; o < indexed[s].size(); ++o) {
+      const scene::Mesh& mesh = scene.objects[o].mesh;
+      const std::vector<int> legs(triangleCount(mesh), kLeg);
+      Result<gl::Capture> captured = backend.capture(program.id, unrolled(indexed[s][o], firstCell, legs, atlas));
+      firstCell += triangleCount(mesh);
+      if (!captured) return captured.failure();
+      const glm::dmat4 model = scenarios[s].objects[o].model;
+      const glm::dmat4 modelView = scenarios[s].view * model;
+      const glm::dmat3 eyeNormal = glm::inverse(glm::transpose(glm::dmat3(modelView)));
+      const glm::dmat3 worldNormal = glm::inverse(glm::transpose(glm::dmat3(model)));
+      for (std::size_t k = 0; k < varyings.size() && k + 1 < captured->varyings.size(); ++k) {
+        const gl::CapturedVarying& values = captured->varyings[k + 1];
+        const auto n = static_cast<std::size_t>(values.components);
+        for (std::size_t corner = 0; corner < mesh.triangles.size() && left[k] != 0; ++corner) {
+          const glm::dvec3 p = mesh.positions[mesh.triangles[corner]], normal = mesh.normals[mesh.triangles[corner]];
+          const float* at = &values.values[corner * n];
+          const glm::dvec3 v(at[0], at[1], at[2]);
+          const double w = n == 4 ? at[3] : 1.0;
+          const auto test = [&](VaryingMeaning m, bool holds) {
+            if (!holds) left[k] &= ~bit(m);
+          };
+          const bool point = std::abs(w - 1.0) <= 1e-5;
+          test(VaryingMeaning::EyePosition, point && samePoint(v, glm::dvec3(modelView * glm::dvec4(p, 1.0))));
+          test(VaryingMeaning::WorldPosition, point && samePoint(v, glm::dvec3(model * glm::dvec4(p, 1.0))));
+          test(VaryingMeaning::ObjectPosition, point && samePoint(v, p));
+          const bool direction = n == 3 || std::abs(w) <= 1e-5;
+          test(VaryingMeaning::EyeNormal, direction && sameDirection(v, eyeNormal * normal));
+          test(VaryingMeaning::EyeNormalNoInverseTranspose, direction && sameDirection(v, glm::dmat3(modelView) * normal));
+          test(VaryingMeaning::WorldNormal, direction && (sameDirection(v, worldNormal * normal) ||
+                                                          sameDirection(v, glm::dmat3(model) * normal)));
+          test(VaryingMeaning::ObjectNormal, direction && sameDirection(v, normal));
+        }
+      }
+    }
+  }
+  std::vector<VaryingFact> facts;
+  for (std::size_t k = 0; k < varyings.size(); ++k) {
+    VaryingFact fact{varyings[k].name, varyings[k].line, VaryingMeaning::Other, false};
+    // The first that still holds, the correct ones first (they coincide where no scenario tells them apart).
+    for (const VaryingMeaning m : {VaryingMeaning::EyePosition, VaryingMeaning::EyeNormal, VaryingMeaning::WorldPosition,
+                                   VaryingMeaning::EyeNormalNoInverseTranspose, VaryingMeaning::WorldNormal,
+                                   VaryingMeaning::ObjectPosition, VaryingMeaning::ObjectNormal})
+      if (left[k] & bit(m)) {
+        fact.meaning = m;
+        break;
+      }
+    fact.readByFragment = std::any_of(fragment.inputs.begin(), fragment.inputs.end(), [&](const InterfaceVariable& in) {
+      return in.live && in.name == varyings[k].name;
+    });
+    facts.push_back(std::move(fact));
+  }
+  return facts;
 }
 
 }  // namespace grader::raster

@@ -16,6 +16,8 @@
 #include "grader/bind/binding.h"
 #include "grader/core/result.h"
 #include "grader/core/scenario.h"
+#include "grader/core/shader_interface.h"
+#include "grader/core/varying_meaning.h"
 #include "grader/gl/backend.h"
 #include "grader/run/harness_run.h"
 #include "grader/scene/fragment_samples.h"
@@ -40,11 +42,28 @@ std::string atlasVertexShader(const std::string& studentSource);
 /// The output colour the fragment shader writes (to location 0): the binding's, else its only output.
 std::vector<InterfaceVariable> fragmentOutputs(const bind::Binding& binding);
 
-/// Compiles and links the student's pair (vertex from `vertexFile`, fragment from `fragmentFile`) for the atlas.
-/// The GL's errors are the student's, each in the file of the stage that has it.
+/// The vertex shader's outputs whose meaning varyingMeanings() finds: the live vec3 and vec4 ones outside
+/// interface blocks, at most kMaxMeantVaryings of them (transform feedback captures them beside gl_Position).
+inline constexpr std::size_t kMaxMeantVaryings = 8;
+std::vector<InterfaceVariable> meantVaryings(const ShaderInterface& vertex);
+
+/// Compiles and links the student's pair (vertex from `vertexFile`, fragment from `fragmentFile`) for the atlas,
+/// capturing `varyings` (meantVaryings()) too. The GL's errors are the student's, each in the file of the stage
+/// that has it.
 run::ProgramBuildOutcome buildAtlasProgram(gl::GlBackend& backend, const std::string& vertexSource,
                                            const std::string& vertexFile, const std::string& fragmentSource,
-                                           const std::string& fragmentFile, const bind::Binding& binding);
+                                           const std::string& fragmentFile, const bind::Binding& binding,
+                                           const std::vector<InterfaceVariable>& varyings = {});
+
+/// What each of `varyings` (the program's, from buildAtlasProgram) holds at the harness scene's vertices in
+/// every scenario: the vertex or the normal in eye, world or object space (the normal by its direction), or
+/// none of them. `fragment` is the fragment shader's interface (which of them it reads). Fails with the GL's
+/// error.
+Result<std::vector<VaryingFact>> varyingMeanings(gl::GlBackend& backend, const run::BuiltProgram& program,
+                                                 const bind::Binding& binding, const scene::HarnessScene& scene,
+                                                 const std::vector<Scenario>& scenarios, LightSpace lightSpace,
+                                                 const std::vector<InterfaceVariable>& varyings,
+                                                 const ShaderInterface& fragment);
 
 /// Draws every scenario with `binding` and reads each sample of `samples` (fragmentSampleScene(scene)):
 /// colours[0] is the fragment shader's colour at each sample, clipPositions the student's gl_Position

@@ -345,6 +345,10 @@ std::string encodeResult(const WorkerResult& result) {
          {"environment",
           {{"glslang", result.environment.glslangVersion}, {"peakResidentKiB", result.environment.peakResidentKiB}}}};
   if (result.binding) j["binding"] = bindingJson(*result.binding);
+  json varyings = json::array();
+  for (const VaryingFact& v : result.varyings)
+    varyings.push_back({v.name, v.line, varyingMeaningKey(v.meaning), v.readByFragment});
+  j["varyings"] = varyings;
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
@@ -461,6 +465,13 @@ Result<WorkerResult> decodeResponse(std::string_view stream, const WorkerRequest
         r.environment = {j.at("environment").at("glslang").get<std::string>(),
                          j.at("environment").at("peakResidentKiB").get<std::uint64_t>()};
         if (j.contains("binding")) r.binding = bindingFrom(j.at("binding"));
+        for (const json& v : j.at("varyings")) {
+          VaryingFact fact{v.at(0).get<std::string>(), v.at(1).get<int>(), VaryingMeaning::Other, v.at(3).get<bool>()};
+          const std::string key = v.at(2).get<std::string>();
+          for (int m = 0; m <= static_cast<int>(VaryingMeaning::Other); ++m)
+            if (key == varyingMeaningKey(static_cast<VaryingMeaning>(m))) fact.meaning = static_cast<VaryingMeaning>(m);
+          r.varyings.push_back(std::move(fact));
+        }
         result = std::move(r);
       } catch (const std::exception& e) {
         return fail(std::string("malformed worker result: ") + e.what());

@@ -25,6 +25,7 @@
 #include "grader/core/shader_interface.h"
 #include "grader/core/source_facts.h"
 #include "grader/core/pixel_picture.h"
+#include "grader/core/varying_meaning.h"
 #include "grader/core/vertex_outputs.h"
 #include "grader/probe/settings.h"
 #include "grader/rubric/rubric.h"
@@ -84,6 +85,7 @@ struct WorkerResult {
   ShaderInterface interface;
   SourceFacts facts;  ///< uses, calls and assignments of the code, for source pointers
   SourceFacts fragmentFacts;  ///< the fragment shader's, on the fragment path
+  std::vector<VaryingFact> varyings;  ///< on the fragment path: what the vertex shader's outputs hold
   std::optional<bind::Binding> binding;
   probe::ProbeReport probe;  ///< what the binding's experiments did
   std::string glDescription;

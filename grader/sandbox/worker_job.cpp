@@ -56,6 +56,10 @@ struct Validated {
   ShaderInterface interface;  ///< the pair's, as the binding sees it (bind::pairInterface)
   SourceFacts facts;
   SourceFacts fragmentFacts;
+  /// On the fragment path: the vertex shader's outputs whose meaning is found, and the fragment shader's own
+  /// interface.
+  std::vector<InterfaceVariable> varyings;
+  ShaderInterface fragmentInterface;
 };
 
 /// The GL context, created on first use (the "gl-context" stage); false with `result` saying why not.
@@ -147,6 +151,7 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
     glsl::Validation v = glsl::validateShader(context.glslang, {request.displayPath, vertex->text}, glsl::ShaderStage::Vertex);
     result.diagnostics.insert(result.diagnostics.end(), v.diagnostics.begin(), v.diagnostics.end());
     compiled = v.compiled;
+    validated.varyings = raster::meantVaryings(v.interface);
     validated.interface = std::move(v.interface);
     validated.facts = std::move(v.facts);
   }
@@ -166,6 +171,7 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
     }
     validated.interface = bind::pairInterface(validated.interface, f.interface, request.fragmentDisplayPath);
     validated.fragmentFacts = std::move(f.facts);
+    validated.fragmentInterface = std::move(f.interface);
   }
   result.timings.validateSeconds = secondsSince(validateStart);
   result.interface = validated.interface;
@@ -208,10 +214,16 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
 
   const Clock::time_point runStart = Clock::now();
   onStage("gl-compile");
-  const run::ProgramBuildOutcome build =
+  run::ProgramBuildOutcome build =
       perFragment ? raster::buildAtlasProgram(gl, validated.vertexText, request.displayPath, validated.fragmentText,
-                                              request.fragmentDisplayPath, binding)
+                                              request.fragmentDisplayPath, binding, validated.varyings)
                   : run::buildHarnessProgram(gl, validated.vertexText, request.displayPath, binding);
+  if (perFragment && !build.program && !validated.varyings.empty()) {
+    // Capturing the varyings is the grader's idea: a pair the GL links without it is not the student's error.
+    build = raster::buildAtlasProgram(gl, validated.vertexText, request.displayPath, validated.fragmentText,
+                                      request.fragmentDisplayPath, binding);
+    validated.varyings.clear();
+  }
   if (!build.program) {
     result.status = WorkerStatus::GlRejected;
     result.diagnostics.insert(result.diagnostics.end(), build.diagnostics.begin(), build.diagnostics.end());
@@ -240,6 +252,13 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
     settled->notes.insert(settled->notes.end(), toggles->begin(), toggles->end());
     result.binding = std::move(settled).value();
     harness = probe::runScenarios(*runner, *result.binding, request.scenarios);
+    // What the vertex stage hands on, for where a mistake is (the GL drew it all already: no error expected).
+    if (perFragment && harness.status == run::RunStatus::Ok) {
+      Result<std::vector<VaryingFact>> meanings =
+          raster::varyingMeanings(gl, *build.program, *result.binding, context.scene, request.scenarios, lightSpace,
+                                  validated.varyings, validated.fragmentInterface);
+      if (meanings) result.varyings = std::move(meanings).value();
+    }
   }
   gl.releaseProgram(build.program->id);
   result.timings.runSeconds = secondsSince(runStart);

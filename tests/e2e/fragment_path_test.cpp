@@ -237,6 +237,72 @@ TEST(FragmentPath, PicturesPerPixelShowWhereGouraudShadingDiffersFromPhongShadin
   for (const auto& [off, of] : figures) EXPECT_GT(off, 1000) << "of " << of;
 }
 
+/// A student folder with the reference pair, `from` replaced by `to` in the vertex shader (`vertexFrom`) and in
+/// the fragment shader (`fragmentFrom`).
+class EditedPair {
+ public:
+  EditedPair(const std::string& name, const std::string& vertexFrom, const std::string& vertexTo,
+             const std::string& fragmentFrom, const std::string& fragmentTo)
+      : student_(name) {
+    edit(student_.root() / "shaders/basicLlumShader.vert", vertexFrom, vertexTo);
+    edit(student_.root() / "shaders/basicLlumShader.frag", fragmentFrom, fragmentTo);
+  }
+  const fs::path& root() const { return student_.root(); }
+
+ private:
+  static void edit(const fs::path& file, const std::string& from, const std::string& to) {
+    if (from.empty()) return;
+    std::string text = read(file);
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    std::ofstream(file) << text;
+  }
+  FragmentStudent student_;
+};
+
+/// The diagnostics of a JSON report whose message holds `part`.
+std::vector<json> diagnosticsWith(const json& report, const std::string& part) {
+  std::vector<json> found;
+  for (const json& d : report.at("diagnostics"))
+    if (d.at("message").get<std::string>().find(part) != std::string::npos) found.push_back(d);
+  return found;
+}
+
+TEST(FragmentPath, AMistakeOfTheNormalIsPointedAtInTheFragmentShaderWhenTheVertexShaderHandsTheNormalOnRight) {
+  // The vertex shader has a line that looks like the mistake (a reversed normal it never uses); the transform
+  // feedback of its varyings shows it hands the normal on right, so the pointer goes to the fragment shader.
+  const EditedPair pair("sign", "    normalSCO = NormalMatrix * normal;",
+                        "    vec3 inward = -(NormalMatrix * normal);\n    normalSCO = NormalMatrix * normal;",
+                        "    vec3 NormSCO = normalize(normalSCO);", "    vec3 NormSCO = -normalize(normalSCO);");
+  const json report = checkJson(pair.root());
+  const json& fault = report.at("diagnosis").at("colour").at("matches").at(0).at("faults").at(0);
+  EXPECT_EQ(fault.at("id"), "normal-reversed");
+  EXPECT_EQ(fault.at("file"), "shaders/basicLlumShader.frag");
+  EXPECT_EQ(fault.at("line"), 43);
+  const std::vector<json> notes = diagnosticsWith(report, "your vertex shader hands the fragment shader, right");
+  ASSERT_EQ(notes.size(), 1u) << report.at("diagnostics").dump(1);
+  EXPECT_THAT(notes[0].at("message").get<std::string>(), HasSubstr("normalSCO, the normal in eye space (SCO)"));
+}
+
+TEST(FragmentPath, ANormalHandedOnInWorldSpaceIsNamedAtItsDeclaration) {
+  const EditedPair pair("world-normal", "    normalSCO = NormalMatrix * normal;", "    normalSCO = mat3(TG) * normal;", "", "");
+  const json report = checkJson(pair.root());
+  EXPECT_EQ(report.at("verdict"), "failed");
+  const std::vector<json> notes = diagnosticsWith(report, "normalSCO holding the normal in world space (SCA)");
+  ASSERT_EQ(notes.size(), 1u) << report.at("diagnostics").dump(1);
+  EXPECT_EQ(notes[0].at("line"), 20);
+  EXPECT_EQ(notes[0].at("file"), "shaders/basicLlumShader.vert");
+  EXPECT_EQ(diagnosticsWith(report, "vertexSCO, the vertex in eye space").size(), 1u);
+}
+
+TEST(FragmentPath, ACorrectPairGetsNoNotesAboutWhatItHandsOn) {
+  const FragmentStudent student("handed-on");
+  const json report = checkJson(student.root());
+  EXPECT_EQ(report.at("verdict"), "passed");
+  EXPECT_TRUE(diagnosticsWith(report, "hands the fragment shader").empty());
+}
+
 TEST(FragmentPath, AVertexRubricStillGradesOnlyTheVertexShader) {
   // The default rubric grades lighting per vertex: a pair whose vertex shader passes the geometry on is not a
   // lit vertex shader, whatever its .frag does.

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 
 #include <glm/gtc/type_ptr.hpp>
 #include <sstream>
@@ -62,6 +63,43 @@ class AtlasRun : public testing::Test {
     backend_->releaseProgram(build.program->id);
     EXPECT_EQ(run.status, run::RunStatus::Ok) << (run.diagnostics.empty() ? "" : run.diagnostics.front().message);
     return run.outputs;
+  }
+
+  /// What each varying of the reference pair holds in every scenario, with `from` in its vertex shader replaced
+  /// by `to` (nothing when `from` is empty).
+  std::map<std::string, VaryingMeaning> meanings(const std::string& from, const std::string& to) {
+    const std::string vertexPath = "reference/phong-fragment.vert", fragmentPath = "reference/phong-fragment.frag";
+    std::string vertex = readSource(vertexPath);
+    const std::string fragment = readSource(fragmentPath);
+    if (!from.empty()) {
+      const std::size_t at = vertex.find(from);
+      EXPECT_NE(at, std::string::npos) << from;
+      if (at == std::string::npos) return {};
+      vertex.replace(at, from.size(), to);
+    }
+    const glsl::Validation v = glsl::validateShader(*glslang_, {vertexPath, vertex}, glsl::ShaderStage::Vertex);
+    const glsl::Validation f = glsl::validateShader(*glslang_, {fragmentPath, fragment}, glsl::ShaderStage::Fragment);
+    EXPECT_TRUE(v.compiled && f.compiled);
+    Result<bind::Binding> bound = bind::bindInterface(bind::pairInterface(v.interface, f.interface, fragmentPath), rubric.roles, vertexPath);
+    EXPECT_TRUE(bound.ok());
+    if (!bound.ok()) return {};
+    const std::vector<InterfaceVariable> varyings = meantVaryings(v.interface);
+    const run::ProgramBuildOutcome build =
+        buildAtlasProgram(*backend_, vertex, vertexPath, fragment, fragmentPath, *bound, varyings);
+    EXPECT_TRUE(build.program);
+    if (!build.program) return {};
+    Result<std::vector<VaryingFact>> facts =
+        varyingMeanings(*backend_, *build.program, *bound, scene, scenarios, LightSpace::World, varyings, f.interface);
+    backend_->releaseProgram(build.program->id);
+    EXPECT_TRUE(facts.ok());
+    std::map<std::string, VaryingMeaning> out;
+    if (!facts.ok()) return out;
+    for (const VaryingFact& fact : *facts) {
+      EXPECT_TRUE(fact.readByFragment) << fact.name;
+      EXPECT_GT(fact.line, 0) << fact.name;
+      out[fact.name] = fact.meaning;
+    }
+    return out;
   }
 
   static std::unique_ptr<glsl::GlslangProcess> glslang_;
@@ -175,6 +213,25 @@ TEST_F(AtlasRun, PicturesPerPixelCoverWhatTheStudentsDrawCoversAndAgreeWithTheMo
   EXPECT_EQ(wrongBackground, 0u);
   EXPECT_GT(covered, scenarios.size() * kSize * kSize / 4);
   EXPECT_LT(largest, kReferenceAgreement);
+}
+
+TEST_F(AtlasRun, TransformFeedbackOfTheVaryingsTellsWhatTheVertexShaderHandsOn) {
+  const std::map<std::string, VaryingMeaning> right = meanings("", "");
+  EXPECT_EQ(right.at("vertexSCO"), VaryingMeaning::EyePosition);
+  EXPECT_EQ(right.at("normalSCO"), VaryingMeaning::EyeNormal);
+  EXPECT_EQ(right.at("fmatdiff"), VaryingMeaning::Other);
+  const std::string normal = "normalSCO = NormalMatrix * normal;";
+  EXPECT_EQ(meanings(normal, "normalSCO = mat3(TG) * normal;").at("normalSCO"), VaryingMeaning::WorldNormal);
+  EXPECT_EQ(meanings(normal, "normalSCO = normal;").at("normalSCO"), VaryingMeaning::ObjectNormal);
+  EXPECT_EQ(meanings(normal, "normalSCO = mat3(view * TG) * normal;").at("normalSCO"),
+            VaryingMeaning::EyeNormalNoInverseTranspose);
+  // By its direction: a normal normalised already, or scaled, is still the normal.
+  EXPECT_EQ(meanings(normal, "normalSCO = 3.0 * normalize(NormalMatrix * normal);").at("normalSCO"), VaryingMeaning::EyeNormal);
+  EXPECT_EQ(meanings(normal, "normalSCO = -(NormalMatrix * normal);").at("normalSCO"), VaryingMeaning::Other);
+  const std::string vertex = "vertexSCO = view * TG * vec4(vertex, 1.0);";
+  EXPECT_EQ(meanings(vertex, "vertexSCO = TG * vec4(vertex, 1.0);").at("vertexSCO"), VaryingMeaning::WorldPosition);
+  EXPECT_EQ(meanings(vertex, "vertexSCO = vec4(vertex, 1.0);").at("vertexSCO"), VaryingMeaning::ObjectPosition);
+  EXPECT_EQ(meanings(vertex, "vertexSCO = view * TG * vec4(vertex, 0.5);").at("vertexSCO"), VaryingMeaning::Other);
 }
 
 TEST(AtlasVertexShader, RenamesTheStudentsMainAndKeepsTheirLineNumbers) {

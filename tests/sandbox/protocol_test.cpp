@@ -57,6 +57,7 @@ WorkerResult sampleResult() {
   r.binding = b;
   r.glDescription = "4.5 (Core Profile) Mesa";
   r.outputs = {VertexOutputs{{{0.1, 0.2, 0.3}, {1.5, -0.5, 0.0}}, {{1, 2, 3, 4}, {5, 6, 7, 8}}}};
+  r.varyings = {{"normalSCO", 20, VaryingMeaning::WorldNormal, true}, {"fmatdiff", 22, VaryingMeaning::Other, false}};
   return r;
 }
 
@@ -93,6 +94,12 @@ TEST(Protocol, ResponsesRoundTrip) {
   ASSERT_EQ(back->outputs.size(), 1u);
   EXPECT_EQ(back->outputs[0].colour[1], glm::dvec3(1.5, -0.5, 0.0));
   EXPECT_EQ(back->outputs[0].clipPosition[1], glm::dvec4(5, 6, 7, 8));
+  ASSERT_EQ(back->varyings.size(), 2u);
+  EXPECT_EQ(back->varyings[0].meaning, VaryingMeaning::WorldNormal);
+  EXPECT_EQ(back->varyings[0].line, 20);
+  EXPECT_TRUE(back->varyings[0].readByFragment);
+  EXPECT_EQ(back->varyings[1].name, "fmatdiff");
+  EXPECT_FALSE(back->varyings[1].readByFragment);
 }
 
 TEST(Protocol, TruncatedOrMissizedResponsesAreErrorsThatKeepTheLastStage) {
