@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "grader/compare/compare.h"
+#include "grader/diagnose/constant_material.h"
 
 namespace grader::diagnose {
 namespace {
@@ -238,6 +239,8 @@ std::vector<FaultId> applicableFaults(const model::ReferenceSettings& settings) 
       continue;
     if (settings.constants.colour && f == FaultId::LightColourIgnored) continue;
     if (settings.constants.ambient && f == FaultId::AmbientLightIgnored) continue;
+    // Tried only with a material fitted to the student's outputs (matchFaults).
+    if (f == FaultId::MaterialsConstant) continue;
     faults.push_back(f);
   }
   return faults;
@@ -253,6 +256,22 @@ Diagnosis matchFaults(const scene::HarnessScene& scene, const std::vector<Scenar
   diagnosis.colour = matcher.search(colourFaults, Output::Colour, options.maxFaults);
   diagnosis.position = matcher.search(positionFaults, Output::Position, options.maxFaults);
   diagnosis.candidatesTried = matcher.tried();
+  if (!diagnosis.colour.explained()) {
+    // The objects' materials may never reach the lighting: the shader then has one material of its own.
+    if (const std::optional<Material> constant = estimateConstantMaterial(scene, scenarios, student, correct)) {
+      model::ReferenceSettings withConstant = correct;
+      withConstant.constantMaterial = *constant;
+      Matcher constantMatcher(scene, scenarios, student, withConstant, tolerances, options.reference);
+      const std::vector<FaultId> faults{FaultId::MaterialsConstant};
+      // The fault alone: the fit assumed no other (a pair would need its own fit).
+      OutputDiagnosis colour = constantMatcher.search(faults, Output::Colour, 1);
+      diagnosis.candidatesTried += constantMatcher.tried();
+      if (colour.explained()) {
+        diagnosis.colour = std::move(colour);
+        diagnosis.constantMaterial = *constant;
+      }
+    }
+  }
   return diagnosis;
 }
 

@@ -44,6 +44,9 @@ struct OutputDiagnosis {
 struct Diagnosis {
   OutputDiagnosis colour;
   OutputDiagnosis position;
+  /// When the colour is explained with FaultId::MaterialsConstant: the material the shader uses for every object,
+  /// as fitted to its outputs.
+  std::optional<Material> constantMaterial;
   std::size_t candidatesTried = 0;  ///< fault sets evaluated (for benchmarks and reports)
 };
 
@@ -64,7 +67,9 @@ void preferEvidence(OutputDiagnosis& diagnosis, const std::function<bool(model::
 std::vector<model::FaultId> applicableFaults(const model::ReferenceSettings& settings);
 
 /// Matches the student's outputs (one VertexOutputs per scenario) against the model under `correct`
-/// (the rubric's reference for this submission) with every candidate fault set switched on.
+/// (the rubric's reference for this submission) with every candidate fault set switched on. When nothing
+/// explains the colours, the faults are tried again with one constant material for every object, fitted to the
+/// outputs (constant_material.h).
 Diagnosis matchFaults(const scene::HarnessScene& scene, const std::vector<Scenario>& scenarios,
                       const std::vector<VertexOutputs>& student, const model::ReferenceSettings& correct,
                       const Tolerances& tolerances, const MatchOptions& options = {});

@@ -318,6 +318,8 @@ std::optional<int> faultLine(FaultId fault, const SourceFacts& sourceFacts, cons
       return facts.assign([](const std::string& n) { return directionName(n, 'l'); });
     case FaultId::VInterpolated: return facts.assign([](const std::string& n) { return directionName(n, 'v'); });
     case FaultId::LightingPerVertex: return facts.call("dot");
+    // Where a material belongs: the diffuse term (which then reads a constant).
+    case FaultId::MaterialsConstant: return orElse(facts.termLine("diffuse", ""), facts.call("dot"));
     case FaultId::NormalNotTransformed:
     case FaultId::NormalNotNormalised: return facts.useOf(Role::Normal);
     case FaultId::NormalMatrixNoInverseTranspose:

@@ -53,6 +53,7 @@ constexpr std::array<Row, kFaultCount> kRows{{
     {FaultId::LInterpolatedNotRenormalised, "l-interpolated-not-renormalised", FaultFamily::Stage, MutationPoint::LNormalise},
     {FaultId::VInterpolated, "v-interpolated", FaultFamily::Stage, MutationPoint::V},
     {FaultId::LightingPerVertex, "lighting-per-vertex", FaultFamily::Stage, MutationPoint::Stage},
+    {FaultId::MaterialsConstant, "materials-constant", FaultFamily::Material, MutationPoint::Materials},
     {FaultId::NormalMatrixInverseOnly, "normal-matrix-inverse-only", FaultFamily::NormalMatrix, MutationPoint::NormalMatrix},
     {FaultId::NormalMatrixTransposeOnly, "normal-matrix-transpose-only", FaultFamily::NormalMatrix, MutationPoint::NormalMatrix},
     {FaultId::NormalMatrixFromViewOnly, "normal-matrix-from-view-only", FaultFamily::NormalMatrix, MutationPoint::NormalMatrix},

@@ -45,7 +45,8 @@ Light effectiveLight(const Scenario& scenario, const LightConstants& constants) 
 }
 
 ObjectShader::ObjectShader(const ObjectPose& object, const Scenario& scenario, const ReferenceSettings& settings)
-    : material_(object.material), settings_(settings) {
+    : material_(settings.faults.has(FaultId::MaterialsConstant) ? settings.constantMaterial : object.material),
+      settings_(settings) {
   const FaultSet& f = settings.faults;
   perFragmentFault_ = f.intersects(perFragmentFaults());
   const glm::dmat4& view = scenario.view;

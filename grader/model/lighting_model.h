@@ -57,6 +57,9 @@ struct ReferenceSettings {
   /// out, and a little different between the vertices under a non-uniform scale. A variant of the correct
   /// reference (correctVariants()), not a fault.
   bool normalNormalisedPerVertex = false;
+  /// The one material of every object under FaultId::MaterialsConstant: the fault matcher estimates it from the
+  /// student's outputs (diagnose/constant_material.h); this default is what a simulated student uses.
+  Material constantMaterial{{0.2, 0.2, 0.2}, {0.8, 0.6, 0.4}, {0.9, 0.9, 0.9}, 40.0};
 };
 
 /// The references a correct shader may match under `settings`: `settings` itself and, on the fragment path, the

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <tuple>
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include "grader/compare/compare.h"
@@ -217,6 +218,14 @@ void judgeWith(const GradingSetup& setup, const sandbox::WorkerResult& worker, c
   matching.reference = &expected;
   result.diagnosis =
       diagnose::matchFaults(setup.scene, setup.scenarios, worker.outputs, reference, setup.rubric.tolerances, matching);
+  if (const std::optional<Material>& m = result.diagnosis->constantMaterial) {
+    const auto v = [](const glm::dvec3& c) { return fmt::format("({:.2f}, {:.2f}, {:.2f})", c.x, c.y, c.z); };
+    result.diagnostics.push_back({Severity::Note, {}, fmt::format("your shader lights every object with the same material, "
+                                                                   "as fitted to its colours: ambient {}, diffuse {}, "
+                                                                   "specular {}, shininess {:.0f}",
+                                                                   v(m->ambient), v(m->diffuse), v(m->specular), m->shininess),
+                                  ""});
+  }
   for (const diagnose::OutputDiagnosis* output : {&result.diagnosis->colour, &result.diagnosis->position})
     for (const diagnose::FaultMatch& match : output->matches)
       for (const model::FaultId fault : match.faults.list())

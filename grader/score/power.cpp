@@ -63,6 +63,8 @@ PowerAnalysis analysePower(const rubric::Rubric& rubric, const scene::HarnessSce
 
   PowerAnalysis analysis;
   for (model::FaultId f : faults) analysis.singles.push_back(analyse({f}, rubric, scene, scenarios, correct, reference));
+  // Tried by the matcher with a material fitted to the outputs, alone (simulated with the model's default one).
+  analysis.singles.push_back(analyse({model::FaultId::MaterialsConstant}, rubric, scene, scenarios, correct, reference));
   if (includePairs) {
     for (std::size_t a = 0; a < faults.size(); ++a)
       for (std::size_t b = a + 1; b < faults.size(); ++b) {

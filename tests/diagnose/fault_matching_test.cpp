@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <set>
 
+#include "grader/diagnose/constant_material.h"
 #include "grader/rubric/load.h"
 #include "grader/scene/scenarios.h"
 
@@ -89,6 +90,35 @@ TEST_F(FaultMatchingTest, OutputsNoFaultExplainsAreSaidToBeUnexplained) {
   const Diagnosis d = matchFaults(scene, scenarios, student, correct, rubric.tolerances);
   EXPECT_FALSE(d.colour.explained());
   EXPECT_TRUE(d.position.correct());
+}
+
+TEST_F(FaultMatchingTest, OneConstantMaterialForEveryObjectIsFoundWithItsValue) {
+  // A shader that ignores the material attributes (constants of its own): no fault explains it with the objects'
+  // materials; one material fitted to its colours does, and that material is the shader's.
+  for (const Material& constant : {Material{{0.1, 0.1, 0.1}, {0.5, 0.5, 0.9}, {0.8, 0.8, 0.8}, 20.0},
+                                   Material{{0.3, 0.0, 0.0}, {0.9, 0.2, 0.1}, {0.0, 0.0, 0.0}, 0.0},
+                                   Material{{0.0, 0.2, 0.1}, {0.2, 0.7, 0.3}, {1.0, 1.0, 1.0}, 96.0}}) {
+    model::ReferenceSettings shader = correct;
+    shader.faults = FaultSet{FaultId::MaterialsConstant};
+    shader.constantMaterial = constant;
+    const std::vector<VertexOutputs> student = model::simulateShader(scene, scenarios, shader);
+    const Diagnosis d = matchFaults(scene, scenarios, student, correct, rubric.tolerances);
+    EXPECT_THAT(keys(d.colour), testing::ElementsAre("materials-constant")) << constant.shininess;
+    ASSERT_TRUE(d.constantMaterial);
+    EXPECT_NEAR(d.constantMaterial->diffuse.x, constant.diffuse.x, 1e-3);
+    EXPECT_NEAR(d.constantMaterial->ambient.y, constant.ambient.y, 1e-3);
+    if (constant.specular.x > 0.0) {
+      EXPECT_NEAR(d.constantMaterial->specular.z, constant.specular.z, 1e-2);
+      EXPECT_NEAR(d.constantMaterial->shininess, constant.shininess, 0.05 * constant.shininess);
+    }
+  }
+}
+
+TEST_F(FaultMatchingTest, TheObjectsOwnMaterialsAreNotOneConstantMaterial) {
+  // A correct shader's colours (the objects' materials differ) and a faulty one's: no single material fits.
+  EXPECT_FALSE(estimateConstantMaterial(scene, scenarios, studentWith({}), correct));
+  EXPECT_FALSE(estimateConstantMaterial(scene, scenarios, studentWith({FaultId::NoAmbient}), correct));
+  EXPECT_FALSE(diagnose({FaultId::NoAmbient}).constantMaterial);
 }
 
 TEST_F(FaultMatchingTest, ALambertRubricDoesNotTrySpecularFaults) {

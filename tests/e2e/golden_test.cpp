@@ -134,7 +134,7 @@ TEST(GoldenSanity, EachSampleLivesWithTheRubricItIsGradedWith) {
     }
     ++count;
   }
-  EXPECT_EQ(count, 51u);
+  EXPECT_EQ(count, 52u);
 }
 
 /// What the goldens must say, whatever they were rewritten to: a guard against updating them blindly.
@@ -182,6 +182,7 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
            std::tuple{"frag-normal-not-renormalised", "colour", "normal-not-renormalised:40"},
            std::tuple{"frag-l-interpolated", "colour", "l-interpolated:34"},
            std::tuple{"frag-gouraud", "colour", "lighting-per-vertex:24"},
+           std::tuple{"frag-materials-constant", "colour", "materials-constant:23"},
            std::tuple{"frag-light-not-in-eye-space", "colour", "light-not-in-eye-space:41"},
            std::tuple{"frag-camera-light-view-again", "colour", "light-transformed-twice:41"},
            std::tuple{"frag-newer-skeleton-not-renormalised", "colour", "normal-not-renormalised:51"},
