@@ -13,9 +13,12 @@ constexpr std::size_t kScenarios = 6;
 constexpr std::size_t kPointsPerScenario = 1500;
 constexpr double kLargestRms = 0.05;
 
-/// One point's term factors (the terms under a white material) and the student's colour there.
+/// One point's term factors (the terms under a white material) and the student's colour there. The specular
+/// factor for an exponent n is specular * base^(n - 1): the model's highlight pow(base, n) times the light,
+/// shaded once at n = 1 and n = 2 (the ratio is the base), so the search over n shades nothing again.
 struct Row {
   glm::dvec3 ambient, diffuse, specular, colour;
+  double base = 0.0;
 };
 
 struct Fit {
@@ -28,11 +31,14 @@ struct Fit {
 Fit fitMaterials(const std::vector<Row>& rows, double shininess) {
   Fit fit;
   fit.material.shininess = shininess;
+  std::vector<double> highlight(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) highlight[i] = rows[i].base > 0.0 ? std::pow(rows[i].base, shininess - 1.0) : 0.0;
   for (int c = 0; c < 3; ++c) {
     glm::dmat3 ata(0.0);
     glm::dvec3 atb(0.0);
-    for (const Row& r : rows) {
-      const glm::dvec3 a(r.ambient[c], r.diffuse[c], r.specular[c]);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const Row& r = rows[i];
+      const glm::dvec3 a(r.ambient[c], r.diffuse[c], r.specular[c] * highlight[i]);
       ata += glm::outerProduct(a, a);
       atb += a * r.colour[c];
     }
@@ -43,8 +49,9 @@ Fit fitMaterials(const std::vector<Row>& rows, double shininess) {
     fit.material.ambient[c] = k.x;
     fit.material.diffuse[c] = k.y;
     fit.material.specular[c] = k.z;
-    for (const Row& r : rows) {
-      const double e = k.x * r.ambient[c] + k.y * r.diffuse[c] + k.z * r.specular[c] - r.colour[c];
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const Row& r = rows[i];
+      const double e = k.x * r.ambient[c] + k.y * r.diffuse[c] + k.z * r.specular[c] * highlight[i] - r.colour[c];
       fit.squaredError += e * e;
     }
   }
@@ -67,24 +74,25 @@ std::optional<Material> estimateConstantMaterial(const scene::HarnessScene& scen
     for (const glm::dvec3& c : student[s].colour)
       if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) return std::nullopt;
 
-  const auto rowsFor = [&](double shininess) {
-    std::vector<Row> rows;
-    for (const std::size_t s : chosen) {
-      Scenario white = scenarios[s];
-      for (ObjectPose& o : white.objects) o.material = {glm::dvec3(1.0), glm::dvec3(1.0), glm::dvec3(1.0), shininess};
-      for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-        const model::ObjectShader shader(white.objects[o], white, correct);
-        const scene::Mesh& mesh = scene.objects[o].mesh;
-        const std::size_t first = scene.firstVertex(o);
-        for (std::size_t v = 0; v < mesh.positions.size(); v += stride) {
-          const model::ShadedVertex t = shader.shade(mesh, v);
-          rows.push_back({t.ambient, t.diffuse, t.specular, student[s].colour[first + v]});
-        }
+  std::vector<Row> rows;
+  for (const std::size_t s : chosen) {
+    Scenario one = scenarios[s], two = scenarios[s];
+    for (ObjectPose& o : one.objects) o.material = {glm::dvec3(1.0), glm::dvec3(1.0), glm::dvec3(1.0), 1.0};
+    for (ObjectPose& o : two.objects) o.material = {glm::dvec3(1.0), glm::dvec3(1.0), glm::dvec3(1.0), 2.0};
+    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+      const model::ObjectShader atOne(one.objects[o], one, correct), atTwo(two.objects[o], two, correct);
+      const scene::Mesh& mesh = scene.objects[o].mesh;
+      const std::size_t first = scene.firstVertex(o);
+      for (std::size_t v = 0; v < mesh.positions.size(); v += stride) {
+        const model::ShadedVertex t = atOne.shade(mesh, v), squared = atTwo.shade(mesh, v);
+        const double largest = std::max({t.specular.x, t.specular.y, t.specular.z});
+        const int c = largest == t.specular.x ? 0 : largest == t.specular.y ? 1 : 2;
+        const double base = largest > 0.0 ? squared.specular[c] / t.specular[c] : 0.0;
+        rows.push_back({t.ambient, t.diffuse, t.specular, student[s].colour[first + v], base});
       }
     }
-    return rows;
-  };
-  const auto fitAt = [&](double shininess) { return fitMaterials(rowsFor(shininess), shininess); };
+  }
+  const auto fitAt = [&](double shininess) { return fitMaterials(rows, shininess); };
 
   // The lab's exponents span 1 to 128 and beyond: a coarse search in log space, then a golden-section search
   // between the best one's neighbours.

@@ -2,4 +2,4 @@
 # varyings at the sample scene's points. Runs in the worker.
 grader_stage(raster
   SOURCES atlas_run.cpp pixel_pictures.cpp
-  DEPS grader_core grader_glsl grader_gl grader_bind grader_run grader_scene)
+  DEPS grader_core grader_glsl grader_gl grader_bind grader_run grader_scene fmt::fmt)

@@ -1,7 +1,10 @@
 #include "grader/raster/atlas_run.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+
+#include <fmt/format.h>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -74,21 +77,62 @@ AtlasSize atlasSize(const scene::HarnessScene& scene) {
   return {kCellsPerRow * kCellPixels, static_cast<int>(std::max<std::size_t>(rows, 1)) * kCellPixels};
 }
 
-std::string atlasVertexShader(const std::string& studentSource) {
-  std::string text = studentSource;
+namespace {
+
+/// `source` with `insertion` after its #version line (after a "#version 330 core" of the harness's when it has
+/// none), and a #line that keeps the lines after it numbered as the student's.
+std::string afterVersion(const std::string& source, const std::string& insertion) {
+  std::string text = source;
   const int version = run::versionDirectiveLine(text);
-  const std::string rename = "#define main grader_student_main\n";
-  if (version == 0) {
-    text = "#version 330 core\n" + rename + "#line 1\n" + text;
-  } else {
-    std::size_t at = 0;
-    for (int line = 1; line <= version; ++line) {
-      const std::size_t end = text.find('\n', at);
-      at = end == std::string::npos ? text.size() : end + 1;
-    }
-    if (at == text.size() && (text.empty() || text.back() != '\n')) text += '\n', at = text.size();
-    text.insert(at, rename + "#line " + std::to_string(version + 1) + "\n");
+  if (version == 0) return "#version 330 core\n" + insertion + "#line 1\n" + text;
+  std::size_t at = 0;
+  for (int line = 1; line <= version; ++line) {
+    const std::size_t end = text.find('\n', at);
+    at = end == std::string::npos ? text.size() : end + 1;
   }
+  if (at == text.size() && (text.empty() || text.back() != '\n')) text += '\n', at = text.size();
+  text.insert(at, insertion + "#line " + std::to_string(version + 1) + "\n");
+  return text;
+}
+
+bool identifierChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+}  // namespace
+
+std::string atlasFragmentShader(const std::string& studentSource) {
+  static const std::string kBuiltIn = "gl_FragCoord";
+  // A redeclaration (layout(origin_upper_left) in vec4 gl_FragCoord;) is left as it is.
+  if (studentSource.find("vec4 " + kBuiltIn) != std::string::npos) return run::withVersionDirective(studentSource);
+  std::string text;
+  bool reads = false;
+  for (std::size_t at = 0; at < studentSource.size();) {
+    const std::size_t found = studentSource.find(kBuiltIn, at);
+    if (found == std::string::npos) {
+      text.append(studentSource, at, std::string::npos);
+      break;
+    }
+    const std::size_t end = found + kBuiltIn.size();
+    const bool word = (found == 0 || !identifierChar(studentSource[found - 1])) &&
+                      (end == studentSource.size() || !identifierChar(studentSource[end]));
+    text.append(studentSource, at, found - at);
+    text += word ? "grader_FragCoord()" : kBuiltIn;
+    reads = reads || word;
+    at = end;
+  }
+  if (!reads) return run::withVersionDirective(studentSource);
+  return afterVersion(text, fmt::format("// The grader's gl_FragCoord: the pixel of a {} x {} window showing the scene.\n"
+                                        "in vec4 grader_clip;\n"
+                                        "vec4 grader_FragCoord()\n"
+                                        "{{\n"
+                                        "    vec3 ndc = grader_clip.xyz / grader_clip.w;\n"
+                                        "    return vec4((ndc.xy * 0.5 + 0.5) * vec2({}.0, {}.0), ndc.z * 0.5 + 0.5, "
+                                        "1.0 / grader_clip.w);\n"
+                                        "}}\n",
+                                        kFragCoordWindow, kFragCoordWindow, kFragCoordWindow, kFragCoordWindow));
+}
+
+std::string atlasVertexShader(const std::string& studentSource) {
+  std::string text = afterVersion(studentSource, "#define main grader_student_main\n");
   if (!text.empty() && text.back() != '\n') text += '\n';
   text +=
       "#undef main\n"
@@ -123,7 +167,7 @@ run::ProgramBuildOutcome buildAtlasProgram(gl::GlBackend& backend, const std::st
                                            const std::string& fragmentFile, const bind::Binding& binding,
                                            const std::vector<InterfaceVariable>& varyings) {
   run::ProgramBuildOutcome outcome;
-  gl::ProgramSource source{atlasVertexShader(vertexSource), run::withVersionDirective(fragmentSource), {"grader_clip"}};
+  gl::ProgramSource source{atlasVertexShader(vertexSource), atlasFragmentShader(fragmentSource), {"grader_clip"}};
   for (const InterfaceVariable& v : varyings) source.capturedVaryings.push_back(v.name);
   const gl::ProgramBuild build = backend.buildProgram(source);
   if (build.program) {

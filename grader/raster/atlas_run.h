@@ -39,6 +39,13 @@ AtlasSize atlasSize(const scene::HarnessScene& scene);
 /// #version line (a #line keeps the GL's line numbers theirs), and the harness's main() appended.
 std::string atlasVertexShader(const std::string& studentSource);
 
+/// The student's fragment shader as the atlas runs it: unchanged (a #version added where missing) unless it
+/// reads gl_FragCoord, which in the atlas would be the cell's pixel: then each gl_FragCoord reads what it would
+/// be at that point of the scene in a kFragCoordWindow-pixel square window (x and y), depth and 1/w exactly, from
+/// the interpolated clip position. Line numbers stay the student's.
+inline constexpr int kFragCoordWindow = 800;
+std::string atlasFragmentShader(const std::string& studentSource);
+
 /// The output colour the fragment shader writes (to location 0): the binding's, else its only output.
 std::vector<InterfaceVariable> fragmentOutputs(const bind::Binding& binding);
 

@@ -303,6 +303,24 @@ TEST(FragmentPath, ACorrectPairGetsNoNotesAboutWhatItHandsOn) {
   EXPECT_TRUE(diagnosticsWith(report, "hands the fragment shader").empty());
 }
 
+TEST(FragmentPath, GlFragCoordReadsWhatItWouldInAWindowShowingTheScene) {
+  // The depth the GL gives this fragment, against the one computed from its eye-space position: equal in a real
+  // window, so the colour is the reference's; in the atlas gl_FragCoord would be a cell's pixel.
+  const FragmentStudent student("fragcoord",
+                                "uniform mat4 proj;\n"
+                                "void main()\n{\n"
+                                "    vec4 clip = proj * vertexSCO;\n"
+                                "    float same = 1.0 + 100.0 * (gl_FragCoord.z - (clip.z / clip.w * 0.5 + 0.5));\n"
+                                "    same *= gl_FragCoord.w * clip.w;\n"
+                                "    vec3 NormSCO = normalize(normalSCO);\n"
+                                "    vec4 focusSCO = view * vec4(posFocus, 1.0);\n"
+                                "    vec3 L = normalize(focusSCO.xyz - vertexSCO.xyz);\n"
+                                "    FragColor = vec4(Phong(NormSCO, L, vertexSCO) * same, 1.0);\n"
+                                "}\n");
+  const json report = checkJson(student.root());
+  EXPECT_EQ(report.at("verdict"), "passed") << report.dump(1);
+}
+
 TEST(FragmentPath, AVertexRubricStillGradesOnlyTheVertexShader) {
   // The default rubric grades lighting per vertex: a pair whose vertex shader passes the geometry on is not a
   // lit vertex shader, whatever its .frag does.

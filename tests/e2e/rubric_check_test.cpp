@@ -23,7 +23,7 @@ TEST(RubricCheck, ShowsRolesCriteriaAndWhatTheScenariosCatch) {
   EXPECT_THAT(run.out, HasSubstr("  position-without-proj                yes       yes     position (-1)"));
   // The error model: every fault detected; two pairs of faults are the same function of the inputs
   // (reflect(L, N) with V is reflect(-L, N) with -V; normal * NormalMatrix is inverse(mat3(view * TG)) * normal).
-  EXPECT_THAT(run.out, HasSubstr("78 of 78 faults detected, 74 named exactly, 4 named together with a fault that "
+  EXPECT_THAT(run.out, HasSubstr("79 of 79 faults detected, 75 named exactly, 4 named together with a fault that "
                                  "gives the same outputs"));
   EXPECT_THAT(run.out, HasSubstr("  v-reversed                           yes       ambiguous specular (-2.75)\n"
                                  "      cannot be told apart from: reflect-wrong-sign\n"));

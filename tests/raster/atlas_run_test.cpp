@@ -245,6 +245,20 @@ TEST(AtlasVertexShader, RenamesTheStudentsMainAndKeepsTheirLineNumbers) {
   EXPECT_EQ(atlasVertexShader("// x\n#version 330 core").rfind("// x\n#version 330 core\n#define main grader_student_main\n#line 3\n", 0), 0u);
 }
 
+TEST(AtlasFragmentShader, GlFragCoordIsTheHarnesssOnlyWhereTheShaderReadsIt) {
+  const std::string plain = "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n";
+  EXPECT_EQ(atlasFragmentShader(plain), plain);
+  const std::string reads = "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(gl_FragCoord.z, my_gl_FragCoord, 0.0, 1.0); }\n";
+  const std::string wrapped = atlasFragmentShader(reads);
+  EXPECT_THAT(wrapped, testing::HasSubstr("c = vec4(grader_FragCoord().z, my_gl_FragCoord, 0.0, 1.0);"));
+  EXPECT_THAT(wrapped, testing::HasSubstr("in vec4 grader_clip;"));
+  EXPECT_THAT(wrapped, testing::HasSubstr("#line 2\nout vec4 c;"));  // the student's line numbers
+  // A redeclaration of gl_FragCoord is left alone.
+  const std::string redeclared = "#version 330 core\nlayout(origin_upper_left) in vec4 gl_FragCoord;\nout vec4 c;\n"
+                                 "void main() { c = gl_FragCoord; }\n";
+  EXPECT_EQ(atlasFragmentShader(redeclared), redeclared);
+}
+
 TEST_F(AtlasRun, AGlErrorInTheVertexShaderIsAtTheStudentsLine) {
   // Line 3 holds an error only the GL sees (glslang is not asked here).
   const std::string vertex = "#version 330 core\nin vec3 vertex;\nvoid main() { gl_Position = nope; }\n";
