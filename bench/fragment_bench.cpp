@@ -7,8 +7,12 @@
 //                           capture, with the draws prepared beforehand.
 //   full grading / floor    the worker job plus the grader side (pipeline::judgeOutputs: reference at every
 //                           sample point, compare, diagnosis, checks, per-term split, score).
-//   class throughput        `grader grade` of the lab-3.2-fragment rubric's sample students on 2 workers
-//                           (--no-html), in submissions per second.
+//   picture job / job       the picture-only worker job report.html asks for once a pair is graded (the pair
+//                           compiled as the student's program runs it, three scenarios drawn at 256 x 256 with
+//                           the surface pass) against the grading job.
+//   class throughput        `grader grade` of the lab-3.2-fragment rubric's sample students on 2 workers, with
+//                           --no-html and with the HTML reports (their pictures included), in submissions per
+//                           second; and the ratio of the two runs' times.
 //
 // Usage: fragment_bench [repetitions]   (default 9). Run the release build.
 
@@ -23,6 +27,7 @@
 
 #include "bench/measure.h"
 #include "grader/pipeline/grade_submission.h"
+#include "grader/pipeline/pictures.h"
 #include "grader/raster/atlas_run.h"
 #include "grader/rubric/load.h"
 #include "grader/run/harness_run.h"
@@ -69,7 +74,16 @@ int main(int argc, char** argv) {
   }
   gl::GlBackend& backend = *context.backend;
 
-  std::vector<double> job, floor, graderSide, fullGrading, throughput;
+  sandbox::WorkerRequest pictures = request;
+  pictures.scenarios.clear();
+  for (const char* id : {"base", "camera-orbit-60", "light-left"})
+    if (const std::optional<std::size_t> s = findScenario(setup.scenarios, id)) pictures.scenarios.push_back(setup.scenarios[*s]);
+  for (std::size_t s = 0; pictures.scenarios.size() < 3 && s < setup.scenarios.size(); ++s)
+    pictures.scenarios.push_back(setup.scenarios[s]);
+  pictures.pictureBinding = *warm.binding;
+  pictures.pictureSize = pipeline::kPictureSize;
+
+  std::vector<double> job, floor, graderSide, fullGrading, pictureJob, throughput, throughputHtml;
   for (int i = 0; i < repetitions; ++i) {
     const auto measureFloor = [&] {
       floor.push_back(seconds([&] {
@@ -97,18 +111,24 @@ int main(int argc, char** argv) {
       if (judged.score.points != rubric.totalPoints) std::fprintf(stderr, "unexpected score %g\n", judged.score.points);
     }));
     fullGrading.push_back(job.back() + graderSide.back());
+    pictureJob.push_back(seconds([&] {
+      const sandbox::WorkerResult drawn = sandbox::performJob(context, pictures, [](const std::string&) {});
+      if (drawn.status != sandbox::WorkerStatus::Ok || drawn.pictures.size() != pictures.scenarios.size())
+        std::fprintf(stderr, "the picture job failed\n");
+    }));
   }
   const std::string classFolder = source + "/rubrics/examples/lab-3.2-fragment";
   std::size_t students = 0;
   for (const auto& entry : std::filesystem::directory_iterator(classFolder)) students += entry.is_directory() ? 1 : 0;
   const std::string out = "/tmp/fragment-bench-" + std::to_string(::getpid());
   for (int i = 0; i < std::max(3, repetitions / 3); ++i) {
-    std::filesystem::remove_all(out);
-    const double s = seconds([&] {
-      runProcess({GRADER_EXE, "grade", classFolder, "--rubric", rubricFile, "--workers", "2", "--no-html", "-q", "--out", out},
-                 true);
-    });
-    throughput.push_back(static_cast<double>(students) / s);
+    for (const bool html : {false, true}) {
+      std::filesystem::remove_all(out);
+      std::vector<std::string> command{GRADER_EXE, "grade", classFolder, "--rubric", rubricFile, "--workers", "2", "-q", "--out", out};
+      if (!html) command.push_back("--no-html");
+      const double s = seconds([&] { runProcess(command, true); });
+      (html ? throughputHtml : throughput).push_back(static_cast<double>(students) / s);
+    }
   }
   std::filesystem::remove_all(out);
 
@@ -121,6 +141,9 @@ int main(int argc, char** argv) {
   std::printf("  grader side (judgeOutputs)  %8.1f ms = %.2f of the floor\n", median(graderSide) * 1e3,
               median(graderSide) / floorMedian);
   std::printf("  full grading / floor        %8.2f   (goal <= 1.3)\n", median(fullGrading) / floorMedian);
-  std::printf("  class of %zu pairs on 2 workers: %.2f submissions/s\n", students, median(throughput));
+  std::printf("  picture job (3 x 256^2)     %8.1f ms = %.2f of the grading job\n", median(pictureJob) * 1e3,
+              median(pictureJob) / median(job));
+  std::printf("  class of %zu pairs on 2 workers: %.2f submissions/s --no-html, %.2f with the HTML reports (%.2f x the time)\n",
+              students, median(throughput), median(throughputHtml), median(throughput) / median(throughputHtml));
   return 0;
 }

@@ -12,6 +12,8 @@ namespace {
 constexpr std::size_t kScenarios = 6;
 constexpr std::size_t kPointsPerScenario = 1500;
 constexpr double kLargestRms = 0.05;
+constexpr double kNegligible = 0.02;    ///< a fitted material below -this is no material
+constexpr double kLeastDiffuse = 0.02;  ///< a lit material has some diffuse colour
 
 /// One point's term factors (the terms under a white material) and the student's colour there. The specular
 /// factor for an exponent n is specular * base^(n - 1): the model's highlight pow(base, n) times the light,
@@ -120,9 +122,16 @@ std::optional<Material> estimateConstantMaterial(const scene::HarnessScene& scen
   }
   for (Fit* f : {&fa, &fb})
     if (f->squaredError < bestFit.squaredError) bestFit = std::move(*f);
-  if (bestFit.values == 0 || std::sqrt(bestFit.squaredError / static_cast<double>(bestFit.values)) > kLargestRms)
-    return std::nullopt;
-  return bestFit.material;
+  const double rms = bestFit.values == 0 ? NAN : std::sqrt(bestFit.squaredError / static_cast<double>(bestFit.values));
+  if (!(rms <= kLargestRms)) return std::nullopt;
+  // A material, not any colour: no negative part, and a diffuse term (a black or flat colour is one too, and is
+  // no lit material: another mistake, which the localisation describes better).
+  const Material& m = bestFit.material;
+  for (const glm::dvec3& k : {m.ambient, m.diffuse, m.specular})
+    for (int c = 0; c < 3; ++c)
+      if (!std::isfinite(k[c]) || k[c] < -kNegligible) return std::nullopt;
+  if (std::max({m.diffuse.x, m.diffuse.y, m.diffuse.z}) < kLeastDiffuse) return std::nullopt;
+  return m;
 }
 
 }  // namespace grader::diagnose

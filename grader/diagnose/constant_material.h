@@ -17,7 +17,8 @@
 namespace grader::diagnose {
 
 /// The one material that best explains `student` (outputs per scenario of `scene`) under `correct`, or none
-/// when no single material comes close (the residual's RMS over 0.05) or an output is not finite.
+/// when no single material comes close (the residual's RMS over 0.05), an output is not finite, or what fits
+/// is no material (a negative part, no diffuse colour: a black or flat colour).
 std::optional<Material> estimateConstantMaterial(const scene::HarnessScene& scene, const std::vector<Scenario>& scenarios,
                                                  const std::vector<VertexOutputs>& student,
                                                  const model::ReferenceSettings& correct);

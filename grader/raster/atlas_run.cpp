@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <regex>
 
 #include <fmt/format.h>
 
@@ -79,20 +80,53 @@ AtlasSize atlasSize(const scene::HarnessScene& scene) {
 
 namespace {
 
-/// `source` with `insertion` after its #version line (after a "#version 330 core" of the harness's when it has
-/// none), and a #line that keeps the lines after it numbered as the student's.
+/// `source` with `insertion` after its #version line and the #extension lines that follow it (after a
+/// "#version 330 core" of the harness's when it has none), and a #line that keeps the lines after it numbered
+/// as the student's. Declarations may not come before an #extension directive.
 std::string afterVersion(const std::string& source, const std::string& insertion) {
   std::string text = source;
   const int version = run::versionDirectiveLine(text);
   if (version == 0) return "#version 330 core\n" + insertion + "#line 1\n" + text;
-  std::size_t at = 0;
-  for (int line = 1; line <= version; ++line) {
+  // The lines up to the version's, then every blank line, comment line or #extension after it up to the last
+  // #extension.
+  std::size_t at = 0, after = 0;
+  int line = 0, afterLine = version;
+  while (at < text.size()) {
     const std::size_t end = text.find('\n', at);
-    at = end == std::string::npos ? text.size() : end + 1;
+    const std::size_t next = end == std::string::npos ? text.size() : end + 1;
+    ++line;
+    const std::string content = text.substr(at, next - at);
+    const std::size_t first = content.find_first_not_of(" \t\r\n");
+    if (line <= version) {
+      after = next;
+    } else if (first != std::string::npos && content.compare(first, 10, "#extension") == 0) {
+      after = next, afterLine = line;
+    } else if (first != std::string::npos && content.compare(first, 2, "//") != 0) {
+      break;
+    }
+    at = next;
   }
-  if (at == text.size() && (text.empty() || text.back() != '\n')) text += '\n', at = text.size();
-  text.insert(at, insertion + "#line " + std::to_string(version + 1) + "\n");
+  if (after == text.size() && (text.empty() || text.back() != '\n')) text += '\n', after = text.size();
+  text.insert(after, insertion + "#line " + std::to_string(afterLine + 1) + "\n");
   return text;
+}
+
+/// `source` without its comments (each replaced by a space), for looking at its declarations.
+std::string withoutComments(const std::string& source) {
+  std::string out;
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    if (source.compare(i, 2, "//") == 0) {
+      while (i < source.size() && source[i] != '\n') ++i;
+      out += i < source.size() ? "\n" : " ";
+    } else if (source.compare(i, 2, "/*") == 0) {
+      const std::size_t end = source.find("*/", i + 2);
+      i = end == std::string::npos ? source.size() : end + 1;
+      out += ' ';
+    } else {
+      out += source[i];
+    }
+  }
+  return out;
 }
 
 bool identifierChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
@@ -102,7 +136,8 @@ bool identifierChar(char c) { return std::isalnum(static_cast<unsigned char>(c))
 std::string atlasFragmentShader(const std::string& studentSource) {
   static const std::string kBuiltIn = "gl_FragCoord";
   // A redeclaration (layout(origin_upper_left) in vec4 gl_FragCoord;) is left as it is.
-  if (studentSource.find("vec4 " + kBuiltIn) != std::string::npos) return run::withVersionDirective(studentSource);
+  static const std::regex kRedeclared(R"(vec4\s+gl_FragCoord\s*;)");
+  if (std::regex_search(withoutComments(studentSource), kRedeclared)) return run::withVersionDirective(studentSource);
   std::string text;
   bool reads = false;
   for (std::size_t at = 0; at < studentSource.size();) {
@@ -165,9 +200,11 @@ std::vector<InterfaceVariable> meantVaryings(const ShaderInterface& vertex) {
 run::ProgramBuildOutcome buildAtlasProgram(gl::GlBackend& backend, const std::string& vertexSource,
                                            const std::string& vertexFile, const std::string& fragmentSource,
                                            const std::string& fragmentFile, const bind::Binding& binding,
-                                           const std::vector<InterfaceVariable>& varyings) {
+                                           const std::vector<InterfaceVariable>& varyings, bool harnessFragCoord) {
   run::ProgramBuildOutcome outcome;
-  gl::ProgramSource source{atlasVertexShader(vertexSource), atlasFragmentShader(fragmentSource), {"grader_clip"}};
+  gl::ProgramSource source{atlasVertexShader(vertexSource),
+                           harnessFragCoord ? atlasFragmentShader(fragmentSource) : run::withVersionDirective(fragmentSource),
+                           {"grader_clip"}};
   for (const InterfaceVariable& v : varyings) source.capturedVaryings.push_back(v.name);
   const gl::ProgramBuild build = backend.buildProgram(source);
   if (build.program) {
@@ -272,6 +309,7 @@ Result<std::vector<VaryingFact>> varyingMeanings(gl::GlBackend& backend, const r
                                                  const std::vector<InterfaceVariable>& varyings,
                                                  const ShaderInterface& fragment) {
   std::vector<Meanings> left(varyings.size(), kPositions | kNormals);
+  std::vector<std::size_t> tested(varyings.size(), 0);  // corners each was held against: none means nothing is known
   for (std::size_t k = 0; k < varyings.size(); ++k)
     if (varyings[k].type == GlslType::Vec3) left[k] &= kPositions | kNormals;
   const AtlasSize atlas = atlasSize(scene);
@@ -288,10 +326,16 @@ Result<std::vector<VaryingFact>> varyingMeanings(gl::GlBackend& backend, const r
       const glm::dmat4 modelView = scenarios[s].view * model;
       const glm::dmat3 eyeNormal = glm::inverse(glm::transpose(glm::dmat3(modelView)));
       const glm::dmat3 worldNormal = glm::inverse(glm::transpose(glm::dmat3(model)));
-      for (std::size_t k = 0; k < varyings.size() && k + 1 < captured->varyings.size(); ++k) {
+      if (captured->varyings.size() != varyings.size() + 1)
+        return fail("the capture of the vertex shader's varyings has " + std::to_string(captured->varyings.size()) +
+                    " varyings, not " + std::to_string(varyings.size() + 1));
+      for (std::size_t k = 0; k < varyings.size(); ++k) {
         const gl::CapturedVarying& values = captured->varyings[k + 1];
         const auto n = static_cast<std::size_t>(values.components);
+        if (n < 3 || values.values.size() < mesh.triangles.size() * n)
+          return fail("the capture of " + varyings[k].name + " is short");
         for (std::size_t corner = 0; corner < mesh.triangles.size() && left[k] != 0; ++corner) {
+          ++tested[k];
           const glm::dvec3 p = mesh.positions[mesh.triangles[corner]], normal = mesh.normals[mesh.triangles[corner]];
           const float* at = &values.values[corner * n];
           const glm::dvec3 v(at[0], at[1], at[2]);
@@ -320,7 +364,7 @@ Result<std::vector<VaryingFact>> varyingMeanings(gl::GlBackend& backend, const r
     for (const VaryingMeaning m : {VaryingMeaning::EyePosition, VaryingMeaning::EyeNormal, VaryingMeaning::WorldPosition,
                                    VaryingMeaning::EyeNormalNoInverseTranspose, VaryingMeaning::WorldNormal,
                                    VaryingMeaning::ObjectPosition, VaryingMeaning::ObjectNormal})
-      if (left[k] & bit(m)) {
+      if (tested[k] > 0 && (left[k] & bit(m))) {
         fact.meaning = m;
         break;
       }

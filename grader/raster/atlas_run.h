@@ -55,12 +55,14 @@ inline constexpr std::size_t kMaxMeantVaryings = 8;
 std::vector<InterfaceVariable> meantVaryings(const ShaderInterface& vertex);
 
 /// Compiles and links the student's pair (vertex from `vertexFile`, fragment from `fragmentFile`) for the atlas,
-/// capturing `varyings` (meantVaryings()) too. The GL's errors are the student's, each in the file of the stage
-/// that has it.
+/// capturing `varyings` (meantVaryings()) too, the fragment shader's gl_FragCoord the harness's when
+/// `harnessFragCoord` (atlasFragmentShader). The GL's errors are the student's, each in the file of the stage
+/// that has it, when the pair fails without the harness's additions as well (the worker builds it again so).
 run::ProgramBuildOutcome buildAtlasProgram(gl::GlBackend& backend, const std::string& vertexSource,
                                            const std::string& vertexFile, const std::string& fragmentSource,
                                            const std::string& fragmentFile, const bind::Binding& binding,
-                                           const std::vector<InterfaceVariable>& varyings = {});
+                                           const std::vector<InterfaceVariable>& varyings = {},
+                                           bool harnessFragCoord = true);
 
 /// What each of `varyings` (the program's, from buildAtlasProgram) holds at the harness scene's vertices in
 /// every scenario: the vertex or the normal in eye, world or object space (the normal by its direction), or

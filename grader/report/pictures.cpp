@@ -138,14 +138,18 @@ PixelPictures drawPixelPictures(const scene::HarnessScene& harnessScene, const S
   // Each object's surface points, in pixel order; where[p] is pixel p's object and index among them.
   std::vector<std::vector<scene::SurfacePoint>> points(harnessScene.objects.size());
   std::vector<std::pair<int, std::size_t>> where(pixels, {-1, 0});
-  for (std::size_t p = 0; p < pixels; ++p) {
+  const bool sized = drawn.surface.size() == 4 * pixels && drawn.colour.size() == 3 * pixels;
+  for (std::size_t p = 0; sized && p < pixels; ++p) {
     const float* s = &drawn.surface[4 * p];
-    const auto object = static_cast<int>(std::lround(s[3]));
-    const double triangle = std::round(s[2]);
-    if (object < 0 || static_cast<std::size_t>(object) >= points.size() || triangle < 0.0) continue;
+    // What the surface pass wrote: an object of the scene and one of its triangles, else no surface.
+    if (!std::isfinite(s[0]) || !std::isfinite(s[1]) || !std::isfinite(s[2]) || !std::isfinite(s[3])) continue;
+    const double object = std::round(s[3]), triangle = std::round(s[2]);
+    if (object < 0.0 || object >= static_cast<double>(points.size())) continue;
+    const auto o = static_cast<std::size_t>(object);
+    if (triangle < 0.0 || triangle >= static_cast<double>(harnessScene.objects[o].mesh.triangles.size() / 3)) continue;
     const glm::dvec3 weights(1.0 - s[0] - s[1], s[0], s[1]);
-    where[p] = {object, points[static_cast<std::size_t>(object)].size()};
-    points[static_cast<std::size_t>(object)].push_back({static_cast<std::uint32_t>(triangle), weights});
+    where[p] = {static_cast<int>(o), points[o].size()};
+    points[o].push_back({static_cast<std::uint32_t>(triangle), weights});
   }
   const scene::HarnessScene samples = scene::samplesAt(harnessScene, points);
   const VertexOutputs expected = model::evaluateScenario(samples, scenario, reference);

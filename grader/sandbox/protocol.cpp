@@ -468,8 +468,10 @@ Result<WorkerResult> decodeResponse(std::string_view stream, const WorkerRequest
         for (const json& v : j.at("varyings")) {
           VaryingFact fact{v.at(0).get<std::string>(), v.at(1).get<int>(), VaryingMeaning::Other, v.at(3).get<bool>()};
           const std::string key = v.at(2).get<std::string>();
+          bool known = false;
           for (int m = 0; m <= static_cast<int>(VaryingMeaning::Other); ++m)
-            if (key == varyingMeaningKey(static_cast<VaryingMeaning>(m))) fact.meaning = static_cast<VaryingMeaning>(m);
+            if (key == varyingMeaningKey(static_cast<VaryingMeaning>(m))) fact.meaning = static_cast<VaryingMeaning>(m), known = true;
+          if (!known) throw std::runtime_error("unknown meaning of a varying: " + key);
           r.varyings.push_back(std::move(fact));
         }
         result = std::move(r);
@@ -481,6 +483,11 @@ Result<WorkerResult> decodeResponse(std::string_view stream, const WorkerRequest
     }
   }
   if (!result) return fail("worker response has no result");
+  // A picture job answers with pictures, a grading job with outputs: never the other's frame.
+  if (request.pictureBinding ? outputs.has_value() : pictures.has_value())
+    return fail(request.pictureBinding ? "a picture job's response holds outputs" : "a grading job's response holds pictures");
+  if (request.pictureBinding && (request.pictureSize < 1 || request.pictureSize > kMaxPictureSize))
+    return fail("the picture size asked for is out of range");
   if (result->status == WorkerStatus::Ok && request.pictureBinding) {
     const auto size = static_cast<std::size_t>(request.pictureSize);
     const std::size_t perPicture = size * size * 7;

@@ -218,10 +218,11 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
       perFragment ? raster::buildAtlasProgram(gl, validated.vertexText, request.displayPath, validated.fragmentText,
                                               request.fragmentDisplayPath, binding, validated.varyings)
                   : run::buildHarnessProgram(gl, validated.vertexText, request.displayPath, binding);
-  if (perFragment && !build.program && !validated.varyings.empty()) {
-    // Capturing the varyings is the grader's idea: a pair the GL links without it is not the student's error.
+  if (perFragment && !build.program) {
+    // Capturing the varyings and the harness's gl_FragCoord are the grader's ideas: a pair the GL links without
+    // them is not the student's error (and its errors are about the student's text alone).
     build = raster::buildAtlasProgram(gl, validated.vertexText, request.displayPath, validated.fragmentText,
-                                      request.fragmentDisplayPath, binding);
+                                      request.fragmentDisplayPath, binding, {}, false);
     validated.varyings.clear();
   }
   if (!build.program) {

@@ -99,7 +99,7 @@ HarnessScene samplesAt(const HarnessScene& scene, const std::vector<std::vector<
     HarnessObject sampled{object.name, {}, object.model, object.material};
     if (o < points.size()) {
       for (const SurfacePoint& point : points[o])
-        if (point.triangle * 3 + 2 < object.mesh.triangles.size())
+        if (point.triangle < object.mesh.triangles.size() / 3)
           addSample(sampled.mesh, cornersOf(object.mesh, point.triangle), point.weights);
     }
     samples.objects.push_back(std::move(sampled));

@@ -40,7 +40,8 @@ struct SurfacePoint {
   glm::dvec3 weights{1.0 / 3.0};
 };
 /// A scene of samples of `scene` at given points: points[o] are object o's (a picture's pixels), in order.
-/// Points of a triangle the mesh does not have are left out.
+/// Points of a triangle the mesh does not have are left out (so a caller that maps points to samples by their
+/// order passes valid triangles only).
 HarnessScene samplesAt(const HarnessScene& scene, const std::vector<std::vector<SurfacePoint>>& points);
 
 }  // namespace grader::scene

@@ -119,6 +119,14 @@ TEST_F(FaultMatchingTest, TheObjectsOwnMaterialsAreNotOneConstantMaterial) {
   EXPECT_FALSE(estimateConstantMaterial(scene, scenarios, studentWith({}), correct));
   EXPECT_FALSE(estimateConstantMaterial(scene, scenarios, studentWith({FaultId::NoAmbient}), correct));
   EXPECT_FALSE(diagnose({FaultId::NoAmbient}).constantMaterial);
+  // Black, or one flat colour: no lit material.
+  for (const glm::dvec3 flat : {glm::dvec3(0.0), glm::dvec3(0.6, 0.3, 0.1)}) {
+    std::vector<VertexOutputs> student = studentWith({});
+    for (VertexOutputs& o : student)
+      for (glm::dvec3& c : o.colour) c = flat;
+    EXPECT_FALSE(estimateConstantMaterial(scene, scenarios, student, correct)) << flat.x;
+    EXPECT_FALSE(matchFaults(scene, scenarios, student, correct, rubric.tolerances).constantMaterial) << flat.x;
+  }
 }
 
 TEST_F(FaultMatchingTest, ALambertRubricDoesNotTrySpecularFaults) {

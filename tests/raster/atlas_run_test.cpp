@@ -253,10 +253,33 @@ TEST(AtlasFragmentShader, GlFragCoordIsTheHarnesssOnlyWhereTheShaderReadsIt) {
   EXPECT_THAT(wrapped, testing::HasSubstr("c = vec4(grader_FragCoord().z, my_gl_FragCoord, 0.0, 1.0);"));
   EXPECT_THAT(wrapped, testing::HasSubstr("in vec4 grader_clip;"));
   EXPECT_THAT(wrapped, testing::HasSubstr("#line 2\nout vec4 c;"));  // the student's line numbers
-  // A redeclaration of gl_FragCoord is left alone.
-  const std::string redeclared = "#version 330 core\nlayout(origin_upper_left) in vec4 gl_FragCoord;\nout vec4 c;\n"
+  // A redeclaration of gl_FragCoord is left alone, however it is spaced; one in a comment is none.
+  const std::string redeclared = "#version 330 core\nlayout(origin_upper_left) in vec4\t gl_FragCoord ;\nout vec4 c;\n"
                                  "void main() { c = gl_FragCoord; }\n";
   EXPECT_EQ(atlasFragmentShader(redeclared), redeclared);
+  const std::string commented = "#version 330 core\n// in vec4 gl_FragCoord;\nout vec4 c;\nvoid main() { c = gl_FragCoord; }\n";
+  EXPECT_THAT(atlasFragmentShader(commented), testing::HasSubstr("c = grader_FragCoord();"));
+}
+
+TEST_F(AtlasRun, AFragmentShaderWithExtensionsThatReadsGlFragCoordLinksAndKeepsItsLineNumbers) {
+  const std::string vertex = "#version 330 core\nin vec3 vertex;\nvoid main() { gl_Position = vec4(vertex, 1.0); }\n";
+  const std::string fragment = "#version 330 core\n// depth\n#extension GL_ARB_explicit_attrib_location : enable\n\n"
+                               "layout(location = 0) out vec4 c;\nvoid main() { c = vec4(gl_FragCoord.zzz, 1.0); }\n";
+  bind::Binding binding;  // every role absent: only the link matters here
+  for (const rubric::Role role : rubric::allRoles())
+    binding.roles.push_back({role, bind::BindingKind::Absent, "", GlslType::Other, true, {}, 0, {}, {}});
+  const run::ProgramBuildOutcome built = buildAtlasProgram(*backend_, vertex, "a.vert", fragment, "a.frag", binding);
+  ASSERT_TRUE(built.program) << (built.diagnostics.empty() ? "" : built.diagnostics.front().message);
+  backend_->releaseProgram(built.program->id);
+  EXPECT_THAT(atlasFragmentShader(fragment), testing::HasSubstr("enable\n// The grader's gl_FragCoord"));
+  // An error the GL sees on line 6 is on line 6.
+  std::string wrong = fragment;
+  wrong.replace(wrong.find("1.0); }"), 3, "nope");
+  const run::ProgramBuildOutcome rejected = buildAtlasProgram(*backend_, vertex, "a.vert", wrong, "a.frag", binding);
+  ASSERT_FALSE(rejected.program);
+  ASSERT_FALSE(rejected.diagnostics.empty());
+  EXPECT_EQ(rejected.diagnostics.front().where.file, "a.frag");
+  EXPECT_EQ(rejected.diagnostics.front().where.line, 6);
 }
 
 TEST_F(AtlasRun, AGlErrorInTheVertexShaderIsAtTheStudentsLine) {

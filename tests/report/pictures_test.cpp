@@ -101,33 +101,36 @@ TEST_F(PicturesTest, NonFiniteColoursShowInMagentaAndBadPositionsAreLeftOut) {
 }
 
 TEST_F(PicturesTest, PerPixelPicturesShowTheReferenceAtTheSurfacePointsTheGlDrew) {
-  // A 2 x 2 picture as a picture job returns it: pixel 0 on the floor, pixel 1 on the sphere with a NaN
-  // colour, pixels 2 and 3 on no surface (one of them a fragment the shader discarded).
+  // A 2 x 2 picture as a picture job returns it: pixel 0 names a triangle the floor does not have (no surface),
+  // pixel 1 is on the floor, pixel 2 on the sphere with a NaN colour, pixel 3 on no surface (a fragment the
+  // shader discarded: the colour buffer holds something else).
   const rubric::Rubric fragment = *rubric::loadRubricFile(std::string(GRADER_SOURCE_DIR) + "/rubrics/lab-3.2-fragment.toml");
   const model::ReferenceSettings reference = rubric::referenceSettings(fragment, {});
-  const std::size_t floor = 3, sphere = 0;
+  const float floor = 3.0f, sphere = 0.0f;
+  ASSERT_EQ(scene.objects[3].name, "floor");
   PixelPicture drawn{"base", 2, {}, {}};
-  drawn.colour = {0.3f, 0.2f, 0.1f, std::nanf(""), 0.0f, 0.0f, kPictureBackground[0], kPictureBackground[1],
-                  kPictureBackground[2], 0.9f, 0.9f, 0.9f};
-  drawn.surface = {0.25f, 0.25f, 3.0f, static_cast<float>(floor), 0.5f, 0.1f, 7.0f, static_cast<float>(sphere),
-                   0.0f, 0.0f, -1.0f, -1.0f, 0.0f, 0.0f, -1.0f, -1.0f};
-  ASSERT_EQ(scene.objects[floor].name, "floor");
+  drawn.colour = {0.9f, 0.9f, 0.9f, 0.3f, 0.2f, 0.1f, std::nanf(""), 0.0f, 0.0f, 0.9f, 0.9f, 0.9f};
+  drawn.surface = {0.25f, 0.25f, 1e6f, floor, 0.25f, 0.25f, 3.0f, floor, 0.5f, 0.1f, 7.0f, sphere, 0.0f, 0.0f, -1.0f, -1.0f};
   const PixelPictures both = drawPixelPictures(scene, scenarios[base], reference, drawn);
   ASSERT_EQ(both.student.rgb.size(), 12u);
   // The floor's point: the student's colour as they wrote it; the reference the model's at that very point.
-  EXPECT_FLOAT_EQ(both.student.rgb[0], 0.3f);
+  EXPECT_FLOAT_EQ(both.student.rgb[3], 0.3f);
   const scene::HarnessScene point = scene::samplesAt(scene, {{}, {}, {}, {{3, {0.5, 0.25, 0.25}}}});
   const glm::dvec3 expected = glm::clamp(model::evaluateScenario(point, scenarios[base], reference).colour[0], 0.0, 1.0);
-  EXPECT_NEAR(both.reference.rgb[0], expected.x, 1e-6);
-  EXPECT_NEAR(both.reference.rgb[2], expected.z, 1e-6);
+  EXPECT_NEAR(both.reference.rgb[3], expected.x, 1e-6);
+  EXPECT_NEAR(both.reference.rgb[5], expected.z, 1e-6);
   // NaN in magenta; no surface: the background in both, whatever the colour buffer held.
-  EXPECT_EQ(both.student.rgb[3], kNonFiniteColour[0]);
-  EXPECT_EQ(both.student.rgb[4], kNonFiniteColour[1]);
-  EXPECT_GT(both.reference.rgb[3] + both.reference.rgb[4] + both.reference.rgb[5], 0.0f);
-  for (std::size_t i = 6; i < 12; ++i) {
+  EXPECT_EQ(both.student.rgb[6], kNonFiniteColour[0]);
+  EXPECT_EQ(both.student.rgb[7], kNonFiniteColour[1]);
+  EXPECT_GT(both.reference.rgb[6] + both.reference.rgb[7] + both.reference.rgb[8], 0.0f);
+  for (const std::size_t i : {0u, 1u, 2u, 9u, 10u, 11u}) {
     EXPECT_EQ(both.student.rgb[i], kPictureBackground[i % 3]) << i;
     EXPECT_EQ(both.reference.rgb[i], kPictureBackground[i % 3]) << i;
   }
+  // A picture of the wrong size is the background, not a crash.
+  drawn.surface.pop_back();
+  const PixelPictures broken = drawPixelPictures(scene, scenarios[base], reference, drawn);
+  EXPECT_EQ(broken.reference.rgb[3], kPictureBackground[0]);
 }
 
 TEST_F(PicturesTest, APictureJobThatFailsLeavesTheGradeAndSaysWhyThereAreNoPictures) {

@@ -113,6 +113,19 @@ TEST(Protocol, TruncatedOrMissizedResponsesAreErrorsThatKeepTheLastStage) {
   EXPECT_FALSE(decodeResponse(encodeFrame(FrameKind::Stage, "validate"), requestOf(1), 2, stage).ok());
 }
 
+TEST(Protocol, AVaryingOfUnknownMeaningIsAMalformedResult) {
+  std::string result = encodeResult(sampleResult());
+  const std::size_t at = result.find("world-normal");
+  ASSERT_NE(at, std::string::npos);
+  result.replace(at, 12, "world-normaX");
+  const std::string response = encodeFrame(FrameKind::Outputs, encodeOutputs(sampleResult().outputs)) +
+                               encodeFrame(FrameKind::Result, result);
+  std::string stage;
+  const Result<WorkerResult> back = decodeResponse(response, requestOf(1), 2, stage);
+  ASSERT_FALSE(back.ok());
+  EXPECT_THAT(back.diagnostics()[0].message, HasSubstr("unknown meaning"));
+}
+
 TEST(Protocol, PictureJobsRoundTrip) {
   // A picture job: the graded result's binding travels in the request; the answer is two pictures of 2x2 pixels.
   WorkerRequest request = requestOf(2);
@@ -142,7 +155,9 @@ TEST(Protocol, PictureJobsRoundTrip) {
   EXPECT_EQ(back->pictures[1].colour[11], 111.0f);
   EXPECT_EQ(back->pictures[1].surface[15], -115.0f);
   EXPECT_EQ(back->pictures[0].surface[0], 0.0f);
-  // Missized pictures are the worker's failure.
+  // Missized pictures, or a frame of the other kind of job, are the worker's failure.
+  EXPECT_FALSE(decodeResponse(response, requestOf(2), 2, stage).ok());
+  EXPECT_FALSE(decodeResponse(responseOf(sampleResult()), request, 2, stage).ok());
   request.pictureSize = 3;
   EXPECT_FALSE(decodeResponse(response, request, 2, stage).ok());
   request.pictureSize = 0;
