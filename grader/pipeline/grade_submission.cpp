@@ -193,8 +193,8 @@ Diagnostics varyingNotes(const std::vector<VaryingFact>& varyings, const std::st
   }
   if (!right.empty())
     notes.insert(notes.begin(), {Severity::Note, {vertexFile, 0, 0},
-                                 "your vertex shader hands the fragment shader, right at every vertex in every "
-                                 "scenario: " + right,
+                                 "your vertex shader hands the fragment shader, right at every vertex of the scenes "
+                                 "tried: " + right,
                                  ""});
   return notes;
 }

@@ -281,6 +281,7 @@ namespace {
 
 /// The meanings a varying may have, as a set of bits.
 using Meanings = unsigned;
+constexpr std::size_t kModelScenarios = 3;
 constexpr Meanings bit(VaryingMeaning m) { return 1u << static_cast<unsigned>(m); }
 constexpr Meanings kPositions = bit(VaryingMeaning::EyePosition) | bit(VaryingMeaning::WorldPosition) |
                                 bit(VaryingMeaning::ObjectPosition);
@@ -301,6 +302,21 @@ bool sameDirection(const glm::dvec3& a, const glm::dvec3& b) {
   return glm::dot(a, b) / (la * lb) >= 1.0 - 1e-5;
 }
 
+/// The scenarios that tell the meanings apart, a few of them (each costs a capture per object): the first (its
+/// view is not the identity, nor are the objects' TG), the model scenarios (an uneven scale tells the normal with
+/// and without the inverse transpose apart), and two more spread over the rest (other cameras).
+std::vector<Scenario> tellingScenarios(const std::vector<Scenario>& scenarios) {
+  std::vector<Scenario> telling;
+  std::size_t models = 0;
+  for (std::size_t s = 0; s < scenarios.size(); ++s) {
+    const std::vector<std::string>& tags = scenarios[s].tags;
+    const bool model = std::find(tags.begin(), tags.end(), "model") != tags.end() && models < kModelScenarios;
+    models += model ? 1 : 0;
+    if (model || s == 0 || s == scenarios.size() / 3 || s == 2 * scenarios.size() / 3) telling.push_back(scenarios[s]);
+  }
+  return telling;
+}
+
 }  // namespace
 
 Result<std::vector<VaryingFact>> varyingMeanings(gl::GlBackend& backend, const run::BuiltProgram& program,
@@ -313,8 +329,9 @@ Result<std::vector<VaryingFact>> varyingMeanings(gl::GlBackend& backend, const r
   for (std::size_t k = 0; k < varyings.size(); ++k)
     if (varyings[k].type == GlslType::Vec3) left[k] &= kPositions | kNormals;
   const AtlasSize atlas = atlasSize(scene);
-  const std::vector<std::vector<gl::DrawBatch>> indexed = run::harnessDrawBatches(binding, scene, scenarios, lightSpace);
-  for (std::size_t s = 0; s < scenarios.size(); ++s) {
+  const std::vector<Scenario> telling = tellingScenarios(scenarios);
+  const std::vector<std::vector<gl::DrawBatch>> indexed = run::harnessDrawBatches(binding, scene, telling, lightSpace);
+  for (std::size_t s = 0; s < telling.size(); ++s) {
     std::size_t firstCell = 0;
     for (std::size_t o = 0; o < indexed[s].size(); ++o) {
       const scene::Mesh& mesh = scene.objects[o].mesh;
@@ -322,8 +339,8 @@ Result<std::vector<VaryingFact>> varyingMeanings(gl::GlBackend& backend, const r
       Result<gl::Capture> captured = backend.capture(program.id, unrolled(indexed[s][o], firstCell, legs, atlas));
       firstCell += triangleCount(mesh);
       if (!captured) return captured.failure();
-      const glm::dmat4 model = scenarios[s].objects[o].model;
-      const glm::dmat4 modelView = scenarios[s].view * model;
+      const glm::dmat4 model = telling[s].objects[o].model;
+      const glm::dmat4 modelView = telling[s].view * model;
       const glm::dmat3 eyeNormal = glm::inverse(glm::transpose(glm::dmat3(modelView)));
       const glm::dmat3 worldNormal = glm::inverse(glm::transpose(glm::dmat3(model)));
       if (captured->varyings.size() != varyings.size() + 1)

@@ -65,7 +65,8 @@ run::ProgramBuildOutcome buildAtlasProgram(gl::GlBackend& backend, const std::st
                                            bool harnessFragCoord = true);
 
 /// What each of `varyings` (the program's, from buildAtlasProgram) holds at the harness scene's vertices in
-/// every scenario: the vertex or the normal in eye, world or object space (the normal by its direction), or
+/// the scenarios that tell it (the first, the model scenarios, two other cameras; each costs a capture per
+/// object): the vertex or the normal in eye, world or object space (the normal by its direction), or
 /// none of them. `fragment` is the fragment shader's interface (which of them it reads). Fails with the GL's
 /// error.
 Result<std::vector<VaryingFact>> varyingMeanings(gl::GlBackend& backend, const run::BuiltProgram& program,
