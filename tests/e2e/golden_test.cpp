@@ -134,7 +134,7 @@ TEST(GoldenSanity, EachSampleLivesWithTheRubricItIsGradedWith) {
     }
     ++count;
   }
-  EXPECT_EQ(count, 52u);
+  EXPECT_EQ(count, 53u);
 }
 
 /// What the goldens must say, whatever they were rewritten to: a guard against updating them blindly.
@@ -181,6 +181,7 @@ TEST(GoldenSanity, CorrectSamplesGetFullMarksAndFaultySamplesLoseTheRightCriteri
            // normal, the vertex shader's L or its lighting).
            std::tuple{"frag-normal-not-renormalised", "colour", "normal-not-renormalised:40"},
            std::tuple{"frag-l-interpolated", "colour", "l-interpolated:34"},
+           std::tuple{"frag-l-interpolated-not-renormalised", "colour", "l-interpolated-not-renormalised:34"},
            std::tuple{"frag-gouraud", "colour", "lighting-per-vertex:24"},
            std::tuple{"frag-materials-constant", "colour", "materials-constant:23"},
            std::tuple{"frag-light-not-in-eye-space", "colour", "light-not-in-eye-space:41"},
