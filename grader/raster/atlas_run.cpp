@@ -207,20 +207,22 @@ run::ProgramBuildOutcome buildAtlasProgram(gl::GlBackend& backend, const std::st
                            {"grader_clip"}};
   for (const InterfaceVariable& v : varyings) source.capturedVaryings.push_back(v.name);
   const gl::ProgramBuild build = backend.buildProgram(source);
-  if (build.program) {
-    outcome.program = run::BuiltProgram{*build.program, fragmentOutputs(binding)};
-    return outcome;
-  }
-  outcome.diagnostics = glsl::parseMesaLog(build.vertexLog, vertexFile);
+  if (build.program) outcome.program = run::BuiltProgram{*build.program, fragmentOutputs(binding)};
+  else outcome.diagnostics = pairRejected(build, vertexFile, fragmentFile);
+  return outcome;
+}
+
+Diagnostics pairRejected(const gl::ProgramBuild& build, const std::string& vertexFile, const std::string& fragmentFile) {
+  Diagnostics diagnostics = glsl::parseMesaLog(build.vertexLog, vertexFile);
   const Diagnostics fragment = glsl::parseMesaLog(build.fragmentLog, fragmentFile);
-  outcome.diagnostics.insert(outcome.diagnostics.end(), fragment.begin(), fragment.end());
+  diagnostics.insert(diagnostics.end(), fragment.begin(), fragment.end());
   // Link errors are between the stages (a varying one reads and the other never writes): the fragment
   // shader's side, where the value is missing.
   const Diagnostics link = glsl::parseMesaLog(build.linkLog, fragmentFile);
-  outcome.diagnostics.insert(outcome.diagnostics.end(), link.begin(), link.end());
-  if (outcome.diagnostics.empty())
-    outcome.diagnostics.push_back({Severity::Error, {fragmentFile, 0, 0}, "the GL rejected the shader pair", ""});
-  return outcome;
+  diagnostics.insert(diagnostics.end(), link.begin(), link.end());
+  if (diagnostics.empty())
+    diagnostics.push_back({Severity::Error, {fragmentFile, 0, 0}, "the GL rejected the shader pair", ""});
+  return diagnostics;
 }
 
 Result<std::vector<run::CapturedScenario>> captureScenarios(gl::GlBackend& backend, const run::BuiltProgram& program,

@@ -64,6 +64,10 @@ run::ProgramBuildOutcome buildAtlasProgram(gl::GlBackend& backend, const std::st
                                            const std::vector<InterfaceVariable>& varyings = {},
                                            bool harnessFragCoord = true);
 
+/// The GL's reasons for rejecting a student's pair, each in the file of the stage that has it (link errors in
+/// the fragment shader's).
+Diagnostics pairRejected(const gl::ProgramBuild& build, const std::string& vertexFile, const std::string& fragmentFile);
+
 /// What each of `varyings` (the program's, from buildAtlasProgram) holds at the harness scene's vertices in
 /// the scenarios that tell it (the first, the model scenarios, two other cameras; each costs a capture per
 /// object): the vertex or the normal in eye, world or object space (the normal by its direction), or

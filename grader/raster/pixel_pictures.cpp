@@ -1,6 +1,6 @@
 #include "grader/raster/pixel_pictures.h"
 
-#include "grader/glsl/info_log.h"
+#include "grader/raster/atlas_run.h"
 
 namespace grader::raster {
 
@@ -36,17 +36,8 @@ run::ProgramBuildOutcome buildPictureProgram(gl::GlBackend& backend, const std::
   run::ProgramBuildOutcome outcome;
   const gl::ProgramBuild build = backend.buildProgram(
       {run::withVersionDirective(vertexSource), run::withVersionDirective(fragmentSource), {"gl_Position"}});
-  if (build.program) {
-    outcome.program = run::BuiltProgram{*build.program, {}};
-    return outcome;
-  }
-  outcome.diagnostics = glsl::parseMesaLog(build.vertexLog, vertexFile);
-  const Diagnostics fragment = glsl::parseMesaLog(build.fragmentLog, fragmentFile);
-  outcome.diagnostics.insert(outcome.diagnostics.end(), fragment.begin(), fragment.end());
-  const Diagnostics link = glsl::parseMesaLog(build.linkLog, fragmentFile);
-  outcome.diagnostics.insert(outcome.diagnostics.end(), link.begin(), link.end());
-  if (outcome.diagnostics.empty())
-    outcome.diagnostics.push_back({Severity::Error, {fragmentFile, 0, 0}, "the GL rejected the shader pair", ""});
+  if (build.program) outcome.program = run::BuiltProgram{*build.program, {}};
+  else outcome.diagnostics = pairRejected(build, vertexFile, fragmentFile);
   return outcome;
 }
 

@@ -45,15 +45,27 @@ class AtlasRun : public testing::Test {
     glslang_.reset();
   }
 
+  /// A pair validated by glslang and bound by name, as the worker does it.
+  struct BoundPair {
+    glsl::Validation vertex, fragment;
+    Result<bind::Binding> binding;
+  };
+  BoundPair bindPair(const std::string& vertexPath, const std::string& vertex, const std::string& fragmentPath,
+                     const std::string& fragment) {
+    glsl::Validation v = glsl::validateShader(*glslang_, {vertexPath, vertex}, glsl::ShaderStage::Vertex);
+    glsl::Validation f = glsl::validateShader(*glslang_, {fragmentPath, fragment}, glsl::ShaderStage::Fragment);
+    EXPECT_TRUE(v.compiled && f.compiled);
+    Result<bind::Binding> bound = bind::bindInterface(bind::pairInterface(v.interface, f.interface, fragmentPath), rubric.roles, vertexPath);
+    EXPECT_TRUE(bound.ok());
+    return {std::move(v), std::move(f), std::move(bound)};
+  }
+
   /// The outputs of the pair at the samples in `toRun`, with the pair's binding by name.
   std::vector<VertexOutputs> runPair(const std::string& vertexPath, const std::string& fragmentPath,
                                      const std::vector<Scenario>& toRun) {
     const std::string vertex = readSource(vertexPath), fragment = readSource(fragmentPath);
-    const glsl::Validation v = glsl::validateShader(*glslang_, {vertexPath, vertex}, glsl::ShaderStage::Vertex);
-    const glsl::Validation f = glsl::validateShader(*glslang_, {fragmentPath, fragment}, glsl::ShaderStage::Fragment);
-    EXPECT_TRUE(v.compiled && f.compiled);
-    Result<bind::Binding> bound = bind::bindInterface(bind::pairInterface(v.interface, f.interface, fragmentPath), rubric.roles, vertexPath);
-    EXPECT_TRUE(bound.ok());
+    const BoundPair pair = bindPair(vertexPath, vertex, fragmentPath, fragment);
+    const Result<bind::Binding>& bound = pair.binding;
     if (!bound.ok()) return {};
     const run::ProgramBuildOutcome build = buildAtlasProgram(*backend_, vertex, vertexPath, fragment, fragmentPath, *bound);
     EXPECT_TRUE(build.program) << (build.diagnostics.empty() ? "" : build.diagnostics.front().message);
@@ -77,19 +89,17 @@ class AtlasRun : public testing::Test {
       if (at == std::string::npos) return {};
       vertex.replace(at, from.size(), to);
     }
-    const glsl::Validation v = glsl::validateShader(*glslang_, {vertexPath, vertex}, glsl::ShaderStage::Vertex);
-    const glsl::Validation f = glsl::validateShader(*glslang_, {fragmentPath, fragment}, glsl::ShaderStage::Fragment);
-    EXPECT_TRUE(v.compiled && f.compiled);
-    Result<bind::Binding> bound = bind::bindInterface(bind::pairInterface(v.interface, f.interface, fragmentPath), rubric.roles, vertexPath);
-    EXPECT_TRUE(bound.ok());
+    const BoundPair pair = bindPair(vertexPath, vertex, fragmentPath, fragment);
+    const Result<bind::Binding>& bound = pair.binding;
     if (!bound.ok()) return {};
-    const std::vector<InterfaceVariable> varyings = meantVaryings(v.interface);
+    const std::vector<InterfaceVariable> varyings = meantVaryings(pair.vertex.interface);
     const run::ProgramBuildOutcome build =
         buildAtlasProgram(*backend_, vertex, vertexPath, fragment, fragmentPath, *bound, varyings);
     EXPECT_TRUE(build.program);
     if (!build.program) return {};
     Result<std::vector<VaryingFact>> facts =
-        varyingMeanings(*backend_, *build.program, *bound, scene, scenarios, LightSpace::World, varyings, f.interface);
+        varyingMeanings(*backend_, *build.program, *bound, scene, scenarios, LightSpace::World, varyings,
+                        pair.fragment.interface);
     backend_->releaseProgram(build.program->id);
     EXPECT_TRUE(facts.ok());
     std::map<std::string, VaryingMeaning> out;
@@ -158,9 +168,8 @@ TEST_F(AtlasRun, PicturesPerPixelCoverWhatTheStudentsDrawCoversAndAgreeWithTheMo
   // those points is the pair's colour (so a heat map shows the shaders' difference alone).
   const std::string vertexPath = "reference/phong-fragment.vert", fragmentPath = "reference/phong-fragment.frag";
   const std::string vertex = readSource(vertexPath), fragment = readSource(fragmentPath);
-  const glsl::Validation v = glsl::validateShader(*glslang_, {vertexPath, vertex}, glsl::ShaderStage::Vertex);
-  const glsl::Validation f = glsl::validateShader(*glslang_, {fragmentPath, fragment}, glsl::ShaderStage::Fragment);
-  Result<bind::Binding> bound = bind::bindInterface(bind::pairInterface(v.interface, f.interface, fragmentPath), rubric.roles, vertexPath);
+  const BoundPair pair = bindPair(vertexPath, vertex, fragmentPath, fragment);
+  const Result<bind::Binding>& bound = pair.binding;
   ASSERT_TRUE(bound.ok());
   const run::ProgramBuildOutcome build = buildPictureProgram(*backend_, vertex, vertexPath, fragment, fragmentPath);
   ASSERT_TRUE(build.program);

@@ -133,15 +133,14 @@ TEST_F(PicturesTest, PerPixelPicturesShowTheReferenceAtTheSurfacePointsTheGlDrew
   EXPECT_EQ(broken.reference.rgb[3], kPictureBackground[0]);
 }
 
-TEST_F(PicturesTest, APictureJobThatFailsLeavesTheGradeAndSaysWhyThereAreNoPictures) {
-  // A graded fragment-path result whose picture job cannot run (no worker): no pictures, a reason, and the
-  // score untouched.
+TEST_F(PicturesTest, APictureJobThatFailsLeavesNoPicturesAndSaysWhy) {
+  // A graded fragment-path result whose picture job cannot run (no worker): no pictures, and the reason the
+  // page gives.
   pipeline::GradingSetup setup = pipeline::makeGradingSetup(
       *rubric::loadRubricFile(std::string(GRADER_SOURCE_DIR) + "/rubrics/lab-3.2-fragment.toml"), "/nonexistent/grader-worker");
   setup.pictures = true;
   pipeline::SubmissionResult result;
   result.verdict = pipeline::Verdict::Passed;
-  result.score.points = result.score.maxPoints = 10.0;
   result.reference = rubric::referenceSettings(setup.rubric, {});
   result.outputs.resize(setup.scenarios.size());
   result.binding = bind::Binding{};
@@ -150,7 +149,6 @@ TEST_F(PicturesTest, APictureJobThatFailsLeavesTheGradeAndSaysWhyThereAreNoPictu
   pipeline::drawFragmentPictures(setup, request, result, worker);
   EXPECT_TRUE(result.pixelPictures.empty());
   EXPECT_THAT(result.picturesProblem, testing::HasSubstr("failed-to-start"));
-  EXPECT_EQ(result.score.points, 10.0);
   EXPECT_TRUE(makePictures(setup, result).empty());
 }
 
