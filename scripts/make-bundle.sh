@@ -5,7 +5,8 @@
 #   shader-grader/bin/grader, bin/grader-worker   static launchers (scripts/bundle/launcher.cpp): they start
 #                                                 libexec/<name> through the bundled dynamic loader with
 #                                                 --library-path lib, so only the bundle's libraries load
-#   shader-grader/libexec/grader, grader-worker   the executables, as built
+#   shader-grader/libexec/grader, grader-worker   the executables, as built, and grader_image.so, the
+#                                                 pictures' module grader loads for report.html
 #   shader-grader/lib/                            every shared library they load (ldd's closure: glibc and
 #                                                 the loader, libstdc++, OSMesa with llvmpipe and LLVM,
 #                                                 glslang, OpenImageIO and its ~250 libraries, libarchive...),
@@ -31,12 +32,13 @@ case "$out" in /*) ;; *) out="$PWD/$out" ;; esac
 
 if [ -z "$build_dir" ]; then
   build_dir="$repo/build/default"
-  if [ ! -x "$build_dir/grader/app/grader" ] || [ ! -x "$build_dir/grader/app/grader-worker" ]; then
+  if [ ! -x "$build_dir/grader/app/grader" ] || [ ! -x "$build_dir/grader/app/grader-worker" ] ||
+     [ ! -f "$build_dir/grader/app/grader_image.so" ]; then
     (cd "$repo" && cmake --preset default >/dev/null && cmake --build --preset default --target grader grader-worker)
   fi
 fi
-for exe in grader grader-worker; do
-  [ -x "$build_dir/grader/app/$exe" ] || { echo "make-bundle: no $build_dir/grader/app/$exe: build it first" >&2; exit 2; }
+for exe in grader grader-worker grader_image.so; do
+  [ -e "$build_dir/grader/app/$exe" ] || { echo "make-bundle: no $build_dir/grader/app/$exe: build it first" >&2; exit 2; }
 done
 
 staging="$(mktemp -d)"
@@ -44,12 +46,13 @@ trap 'rm -rf "$staging"' EXIT
 root="$staging/shader-grader"
 mkdir -p "$root/bin" "$root/libexec" "$root/lib" "$root/share/doc"
 
-cp "$build_dir/grader/app/grader" "$build_dir/grader/app/grader-worker" "$root/libexec/"
-strip --strip-unneeded "$root/libexec/grader" "$root/libexec/grader-worker"
+cp "$build_dir/grader/app/grader" "$build_dir/grader/app/grader-worker" "$build_dir/grader/app/grader_image.so" \
+  "$root/libexec/"
+strip --strip-unneeded "$root/libexec/grader" "$root/libexec/grader-worker" "$root/libexec/grader_image.so"
 
-# The libraries: every path ldd resolves for either executable, under the name the executable asks for.
+# The libraries: every path ldd resolves for the executables and the module, under the name each asks for.
 declare -A sources=()
-for exe in "$root/libexec/grader" "$root/libexec/grader-worker"; do
+for exe in "$root/libexec/grader" "$root/libexec/grader-worker" "$root/libexec/grader_image.so"; do
   if ldd "$exe" | grep -q "not found"; then
     echo "make-bundle: a library of $exe is missing:" >&2
     ldd "$exe" | grep "not found" >&2

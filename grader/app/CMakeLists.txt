@@ -3,6 +3,8 @@ add_executable(grader main.cpp common.cpp progress.cpp check_command.cpp grade_c
   explain_command.cpp rubric_command.cpp)
 target_link_libraries(grader PRIVATE grader_batch grader_report grader_pipeline CLI11::CLI11 fmt::fmt)
 grader_default_options(grader)
+# The pictures' module the grader loads when it writes report.html (grader/report/image_codec.h).
+add_dependencies(grader grader_image)
 
 # grader-worker: the lean worker (glslang + OSMesa, no OpenImageIO).
 add_executable(grader-worker worker_main.cpp)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <optional>
 
 #include "grader/app/exit_codes.h"
 #include "grader/pipeline/grade_program.h"
@@ -25,7 +26,7 @@ namespace {
 /// The report in `format`. Colours only for text on a terminal.
 std::string reportText(ReportFormat format, bool toStdout, const pipeline::GradingSetup& setup,
                        const pipeline::SubmissionResult& result, const report::ReportContext& context,
-                       const std::string& source, const CheckOptions& options) {
+                       const std::string& source, const CheckOptions& options, const report::PictureCodec* codec) {
   switch (format) {
     case ReportFormat::Text:
       return report::textReport(result, context, source, {toStdout && stdoutIsColourTerminal(), options.verbose});
@@ -34,12 +35,7 @@ std::string reportText(ReportFormat format, bool toStdout, const pipeline::Gradi
     case ReportFormat::Github:
       return report::githubAnnotations(result, context, {options.output.githubPathPrefix});
     case ReportFormat::Gradescope: return report::gradescopeResults(result, context, source);
-    case ReportFormat::Html: {
-      Result<std::string> page = report::htmlReport(result, context, source, report::makePictures(setup, result));
-      if (page) return *page;
-      // Without its pictures (they could not be encoded), the report still says everything else.
-      return report::htmlReport(result, context, source, {}).value();
-    }
+    case ReportFormat::Html: return report::htmlPage(*codec, setup, result, context, source);  // loaded for html
   }
   return "";
 }
@@ -57,6 +53,9 @@ int runCheck(const CheckOptions& options) {
   Grading& grading = std::get<Grading>(prepared);
   grading.setup.pictures = std::any_of(destinations->begin(), destinations->end(),
                                        [](const ReportDestination& d) { return d.format == ReportFormat::Html; });
+  // The pictures' module is loaded only when a page with pictures is asked for (it brings OpenImageIO).
+  std::optional<report::PictureCodec> codec;
+  if (grading.setup.pictures) codec.emplace(loadPictureCodec());
   const pipeline::SubmissionResult result = pipeline::gradeLab(grading.setup, options.path);
   // Not graded for a reason outside the student's work: the report says so to the student; whoever runs the
   // check also learns what failed and what to do.
@@ -69,7 +68,8 @@ int runCheck(const CheckOptions& options) {
   bool github = false;
   for (const ReportDestination& destination : *destinations) {
     github = github || destination.format == ReportFormat::Github;
-    const std::string text = reportText(destination.format, destination.path.empty(), grading.setup, result, context, source, options);
+    const std::string text = reportText(destination.format, destination.path.empty(), grading.setup, result, context, source, options,
+                                         codec ? &*codec : nullptr);
     if (destination.path.empty()) {
       std::cout << text;
     } else if (const Status status = writeReportFile(destination.path, text); !status) {

@@ -214,6 +214,15 @@ void printDiagnostics(std::ostream& out, const Diagnostics& diagnostics) {
   for (const Diagnostic& d : diagnostics) out << formatDiagnostic(d) << "\n";
 }
 
+report::PictureCodec loadPictureCodec() {
+  report::PictureCodec codec = report::ImageCodec::load(report::ImageCodec::defaultModulePath());
+  if (!codec) {
+    std::cerr << "grader: report.html will have no pictures (the grades do not depend on them):\n";
+    printDiagnostics(std::cerr, codec.diagnostics());
+  }
+  return codec;
+}
+
 bool stdoutIsColourTerminal() {
   const char* term = std::getenv("TERM");
   return ::isatty(STDOUT_FILENO) != 0 && std::getenv("NO_COLOR") == nullptr && term != nullptr &&

@@ -12,6 +12,7 @@
 #include "grader/app/exit_codes.h"
 #include "grader/diagnose/catalogue.h"
 #include "grader/pipeline/grade_submission.h"
+#include "grader/report/html_report.h"
 #include "grader/rubric/rubric.h"
 
 namespace grader::app {
@@ -91,6 +92,10 @@ std::variant<Grading, ExitCode> prepareGrading(const RubricOptions& options);
 std::string workerExecutable();
 
 void printDiagnostics(std::ostream& out, const Diagnostics& diagnostics);
+
+/// The pictures' module (report::ImageCodec::defaultModulePath()); when it cannot be loaded, whoever runs the
+/// command is told on stderr that report.html will have no pictures, and why.
+report::PictureCodec loadPictureCodec();
 
 /// True when `out` is a terminal that takes ANSI colours.
 bool stdoutIsColourTerminal();

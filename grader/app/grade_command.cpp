@@ -209,7 +209,9 @@ int runGrade(const GradeOptions& options) {
   printDiagnostics(std::cerr, journal->notes());
 
   ProgressPrinter progress(std::cerr, ::isatty(STDERR_FILENO) != 0);
-  const batch::ClassOptions classOptions{options.workers, options.html, options.keepIntake};
+  std::optional<report::PictureCodec> codec;
+  if (options.html) codec.emplace(loadPictureCodec());
+  const batch::ClassOptions classOptions{options.workers, codec ? &*codec : nullptr, options.keepIntake};
   Result<batch::ClassRun> run = batch::gradeClass(setup, context, jobs, *journal, out, classOptions,
                                                   [&](const batch::ClassProgress& p) {
                                                     if (!options.quiet) progress.update(p);

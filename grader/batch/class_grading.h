@@ -17,6 +17,7 @@
 #include "grader/core/diagnostic.h"
 #include "grader/pipeline/grade_submission.h"
 #include "grader/report/class_report.h"
+#include "grader/report/html_report.h"
 #include "grader/report/report.h"
 
 namespace grader::batch {
@@ -54,7 +55,8 @@ struct GradingOptions {
 
 struct ClassOptions {
   std::size_t workers = 0;  ///< worker processes; 0: one per core
-  bool html = true;         ///< also report.html with pictures
+  /// Also report.html with the pictures this codec makes (when it failed to load, without them); null: none.
+  const report::PictureCodec* html = nullptr;
   bool keepIntake = false;  ///< keep intake's copy of a student's files once journaled
 };
 

@@ -91,7 +91,7 @@ std::string studentFolder(const std::string& studentId) { return "students/" + r
 
 Result<Done> writeStudentReports(const OutputFolder& out, const std::string& folder, const pipeline::GradingSetup& setup,
                                  const pipeline::SubmissionResult& graded, const report::ReportContext& context,
-                                 bool html) {
+                                 const report::PictureCodec* html) {
   // Students read these: files are named relative to their submission.
   const pipeline::SubmissionResult result = report::relativeToSubmission(graded);
   const std::string source = pipeline::shaderTextForQuoting(result);
@@ -99,13 +99,10 @@ Result<Done> writeStudentReports(const OutputFolder& out, const std::string& fol
   if (Result<Done> written = out.writeFile(folder + "/report.txt", text); !written) return written;
   if (Result<Done> written = out.writeFile(folder + "/report.json", report::jsonReport(result, context)); !written)
     return written;
-  if (!html) return out.removeFile(folder + "/report.html");
-  Result<std::string> page = report::htmlReport(result, context, source, report::makePictures(setup, result));
-  // Pictures that could not be encoded are the grader's trouble, not a reason to stop the class: the page says
-  // everything else (as `check` does).
-  if (!page) page = report::htmlReport(result, context, source, {});
-  if (!page) return page.failure();
-  return out.writeFile(folder + "/report.html", *page);
+  if (html == nullptr) return out.removeFile(folder + "/report.html");
+  // Pictures that could not be made are the grader's trouble, not a reason to stop the class: the page says
+  // everything else, and why it has no pictures (as `check` does).
+  return out.writeFile(folder + "/report.html", report::htmlPage(*html, setup, result, context, source));
 }
 
 namespace {

@@ -27,6 +27,7 @@
 #include "grader/moodle/worksheet.h"
 #include "grader/pipeline/grade_submission.h"
 #include "grader/report/class_report.h"
+#include "grader/report/html_report.h"
 #include "grader/report/report.h"
 
 namespace grader::batch {
@@ -39,12 +40,12 @@ Result<Done> writeFileAtomically(const std::filesystem::path& path, std::string_
 /// folder name (report::safeFileName: unique per id, bounded in length).
 std::string studentFolder(const std::string& studentId);
 
-/// Writes report.txt and report.json of one student into `folder` (studentFolder), and report.html with
-/// pictures when `html`; without `html` a report.html of an earlier run is removed, so no stale report is left
-/// beside the new ones.
+/// Writes report.txt and report.json of one student into `folder` (studentFolder), and report.html with the
+/// pictures of the codec `html` (or, when it failed to load, without them, saying why) unless `html` is null;
+/// without it a report.html of an earlier run is removed, so no stale report is left beside the new ones.
 Result<Done> writeStudentReports(const OutputFolder& out, const std::string& folder, const pipeline::GradingSetup& setup,
                                  const pipeline::SubmissionResult& result, const report::ReportContext& context,
-                                 bool html);
+                                 const report::PictureCodec* html);
 
 /// Removes what earlier runs left in students/ that this run's students do not own: the folder of a student
 /// no longer in the class (when it holds only the grader's reports), and temporary files of killed runs.

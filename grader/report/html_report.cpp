@@ -11,6 +11,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 namespace grader::report {
 namespace {
@@ -190,8 +191,8 @@ std::string escapeHtml(const std::string& text) {
   return out;
 }
 
-Result<std::string> htmlReport(const pipeline::SubmissionResult& result, const ReportContext& context,
-                               const std::string& source, const std::vector<ScenarioPictures>& pictures) {
+std::string htmlReport(const pipeline::SubmissionResult& result, const ReportContext& context, const std::string& source,
+                       const std::vector<ScenarioPictures>& pictures) {
   const std::string name = result.shaderPath.empty() ? result.submission : result.submission + " (" + result.shaderPath + ")";
   std::string out = "<!DOCTYPE html>\n<html lang=\"" + std::string(diagnose::languageCode(context.language)) +
                     "\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + escapeHtml(name) + "</title>\n<style>" + kStyle +
@@ -240,11 +241,11 @@ Result<std::string> htmlReport(const pipeline::SubmissionResult& result, const R
   for (const ScenarioPictures& p : pictures) {
     out += "<h3>" + escapeHtml(p.description) + " <span class=\"muted\">(" + escapeHtml(p.scenarioId) + "; " +
            escapeHtml(p.why) + ")</span></h3>\n<div class=\"pictures\">\n";
-    const std::pair<const Picture*, const char*> shown[] = {
-        {&p.student, "your shader"}, {&p.reference, "the reference"}, {&p.difference, "difference"}};
-    for (const auto& [picture, caption] : shown) {
-      Result<std::string> png = encodePng(*picture);
-      if (!png) return png.failure();
+    const std::tuple<const Picture*, const std::string*, const char*> shown[] = {
+        {&p.student, &p.studentPng, "your shader"},
+        {&p.reference, &p.referencePng, "the reference"},
+        {&p.difference, &p.differencePng, "difference"}};
+    for (const auto& [picture, png, caption] : shown) {
       out += fmt::format("<figure><img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"{}: {}\"><figcaption>{}</figcaption>"
                          "</figure>\n",
                          dataUri(*png), picture->width, picture->height, caption, escapeHtml(p.scenarioId), caption);
@@ -330,6 +331,23 @@ std::string classSummaryCsv(const std::vector<StudentRecord>& records) {
     out += fmt::format("score,{},{}\r\n", p, scores.count(p) ? scores[p] : 0);
   for (const FaultCount& f : summary.faults) out += fmt::format("mistake,{},{}\r\n", f.fault, f.students);
   return out;
+}
+
+std::string htmlPage(const PictureCodec& codec, const pipeline::GradingSetup& setup,
+                     const pipeline::SubmissionResult& result, const ReportContext& context, const std::string& source) {
+  std::string problem;
+  if (codec) {
+    Result<std::vector<ScenarioPictures>> pictures = makePictures(*codec, setup, result);
+    if (pictures) return htmlReport(result, context, source, *pictures);
+    problem = pictures.diagnostics().front().message;
+  } else {
+    problem = codec.diagnostics().front().message;
+  }
+  pipeline::SubmissionResult without = result;
+  if (without.picturesProblem.empty() && !pipeline::pictureChoices(setup, result).empty()) {
+    without.picturesProblem = "the grader could not draw them (" + problem + ")";
+  }
+  return htmlReport(without, context, source, {});
 }
 
 }  // namespace grader::report

@@ -1,10 +1,5 @@
 #include "grader/report/pictures.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -15,19 +10,8 @@
 namespace grader::report {
 namespace {
 
-/// OpenImageIO's algorithms on one thread: these pictures are small, and the batch already keeps every core
-/// busy with one grading thread per worker.
-constexpr int kThreads = 1;
-
 bool finite(const glm::dvec3& c) { return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z); }
 bool finite(const glm::dvec4& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w); }
-
-OIIO::ImageBuf toImageBuf(const Picture& picture) {
-  OIIO::ImageBuf buffer(OIIO::ImageSpec(picture.width, picture.height, 3, OIIO::TypeDesc::FLOAT));
-  buffer.set_pixels(OIIO::ROI(0, picture.width, 0, picture.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT,
-                    picture.rgb.data());
-  return buffer;
-}
 
 /// One vertex on the screen: pixel coordinates, depth in [0,1] when inside the view volume, 1/w for
 /// perspective-correct interpolation.
@@ -103,14 +87,6 @@ Picture drawOutputs(const scene::HarnessScene& scene, const VertexOutputs& outpu
   return picture;
 }
 
-PictureComparison comparePictures(const Picture& student, const Picture& reference) {
-  const OIIO::ImageBuf a = toImageBuf(student), b = toImageBuf(reference);
-  const float oneLevel = 1.0f / 255.0f;
-  const OIIO::ImageBufAlgo::CompareResults r = OIIO::ImageBufAlgo::compare(a, b, oneLevel, oneLevel, OIIO::ROI::All(), kThreads);
-  return {r.meanerror, r.rms_error, r.PSNR, r.maxerror, static_cast<std::size_t>(r.nfail),
-          static_cast<std::size_t>(student.width) * static_cast<std::size_t>(student.height)};
-}
-
 Picture heatMap(const Picture& student, const Picture& reference) {
   // The "inferno" colour map (perceptually uniform, readable in grey and by colour-blind people), as knots
   // every eighth of the way from 0 to 1, interpolated linearly.
@@ -174,8 +150,9 @@ PixelPictures drawPixelPictures(const scene::HarnessScene& harnessScene, const S
   return out;
 }
 
-std::vector<ScenarioPictures> makePictures(const pipeline::GradingSetup& setup, const pipeline::SubmissionResult& result,
-                                           int size, std::size_t limit) {
+Result<std::vector<ScenarioPictures>> makePictures(const ImageCodec& codec, const pipeline::GradingSetup& setup,
+                                                   const pipeline::SubmissionResult& result, int size,
+                                                   std::size_t limit) {
   std::vector<ScenarioPictures> pictures;
   const bool perPixel = setup.rubric.perFragment();
   for (const pipeline::PictureChoice& choice : pipeline::pictureChoices(setup, result, limit)) {
@@ -198,28 +175,18 @@ std::vector<ScenarioPictures> makePictures(const pipeline::GradingSetup& setup, 
       p.reference = drawOutputs(setup.scene, expected, size, size);
     }
     p.difference = heatMap(p.student, p.reference);
-    p.comparison = comparePictures(p.student, p.reference);
+    Result<PictureComparison> comparison = codec.compare(p.student, p.reference);
+    if (!comparison) return comparison.failure();
+    p.comparison = *comparison;
+    for (auto [picture, png] : {std::pair{&p.student, &p.studentPng}, std::pair{&p.reference, &p.referencePng},
+                                std::pair{&p.difference, &p.differencePng}}) {
+      Result<std::string> encoded = codec.encodePng(*picture);
+      if (!encoded) return encoded.failure();
+      *png = std::move(*encoded);
+    }
     pictures.push_back(std::move(p));
   }
   return pictures;
-}
-
-Result<std::string> encodePng(const Picture& picture) {
-  std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput memory(bytes);
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create("picture.png");
-  if (!out) return fail("OpenImageIO cannot write PNG: " + OIIO::geterror());
-  out->set_ioproxy(&memory);
-  OIIO::ImageSpec spec(picture.width, picture.height, 3, OIIO::TypeDesc::UINT8);
-  spec.attribute("png:compressionLevel", 1);  // pictures of flat shading compress well even so, and fast
-  // 8-bit pixels converted here: OpenImageIO would convert floats on its thread pool, row by row.
-  std::vector<unsigned char> pixels(picture.rgb.size());
-  for (std::size_t i = 0; i < pixels.size(); ++i)
-    pixels[i] = static_cast<unsigned char>(std::lround(std::clamp(picture.rgb[i], 0.0f, 1.0f) * 255.0f));
-  if (!out->open("picture.png", spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) || !out->close()) {
-    return fail("OpenImageIO could not encode a PNG: " + out->geterror());
-  }
-  return std::string(bytes.begin(), bytes.end());
 }
 
 }  // namespace grader::report

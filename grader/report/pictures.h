@@ -4,7 +4,7 @@
 /// as OSMesa captured them, the reference's from the CPU model): the harness's fragment shader only passes
 /// the per-vertex colour on, so triangles with perspective-correct Gouraud interpolation and a depth test are
 /// exactly what it shows, and a difference in the heat map comes from the shaders alone, never from two
-/// rasterisers. No GL here: this runs in the grader process. Images are written and compared with OpenImageIO.
+/// rasterisers. No GL here: this runs in the grader process. Images are compared and encoded by an ImageCodec.
 
 #include <cstddef>
 #include <filesystem>
@@ -17,36 +17,17 @@
 #include "grader/model/lighting_model.h"
 #include "grader/pipeline/grade_submission.h"
 #include "grader/pipeline/pictures.h"
+#include "grader/report/image_codec.h"
+#include "grader/report/picture.h"
 #include "grader/scene/harness_scene.h"
 
 namespace grader::report {
-
-/// An RGB picture, rows top to bottom, channels in [0,1].
-struct Picture {
-  int width = 0;
-  int height = 0;
-  std::vector<float> rgb;  ///< 3 * width * height
-};
-
-/// Pixel colour of a vertex whose colour is NaN or infinite, so that the student sees where.
-inline constexpr float kNonFiniteColour[3] = {1.0f, 0.0f, 1.0f};
 
 /// Draws `outputs` (clip positions and colours of every vertex of `scene`, in scene order): each object's
 /// triangles, clipped to the view volume per pixel, depth-tested, colours interpolated perspective-correctly
 /// then clamped to [0,1] as a framebuffer stores them. Triangles with a vertex at or behind the eye (w <= 0)
 /// or a non-finite position are left out; a non-finite colour is drawn in kNonFiniteColour.
 Picture drawOutputs(const scene::HarnessScene& scene, const VertexOutputs& outputs, int width, int height);
-
-/// OpenImageIO's comparison of two pictures of one size.
-struct PictureComparison {
-  double meanError = 0.0;  ///< mean absolute channel difference
-  double rmsError = 0.0;
-  double psnr = 0.0;       ///< dB; infinite when identical
-  double maxError = 0.0;
-  std::size_t pixelsOff = 0;  ///< pixels off by more than one 8-bit level in some channel
-  std::size_t pixels = 0;
-};
-PictureComparison comparePictures(const Picture& student, const Picture& reference);
 
 /// Where the pictures differ: the largest channel difference per pixel, through the "inferno" colour map
 /// (black: equal), scaled so that a difference of kHeatMapFullScale or more is the brightest colour.
@@ -62,6 +43,7 @@ struct ScenarioPictures {
   Picture reference;
   Picture difference;
   PictureComparison comparison;
+  std::string studentPng, referencePng, differencePng;  ///< the three pictures encoded
 };
 
 /// The fragment path's pictures of one scenario from what the GL drew (core/pixel_picture.h): the student's
@@ -76,11 +58,10 @@ PixelPictures drawPixelPictures(const scene::HarnessScene& harnessScene, const S
                                 const model::ReferenceSettings& reference, const PixelPicture& drawn);
 
 /// The pictures worth showing for `result` (a shader that ran), pipeline::pictureChoices(): on the vertex path
-/// drawn from its outputs, on the fragment path from result.pixelPictures. Empty when the shader did not run.
-std::vector<ScenarioPictures> makePictures(const pipeline::GradingSetup& setup, const pipeline::SubmissionResult& result,
-                                           int size = pipeline::kPictureSize, std::size_t limit = 3);
-
-/// Encodes `picture` as PNG (8 bits per channel) with OpenImageIO.
-Result<std::string> encodePng(const Picture& picture);
+/// drawn from its outputs, on the fragment path from result.pixelPictures; compared and encoded as PNG by
+/// `codec`. Empty when the shader did not run; a failure when a picture could not be compared or encoded.
+Result<std::vector<ScenarioPictures>> makePictures(const ImageCodec& codec, const pipeline::GradingSetup& setup,
+                                                   const pipeline::SubmissionResult& result,
+                                                   int size = pipeline::kPictureSize, std::size_t limit = 3);
 
 }  // namespace grader::report

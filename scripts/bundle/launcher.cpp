@@ -7,8 +7,9 @@
 //   <bundle>/bin/NAME ARGS...  ->  <bundle>/lib/ld-linux-x86-64.so.2 --library-path <bundle>/lib
 //                                    --argv0 ARGV0 <bundle>/libexec/NAME ARGS...
 // with GRADER_WORKER=<bundle>/bin/grader-worker (unless set: `grader` finds its worker through it, as
-// /proc/self/exe is the loader), LOCPATH and GCONV_PATH pointing into the bundle (the C.UTF-8 locale and the
-// character set converters glibc loads at run time).
+// /proc/self/exe is the loader), GRADER_IMAGE_MODULE=<bundle>/libexec/grader_image.so (the pictures' module,
+// likewise), LOCPATH and GCONV_PATH pointing into the bundle (the C.UTF-8 locale and the character set
+// converters glibc loads at run time).
 
 #include <errno.h>
 #include <limits.h>
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
   const std::string real = root + "/libexec/" + name;
   if (access(real.c_str(), X_OK) != 0) return fail("cannot run", real);
   setenv("GRADER_WORKER", (root + "/bin/grader-worker").c_str(), 0);
+  setenv("GRADER_IMAGE_MODULE", (root + "/libexec/grader_image.so").c_str(), 0);
   setenv("LOCPATH", (lib + "/locale").c_str(), 1);
   setenv("GCONV_PATH", (lib + "/gconv").c_str(), 1);
 

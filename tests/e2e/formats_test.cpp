@@ -275,6 +275,41 @@ TEST_F(Formats, ReportFilesAreWrittenOverOldOnes) {
   EXPECT_EQ(files, 1u) << "the temporary file is renamed over the old report";
 }
 
+// OpenImageIO (about 260 shared libraries, 300 ms per process) is loaded only when a picture is written: a
+// check without report.html never loads it, one with report.html does.
+TEST_F(Formats, OpenImageIoIsLoadedOnlyForPictures) {
+  fs::current_path(kSourceDir);
+  const auto loaded = [](const std::string& loaderLog) { return loaderLog.find("libOpenImageIO") != std::string::npos; };
+  ::setenv("LD_DEBUG", "files", 1);
+  const CliRun text = runGrader("check submissions-sample/alba-phong-skeleton --format json");
+  const CliRun html = runGrader("check submissions-sample/alba-phong-skeleton --format " +
+                                shellQuote("html=" + (dir / "out" / "report.html").string()));
+  ::unsetenv("LD_DEBUG");
+  EXPECT_EQ(text.exitCode, 0);
+  EXPECT_EQ(json::parse(text.out).at("verdict"), "passed");
+  EXPECT_FALSE(loaded(text.err)) << "a check without pictures loaded OpenImageIO";
+  EXPECT_EQ(html.exitCode, 0);
+  EXPECT_TRUE(loaded(html.err)) << "report.html's pictures were not drawn with OpenImageIO";
+  EXPECT_THAT(readFile(dir / "out" / "report.html"), HasSubstr("<img src=\"data:image/png;base64,"));
+}
+
+// Without the pictures' module the page still says everything else, the grade is the same, and whoever runs
+// the check learns why there are no pictures.
+TEST_F(Formats, WithoutThePictureModuleTheReportHasNoPicturesAndSaysWhy) {
+  fs::current_path(kSourceDir);
+  ::setenv("GRADER_IMAGE_MODULE", (dir / "no-such-module.so").c_str(), 1);
+  const CliRun run = runGrader("check submissions-sample/gina-l-not-normalised --format " +
+                               shellQuote("html=" + (dir / "out" / "report.html").string()));
+  ::unsetenv("GRADER_IMAGE_MODULE");
+  EXPECT_EQ(run.exitCode, 1) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("report.html will have no pictures"));
+  EXPECT_THAT(run.err, HasSubstr("no-such-module.so"));
+  const std::string page = readFile(dir / "out" / "report.html");
+  EXPECT_THAT(page, HasSubstr("No pictures: the grader could not draw them (cannot load the picture module"));
+  EXPECT_THAT(page, HasSubstr("L is not normalised"));
+  EXPECT_THAT(page, testing::Not(HasSubstr("<img")));
+}
+
 TEST_F(Formats, BadFormatValuesAreUsageErrors) {
   fs::current_path(kSourceDir);
   const std::string sample = " submissions-sample/alba-phong-skeleton";

@@ -44,22 +44,20 @@ class HtmlReportTest : public testing::Test {
 
 TEST_F(HtmlReportTest, StudentTextIsEscapedEverywhere) {
   EXPECT_EQ(escapeHtml("<a href=\"x\">'&'</a>"), "&lt;a href=&quot;x&quot;&gt;&#39;&amp;&#39;&lt;/a&gt;");
-  Result<std::string> html = htmlReport(diagnosed(), context, source, {});
-  ASSERT_TRUE(html.ok());
-  EXPECT_THAT(*html, Not(HasSubstr("<script")));
-  EXPECT_THAT(*html, HasSubstr("// &lt;script&gt;alert(&#39;owned&#39;)&lt;/script&gt;"));
-  EXPECT_THAT(*html, HasSubstr("&lt;b&gt;anna&lt;/b&gt;"));
-  EXPECT_THAT(*html, HasSubstr("a &#39;quoted&#39; &lt;thing&gt; &amp; more"));
+  const std::string html = htmlReport(diagnosed(), context, source, {});
+  EXPECT_THAT(html, Not(HasSubstr("<script")));
+  EXPECT_THAT(html, HasSubstr("// &lt;script&gt;alert(&#39;owned&#39;)&lt;/script&gt;"));
+  EXPECT_THAT(html, HasSubstr("&lt;b&gt;anna&lt;/b&gt;"));
+  EXPECT_THAT(html, HasSubstr("a &#39;quoted&#39; &lt;thing&gt; &amp; more"));
 }
 
 TEST_F(HtmlReportTest, TheDiagnosisPointsAtItsMarkedLine) {
-  Result<std::string> html = htmlReport(diagnosed(), context, source, {});
-  ASSERT_TRUE(html.ok());
-  EXPECT_THAT(*html, HasSubstr("<b>L is not normalised</b>"));
-  EXPECT_THAT(*html, HasSubstr("<a href=\"#line-3\">shaders/basicLlumShader.vert:3</a>"));
-  EXPECT_THAT(*html, HasSubstr("<span class=\"line marked\" id=\"line-3\">"));
-  EXPECT_THAT(*html, HasSubstr("<span class=\"line\" id=\"line-2\">"));  // a warning does not mark its line
-  EXPECT_THAT(*html, HasSubstr("fix:</b> vec3 L = normalize("));
+  const std::string html = htmlReport(diagnosed(), context, source, {});
+  EXPECT_THAT(html, HasSubstr("<b>L is not normalised</b>"));
+  EXPECT_THAT(html, HasSubstr("<a href=\"#line-3\">shaders/basicLlumShader.vert:3</a>"));
+  EXPECT_THAT(html, HasSubstr("<span class=\"line marked\" id=\"line-3\">"));
+  EXPECT_THAT(html, HasSubstr("<span class=\"line\" id=\"line-2\">"));  // a warning does not mark its line
+  EXPECT_THAT(html, HasSubstr("fix:</b> vec3 L = normalize("));
 }
 
 TEST_F(HtmlReportTest, PicturesAreEmbeddedWithTheScenarioInWords) {
@@ -70,11 +68,24 @@ TEST_F(HtmlReportTest, PicturesAreEmbeddedWithTheScenarioInWords) {
   p.student = p.reference = p.difference = Picture{2, 2, std::vector<float>(12, 0.5f)};
   p.comparison.pixels = 4;
   p.comparison.psnr = std::numeric_limits<double>::infinity();
-  Result<std::string> html = htmlReport(diagnosed(), context, source, {p});
-  ASSERT_TRUE(html.ok());
-  EXPECT_THAT(*html, HasSubstr("camera orbited 60 degrees around the scene"));
-  EXPECT_THAT(*html, HasSubstr("<img src=\"data:image/png;base64,iVBORw0KGgo"));
-  EXPECT_THAT(*html, HasSubstr("PSNR infinite (identical)"));
+  p.studentPng = p.referencePng = p.differencePng = std::string("\x89PNG\r\n\x1a\n", 8);
+  const std::string html = htmlReport(diagnosed(), context, source, {p});
+  EXPECT_THAT(html, HasSubstr("camera orbited 60 degrees around the scene"));
+  EXPECT_THAT(html, HasSubstr("<img src=\"data:image/png;base64,iVBORw0KGgo"));
+  EXPECT_THAT(html, HasSubstr("PSNR infinite (identical)"));
+}
+
+TEST_F(HtmlReportTest, WithoutThePictureModuleThePageSaysWhyItHasNoPictures) {
+  pipeline::GradingSetup setup = pipeline::makeGradingSetup(rubric, "/nonexistent/grader-worker");
+  pipeline::SubmissionResult ran = diagnosed();
+  ran.reference = rubric::referenceSettings(rubric, {});
+  ran.outputs.resize(setup.scenarios.size());
+  const PictureCodec missing = ImageCodec::load("/nonexistent/grader_image.so");
+  const std::string html = htmlPage(missing, setup, ran, context, source);
+  EXPECT_THAT(html, HasSubstr("No pictures: the grader could not draw them (cannot load the picture module "
+                              "/nonexistent/grader_image.so"));
+  EXPECT_THAT(html, HasSubstr("Your grade does not depend on them."));
+  EXPECT_THAT(html, HasSubstr("<b>L is not normalised</b>"));  // everything else is there
 }
 
 TEST_F(HtmlReportTest, TheClassSummaryChartsAndLinksEveryStudent) {

@@ -36,6 +36,14 @@ class PicturesTest : public testing::Test {
   scene::HarnessScene scene = scene::makeHarnessScene();
   std::vector<Scenario> scenarios = rubric::rubricScenarios(rubric, scene);
   std::size_t base = findScenario(scenarios, "base").value();
+  PictureCodec codec = ImageCodec::load(GRADER_IMAGE_MODULE_PATH);
+
+  void SetUp() override { ASSERT_TRUE(codec.ok()) << formatDiagnostic(codec.diagnostics().front()); }
+  PictureComparison compare(const Picture& a, const Picture& b) const {
+    Result<PictureComparison> c = codec->compare(a, b);
+    EXPECT_TRUE(c.ok()) << formatDiagnostic(c.diagnostics().front());
+    return c ? *c : PictureComparison{};
+  }
 };
 
 TEST_F(PicturesTest, DrawnOutputsMatchWhatOsMesaRendersForTheSameShader) {
@@ -64,7 +72,7 @@ TEST_F(PicturesTest, DrawnOutputsMatchWhatOsMesaRendersForTheSameShader) {
     for (int c = 0; c < 3; ++c) gl.rgb.push_back(rendered->rgba[4 * p + static_cast<std::size_t>(c)]);
 
   // Only rasterisation rules at triangle edges and 8-bit rounding may differ.
-  const PictureComparison same = comparePictures(drawn, gl);
+  const PictureComparison same = compare(drawn, gl);
   EXPECT_LT(static_cast<double>(same.pixelsOff) / static_cast<double>(same.pixels), 0.005) << same.pixelsOff;
   EXPECT_LT(same.meanError, 0.002);
   std::printf("drawn vs OSMesa: %zu of %zu pixels off by more than one 8-bit level, mean difference %.5f\n",
@@ -75,14 +83,14 @@ TEST_F(PicturesTest, ACorrectShaderLooksLikeTheReferenceAndAWrongOneDoesNot) {
   const model::ReferenceSettings correct = rubric::referenceSettings(rubric, {});
   const VertexOutputs expected = model::evaluateScenario(scene, scenarios[base], correct);
   const Picture reference = drawOutputs(scene, expected, 128, 128);
-  EXPECT_EQ(comparePictures(reference, reference).pixelsOff, 0u);
+  EXPECT_EQ(compare(reference, reference).pixelsOff, 0u);
   const Picture none = heatMap(reference, reference);  // the colour map's zero everywhere
   for (std::size_t p = 3; p < none.rgb.size(); ++p) ASSERT_EQ(none.rgb[p], none.rgb[p % 3]) << p;
 
   model::ReferenceSettings faulty = correct;
   faulty.faults = model::FaultSet{model::FaultId::NoAmbient};
   const Picture wrong = drawOutputs(scene, model::simulateShader(scene, {scenarios[base]}, faulty)[0], 128, 128);
-  const PictureComparison off = comparePictures(wrong, reference);
+  const PictureComparison off = compare(wrong, reference);
   EXPECT_GT(off.pixelsOff, 1000u);
   EXPECT_TRUE(std::isfinite(off.psnr));
 }
@@ -149,15 +157,34 @@ TEST_F(PicturesTest, APictureJobThatFailsLeavesNoPicturesAndSaysWhy) {
   pipeline::drawFragmentPictures(setup, request, result, worker);
   EXPECT_TRUE(result.pixelPictures.empty());
   EXPECT_THAT(result.picturesProblem, testing::HasSubstr("failed-to-start"));
-  EXPECT_TRUE(makePictures(setup, result).empty());
+  Result<std::vector<ScenarioPictures>> pictures = makePictures(*codec, setup, result);
+  ASSERT_TRUE(pictures.ok());
+  EXPECT_TRUE(pictures->empty());
 }
 
 TEST_F(PicturesTest, APictureIsAPng) {
   const Picture picture = drawOutputs(
       scene, model::evaluateScenario(scene, scenarios[base], rubric::referenceSettings(rubric, {})), 32, 32);
-  Result<std::string> png = encodePng(picture);
+  Result<std::string> png = codec->encodePng(picture);
   ASSERT_TRUE(png.ok());
   EXPECT_EQ(png->substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+}
+
+TEST_F(PicturesTest, PicturesOfDifferentSizesAreNotCompared) {
+  const Result<PictureComparison> c = codec->compare(Picture{2, 2, std::vector<float>(12)}, Picture{1, 1, std::vector<float>(3)});
+  ASSERT_FALSE(c.ok());
+  EXPECT_THAT(c.diagnostics().front().message, testing::HasSubstr("different sizes"));
+}
+
+TEST_F(PicturesTest, AMissingPictureModuleSaysWhereItWasLookedForAndWhatToDo) {
+  const PictureCodec missing = ImageCodec::load("/nonexistent/grader_image.so");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_THAT(missing.diagnostics().front().message, testing::HasSubstr("/nonexistent/grader_image.so"));
+  EXPECT_THAT(missing.diagnostics().front().hint, testing::HasSubstr("GRADER_IMAGE_MODULE"));
+  // A library that is not the module (no grader_image_* functions) is refused, not called.
+  const PictureCodec other = ImageCodec::load("libz.so.1");
+  ASSERT_FALSE(other.ok());
+  EXPECT_THAT(other.diagnostics().front().message, testing::HasSubstr("is not grader_image.so"));
 }
 
 }  // namespace
