@@ -3,7 +3,8 @@
 // with --no-html, once with the HTML reports and their pictures, the default),
 // against the floor, measured in the same run: the bare GL cost of the same shaders (GL compile + link, first
 // draw, every scenario's transform-feedback captures), summed over the class and divided by N (perfect
-// parallelism). The class is generated from every sample (submissions-sample/ and rubrics/examples/*/),
+// parallelism), under Mesa's default settings and under the fast ones the workers use (GALLIVM_PERF=nopt,
+// sandbox::GlSettings), each in a process of its own. The class is generated from every sample (submissions-sample/ and rubrics/examples/*/),
 // repeated with a distinct comment so that no two submissions are byte-identical.
 //
 // Usage: class_bench [students (default 300)] [repetitions (default 3)] [workers (default 2)]
@@ -92,11 +93,6 @@ int main(int argc, char** argv) {
   const scene::HarnessScene scene = scene::makeHarnessScene();
   const std::vector<Scenario> scenarios = rubric::rubricScenarios(rubric, scene);
   const glsl::GlslangProcess glslang;
-  Result<std::unique_ptr<gl::GlBackend>> backend = gl::createOsMesaBackend();
-  if (!backend) {
-    std::fprintf(stderr, "no GL context\n");
-    return 1;
-  }
   struct FloorJob {
     gl::ProgramSource program;
     std::vector<std::vector<gl::DrawBatch>> batches;
@@ -114,11 +110,15 @@ int main(int argc, char** argv) {
     floorJobs.push_back({run::harnessProgram(source->text, *binding), run::harnessDrawBatches(*binding, scene, scenarios, LightSpace::World)});
   }
 
-  std::vector<double> batch, batchHtml, floor;
+  std::vector<double> batch, batchHtml, floorFast, floorStandard;
   nlohmann::json manifest;
-  for (int r = 0; r < repetitions; ++r) {
-    const auto measureFloor = [&] {
-      floor.push_back(seconds([&] {
+  // The floor in a process of its own per GL setting (Mesa reads its settings once, at its first context).
+  const auto floorUnder = [&](bool fast) {
+    const std::vector<double> seconds_ = bench::inChild([&] {
+      bench::useFastGl(fast);
+      Result<std::unique_ptr<gl::GlBackend>> backend = gl::createOsMesaBackend();
+      if (!backend) std::_Exit(1);
+      return std::vector<double>{seconds([&] {
         for (const FloorJob& job : floorJobs) {
           const gl::ProgramBuild build = (*backend)->buildProgram(job.program);
           if (!build.program) continue;
@@ -126,7 +126,18 @@ int main(int argc, char** argv) {
             for (const gl::DrawBatch& b : scenarioBatches) (void)(*backend)->capture(*build.program, b);
           (*backend)->releaseProgram(*build.program);
         }
-      }));
+      })};
+    });
+    if (seconds_.empty()) {
+      std::fprintf(stderr, "class_bench: the floor's process failed\n");
+      std::exit(1);
+    }
+    return seconds_.front();
+  };
+  for (int r = 0; r < repetitions; ++r) {
+    const auto measureFloor = [&] {
+      floorStandard.push_back(floorUnder(false));
+      floorFast.push_back(floorUnder(true));
     };
     const auto measureBatch = [&] {
       const fs::path out = root / ("out-" + std::to_string(r));
@@ -148,22 +159,27 @@ int main(int argc, char** argv) {
       measureBatch();
       measureFloor();
     }
-    std::fprintf(stderr, "  repetition %d: batch %.2f s, with HTML %.2f s, floor %.2f s (one process)\n", r + 1,
-                 batch.back(), batchHtml.back(), floor.back());
+    std::fprintf(stderr, "  repetition %d: batch %.2f s, with HTML %.2f s, floor %.2f s (Mesa's defaults), %.2f s (fast)\n",
+                 r + 1, batch.back(), batchHtml.back(), floorStandard.back(), floorFast.back());
   }
-  const double batchMedian = median(batch), floorMedian = median(floor);
+  const double batchMedian = median(batch), floorMedian = median(floorStandard);
   const double floorParallel = floorMedian / static_cast<double>(workers);
+  const double fastParallel = median(floorFast) / static_cast<double>(workers);
   std::printf("class_bench: %zu students (%zu reach the GL), %d repetitions, %zu workers, %zu scenarios, %s\n",
-              students, floorJobs.size(), repetitions, workers, scenarios.size(), (*backend)->description().c_str());
+              students, floorJobs.size(), repetitions, workers, scenarios.size(), manifest.value("gl", "").c_str());
   std::printf("  grader grade --no-html, wall clock %7.2f s  = %.1f submissions/s (goal >= 10)\n", batchMedian,
               static_cast<double>(students) / batchMedian);
   std::printf("  grader grade (HTML reports too)   %8.2f s  = %.1f submissions/s\n", median(batchHtml),
               static_cast<double>(students) / median(batchHtml));
-  std::printf("  GL floor, one process             %8.2f s  (%.1f ms per shader that reaches the GL)\n", floorMedian,
-              floorMedian * 1e3 / static_cast<double>(std::max<std::size_t>(1, floorJobs.size())));
-  std::printf("  GL floor / %zu workers             %8.2f s\n", workers, floorParallel);
-  std::printf("  ratio batch / floor               %8.2f   (goal <= 1.5)\n", batchMedian / floorParallel);
-  std::printf("  ratio batch with HTML / floor     %8.2f\n", median(batchHtml) / floorParallel);
+  const double perShader = 1e3 / static_cast<double>(std::max<std::size_t>(1, floorJobs.size()));
+  std::printf("  GL floor, Mesa's defaults, one process %6.2f s  (%.1f ms per shader that reaches the GL)\n",
+              floorMedian, floorMedian * perShader);
+  std::printf("  GL floor, fast settings, one process   %6.2f s  (%.1f ms per shader; %.2f of Mesa's)\n",
+              median(floorFast), median(floorFast) * perShader, median(floorFast) / floorMedian);
+  std::printf("  ratio batch / Mesa's floor / %zu workers   %6.2f   (goal <= 1.0)\n", workers, batchMedian / floorParallel);
+  std::printf("  ratio batch / fast floor / %zu workers     %6.2f\n", workers, batchMedian / fastParallel);
+  std::printf("  ratio batch with HTML / Mesa's floor   %6.2f; / fast floor %.2f; / --no-html %.2f (goal <= 1.1)\n",
+              median(batchHtml) / floorParallel, median(batchHtml) / fastParallel, median(batchHtml) / batchMedian);
   std::printf("  peak resident memory: worker %.0f MiB, parent %.0f MiB; worker processes started: %d\n",
               manifest.value("peakWorkerResidentKiB", 0.0) / 1024.0, manifest.value("peakParentResidentKiB", 0.0) / 1024.0,
               manifest.value("workerStarts", 0));

@@ -195,6 +195,18 @@ std::variant<Grading, ExitCode> prepareGrading(const RubricOptions& options) {
     return ExitCode::CouldNotGrade;
   }
   Grading grading{pipeline::makeGradingSetup(std::move(rubric).value(), workerExecutable()), std::move(catalogue).value()};
+  // $GRADER_GL_SETTINGS=mesa-default: every shader under Mesa's own settings (the fast ones are proven to grade
+  // the same: glsl/fast_gl.h; this is the way to see it, or to rule them out).
+  if (const char* gl = std::getenv("GRADER_GL_SETTINGS"); gl != nullptr && *gl != '\0') {
+    const std::string value = gl;
+    if (value == sandbox::glSettingsName(sandbox::GlSettings::MesaDefault)) {
+      grading.setup.glSettings = sandbox::GlSettings::MesaDefault;
+    } else if (value != sandbox::glSettingsName(sandbox::GlSettings::Fast)) {
+      std::cerr << "grader: GRADER_GL_SETTINGS=" << value << " is not a GL setting: use fast (the default) or "
+                << "mesa-default\n";
+      return ExitCode::UsageError;
+    }
+  }
   if (grading.setup.scenarios.empty()) {
     std::cerr << grading.setup.rubric.origin << ": error: the rubric's [scenarios] leave no scenario to grade with\n";
     return ExitCode::UsageError;

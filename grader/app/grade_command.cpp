@@ -255,6 +255,7 @@ int runGrade(const GradeOptions& options) {
     manifest.gradedNow = run->gradedNow;
     manifest.workers = run->workers;
     manifest.workerStarts = run->workerStarts;
+    manifest.mesaDefaultRuns = run->mesaDefaultRuns;
     manifest.seconds = run->seconds;
     manifest.options = gradingOptions.keyText();
     manifest.attention = attention;

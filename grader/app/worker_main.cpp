@@ -5,12 +5,13 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 
 #include "grader/core/process_memory.h"
 #include "grader/sandbox/protocol.h"
 #include "grader/sandbox/worker_job.h"
-#include "grader/scene/fragment_samples.h"
+#include "grader/scene/harness_scene.h"
 
 namespace {
 
@@ -44,8 +45,11 @@ int main() {
   using namespace grader::sandbox;
   const grader::glsl::GlslangProcess glslang;
   const grader::scene::HarnessScene scene = grader::scene::makeHarnessScene();
-  const grader::scene::HarnessScene samples = grader::scene::fragmentSampleScene(scene);
-  WorkerContext context{glslang, scene, samples, nullptr, std::nullopt};
+  // The settings this process runs under, as its parent started it (sandbox::GlSettings): under "fast" a
+  // shader they are not proven for is sent back to be run under Mesa's defaults.
+  const char* given = std::getenv("GRADER_GL_SETTINGS");
+  const std::string glSettings = given != nullptr ? given : "mesa-default";
+  WorkerContext context{glslang, scene, std::nullopt, nullptr, std::nullopt, glSettings == "fast"};
   const std::string glslangVersion = grader::glsl::glslangVersion();
   for (;;) {
     std::string header, body;
@@ -66,7 +70,7 @@ int main() {
         writeAll(encodeFrame(FrameKind::Stage, stage));
       });
     }
-    result.environment = {glslangVersion, grader::peakResidentKiB()};
+    result.environment = {glslangVersion, grader::peakResidentKiB(), glSettings};
     if (result.status == WorkerStatus::Ok && request && request->pictureBinding) {
       if (!writeAll(encodeFrame(FrameKind::Pictures, encodePictures(result.pictures)))) return 1;
     } else if (result.status == WorkerStatus::Ok && !writeAll(encodeFrame(FrameKind::Outputs, encodeOutputs(result.outputs)))) {

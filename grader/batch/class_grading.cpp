@@ -25,6 +25,7 @@ struct SharedState {
   std::vector<std::optional<report::StudentRecord>> records;
   std::optional<Failure> failure;  ///< the first write that failed: the batch stops taking new jobs
   std::size_t gradedNow = 0;
+  std::size_t mesaDefaultRuns = 0;
   std::uint64_t peakWorkerKiB = 0;
   std::string glDescription;
   std::string glslangVersion;
@@ -151,6 +152,8 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
     }
     graded = std::move(held).value();  // as --resume will read it: the same bytes either way
     ++shared.gradedNow;
+    if (result.workerEnvironment.glSettings == sandbox::glSettingsName(sandbox::GlSettings::MesaDefault))
+      ++shared.mesaDefaultRuns;
     shared.peakWorkerKiB = std::max(shared.peakWorkerKiB, result.workerEnvironment.peakResidentKiB);
     if (!result.workerEnvironment.glslangVersion.empty()) shared.glslangVersion = result.workerEnvironment.glslangVersion;
     if (!result.glDescription.empty()) shared.glDescription = result.glDescription;
@@ -193,7 +196,10 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
 
   if (!retries.empty() && !shared.failure) {
     std::sort(retries.begin(), retries.end());
-    sandbox::WorkerProcess worker(setup.workerExecutable, pipeline::workerLimits(setup), setup.scene.vertexCount());
+    // Under Mesa's defaults: a shader that timed out under the fast settings already ran under them once.
+    sandbox::WorkerLimits limits = pipeline::workerLimits(setup);
+    limits.gl = sandbox::GlSettings::MesaDefault;
+    sandbox::WorkerProcess worker(setup.workerExecutable, limits, setup.scene.vertexCount());
     for (const std::size_t index : retries) {
       auto [result, graded] = gradeAndRecord(setup, context, jobs[index], worker, 2);
       if (!keep(index, result, graded)) break;
@@ -208,6 +214,7 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
   run.gradedNow = shared.gradedNow;
   run.workers = pending.empty() ? 0 : workers;
   run.workerStarts = workerStarts.load();
+  run.mesaDefaultRuns = shared.mesaDefaultRuns;
   run.peakWorkerResidentKiB = shared.peakWorkerKiB;
   run.glDescription = shared.glDescription;
   run.glslangVersion = shared.glslangVersion;

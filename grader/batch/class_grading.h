@@ -78,6 +78,7 @@ struct ClassRun {
   std::size_t gradedNow = 0;
   std::size_t workers = 0;
   std::size_t workerStarts = 0;                ///< worker processes started (replacements included)
+  std::size_t mesaDefaultRuns = 0;             ///< graded now under Mesa's default GL settings (RunManifest)
   std::uint64_t peakWorkerResidentKiB = 0;     ///< the largest peak resident memory a worker reported
   std::string glDescription;                   ///< from a worker that drew
   std::string glslangVersion;

@@ -356,6 +356,7 @@ Result<Done> writeManifest(const OutputFolder& out, const RunManifest& m) {
                {"gradedNow", m.gradedNow},
                {"workers", m.workers},
                {"workerStarts", m.workerStarts},
+               {"mesaDefaultRuns", m.mesaDefaultRuns},
                {"seconds", m.seconds},
                {"options", m.options},
                {"attention", m.attention},
@@ -383,6 +384,10 @@ Result<RunManifest> readManifest(const fs::path& outFolder) {
     m.shard = j.at("shard").get<std::string>();
     m.students = j.at("students").get<std::size_t>();
     m.workers = j.at("workers").get<std::size_t>();
+    m.resumed = j.value("resumed", std::size_t{0});
+    m.gradedNow = j.value("gradedNow", std::size_t{0});
+    m.workerStarts = j.value("workerStarts", std::size_t{0});
+    m.mesaDefaultRuns = j.value("mesaDefaultRuns", std::size_t{0});
     m.seconds = j.at("seconds").get<double>();
     m.peakWorkerResidentKiB = j.at("peakWorkerResidentKiB").get<std::uint64_t>();
     m.peakParentResidentKiB = j.at("peakParentResidentKiB").get<std::uint64_t>();

@@ -120,6 +120,9 @@ struct RunManifest {
   std::size_t gradedNow = 0;
   std::size_t workers = 0;
   std::size_t workerStarts = 0;
+  /// Submissions graded now whose shader ran under Mesa's default settings rather than the fast ones (not
+  /// proven for them, or it crashed or timed out under them: sandbox::GlSettings).
+  std::size_t mesaDefaultRuns = 0;
   double seconds = 0.0;
   /// What the grading options were (those that can change a grade or a report: the journal key holds them).
   std::string options;

@@ -1,6 +1,9 @@
 #include "grader/glsl/ast_facts.h"
 
+#include <set>
 #include <string_view>
+
+#include "grader/glsl/fast_gl.h"
 
 namespace grader::glsl {
 namespace {
@@ -138,7 +141,54 @@ class FactCollector : public glslang::TIntermTraverser {
   std::string function_;
 };
 
+/// Every operator of the tree, and the control flow that has none.
+class OperationCollector : public glslang::TIntermTraverser {
+ public:
+  explicit OperationCollector(std::set<int>& operations) : operations_(operations) {}
+  bool visitAggregate(glslang::TVisit, glslang::TIntermAggregate* node) override {
+    if (node->getOp() == glslang::EOpLinkerObjects) return false;  // declarations, not code
+    operations_.insert(static_cast<int>(node->getOp()));
+    return true;
+  }
+  bool visitUnary(glslang::TVisit, glslang::TIntermUnary* node) override {
+    operations_.insert(static_cast<int>(node->getOp()));
+    return true;
+  }
+  bool visitBinary(glslang::TVisit, glslang::TIntermBinary* node) override {
+    operations_.insert(static_cast<int>(node->getOp()));
+    return true;
+  }
+  bool visitBranch(glslang::TVisit, glslang::TIntermBranch* node) override {
+    operations_.insert(static_cast<int>(node->getFlowOp()));
+    return true;
+  }
+  bool visitSelection(glslang::TVisit, glslang::TIntermSelection*) override {
+    operations_.insert(kSelectionOperation);
+    return true;
+  }
+  bool visitLoop(glslang::TVisit, glslang::TIntermLoop*) override {
+    operations_.insert(kLoopOperation);
+    return true;
+  }
+  bool visitSwitch(glslang::TVisit, glslang::TIntermSwitch*) override {
+    operations_.insert(kSwitchOperation);
+    return true;
+  }
+
+ private:
+  std::set<int>& operations_;
+};
+
 }  // namespace
+
+std::vector<int> readOperations(const glslang::TIntermediate& ast) {
+  std::set<int> operations;
+  if (ast.getTreeRoot() != nullptr) {
+    OperationCollector collector(operations);
+    ast.getTreeRoot()->traverse(&collector);
+  }
+  return {operations.begin(), operations.end()};
+}
 
 SourceFacts readSourceFacts(const glslang::TIntermediate& ast) {
   SourceFacts facts;

@@ -88,6 +88,7 @@ Validation validateShader(const GlslangProcess& /*glslang: proof of initialisati
       const glslang::TIntermediate& ast = *shader->getIntermediate();
       validation.interface = readShaderInterface(ast, *program, source.text);
       validation.facts = readSourceFacts(ast);
+      validation.operations = readOperations(ast);
       if (stage == ShaderStage::Vertex) {
         if (std::optional<Diagnostic> missing = checkVertexShaderSetsPosition(ast, source.path)) {
           validation.diagnostics.push_back(std::move(*missing));

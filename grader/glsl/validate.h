@@ -4,6 +4,7 @@
 /// Runs only inside the worker process: student code can hang or crash glslang.
 
 #include <string>
+#include <vector>
 
 #include "grader/core/diagnostic.h"
 #include "grader/core/shader_interface.h"
@@ -39,6 +40,8 @@ struct Validation {
   ShaderInterface interface;
   /// Filled with the interface: the uses, calls and assignments of the code that runs, with their lines.
   SourceFacts facts;
+  /// Filled with the interface: every operation of the code (glsl/fast_gl.h), for the choice of GL settings.
+  std::vector<int> operations;
 };
 
 /// Never throws. Files without #version are compiled as `#version 330 core`. Uses in functions main() never

@@ -382,6 +382,7 @@ sandbox::WorkerLimits workerLimits(const GradingSetup& setup) {
   sandbox::WorkerLimits limits;
   limits.cpuSeconds = setup.rubric.limits.timeoutSeconds;
   limits.memoryMiB = setup.rubric.limits.memoryMiB;
+  limits.gl = setup.glSettings;
   return limits;
 }
 
@@ -531,8 +532,11 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
                    score::Reached::Compiled);
       break;
     case sandbox::WorkerStatus::DrawFailed:
-    case sandbox::WorkerStatus::InternalError: {
-      const std::string error = firstError(job.diagnostics);
+    case sandbox::WorkerStatus::InternalError:
+    case sandbox::WorkerStatus::NeedsMesaDefaults: {  // WorkerProcess runs those again: never here
+      const std::string error = job.status == sandbox::WorkerStatus::NeedsMesaDefaults
+                                    ? "the worker asked for Mesa's default settings and none ran the shader"
+                                    : firstError(job.diagnostics);
       std::erase_if(result.diagnostics, [](const Diagnostic& d) { return d.severity == Severity::Error; });
       markNotGraded(result, rubric, workerFailed(result, error));
       break;

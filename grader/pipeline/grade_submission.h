@@ -65,6 +65,9 @@ struct GradingSetup {
   /// Reports with pictures will be written (report.html): on the fragment path a graded pair is then drawn
   /// again, for its pictures, by a second worker job (pipeline/pictures.h).
   bool pictures = false;
+  /// The Mesa settings the workers start under (sandbox::GlSettings): fast, falling back to Mesa's defaults
+  /// for a shader they are not proven exact for.
+  sandbox::GlSettings glSettings = sandbox::GlSettings::Fast;
 };
 
 GradingSetup makeGradingSetup(rubric::Rubric rubric, std::string workerExecutable);

@@ -183,7 +183,7 @@ bind::Binding bindingFrom(const json& j) {
 
 constexpr WorkerStatus kStatuses[] = {WorkerStatus::Ok,          WorkerStatus::InvalidSource, WorkerStatus::CompileError,
                                       WorkerStatus::InterfaceError, WorkerStatus::GlRejected, WorkerStatus::DrawFailed,
-                                      WorkerStatus::InternalError};
+                                      WorkerStatus::InternalError, WorkerStatus::NeedsMesaDefaults};
 
 constexpr std::size_t kFloatsPerVertex = 7;
 
@@ -198,6 +198,7 @@ const char* workerStatusName(WorkerStatus status) {
     case WorkerStatus::GlRejected: return "gl-rejected";
     case WorkerStatus::DrawFailed: return "draw-failed";
     case WorkerStatus::InternalError: return "internal-error";
+    case WorkerStatus::NeedsMesaDefaults: return "needs-mesa-defaults";
   }
   return "internal-error";
 }
@@ -343,7 +344,9 @@ std::string encodeResult(const WorkerResult& result) {
                     {"experiments", result.probe.experiments}}},
          {"timings", {{"validate", result.timings.validateSeconds}, {"run", result.timings.runSeconds}}},
          {"environment",
-          {{"glslang", result.environment.glslangVersion}, {"peakResidentKiB", result.environment.peakResidentKiB}}}};
+          {{"glslang", result.environment.glslangVersion},
+           {"peakResidentKiB", result.environment.peakResidentKiB},
+           {"glSettings", result.environment.glSettings}}}};
   if (result.binding) j["binding"] = bindingJson(*result.binding);
   json varyings = json::array();
   for (const VaryingFact& v : result.varyings)
@@ -463,7 +466,8 @@ Result<WorkerResult> decodeResponse(std::string_view stream, const WorkerRequest
                    probe.at("ran").get<bool>()};
         r.timings = {j.at("timings").at("validate").get<double>(), j.at("timings").at("run").get<double>()};
         r.environment = {j.at("environment").at("glslang").get<std::string>(),
-                         j.at("environment").at("peakResidentKiB").get<std::uint64_t>()};
+                         j.at("environment").at("peakResidentKiB").get<std::uint64_t>(),
+                         j.at("environment").at("glSettings").get<std::string>()};
         if (j.contains("binding")) r.binding = bindingFrom(j.at("binding"));
         for (const json& v : j.at("varyings")) {
           VaryingFact fact{v.at(0).get<std::string>(), v.at(1).get<int>(), VaryingMeaning::Other, v.at(3).get<bool>()};

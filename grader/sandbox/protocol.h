@@ -65,6 +65,9 @@ enum class WorkerStatus {
   GlRejected,      ///< the GL compiler rejected what glslang accepted
   DrawFailed,      ///< GL error while drawing
   InternalError,   ///< the worker could not do its job (no GL context, unreadable file, bad request)
+  /// A worker under the fast GL settings met a shader that uses an operation they are not proven exact for
+  /// (glsl/fast_gl.h): the job must run under Mesa's defaults. WorkerProcess does so; the pipeline never sees it.
+  NeedsMesaDefaults,
 };
 const char* workerStatusName(WorkerStatus status);
 
@@ -77,6 +80,7 @@ struct WorkerTimings {
 struct WorkerEnvironment {
   std::string glslangVersion;  ///< "12.0.0"
   std::uint64_t peakResidentKiB = 0;  ///< the worker process's peak resident memory so far (VmHWM)
+  std::string glSettings;  ///< the Mesa settings it runs under: "fast" or "mesa-default" (sandbox::GlSettings)
 };
 
 struct WorkerResult {

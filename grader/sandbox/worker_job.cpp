@@ -8,11 +8,13 @@
 #include <sstream>
 
 #include "grader/bind/binding.h"
+#include "grader/glsl/fast_gl.h"
 #include "grader/glsl/source.h"
 #include "grader/probe/probe.h"
 #include "grader/raster/atlas_run.h"
 #include "grader/raster/pixel_pictures.h"
 #include "grader/run/harness_run.h"
+#include "grader/scene/fragment_samples.h"
 
 namespace grader::sandbox {
 namespace {
@@ -60,6 +62,7 @@ struct Validated {
   /// interface.
   std::vector<InterfaceVariable> varyings;
   ShaderInterface fragmentInterface;
+  std::vector<int> operations;  ///< of both shaders (glsl/fast_gl.h)
 };
 
 /// The GL context, created on first use (the "gl-context" stage); false with `result` saying why not.
@@ -154,6 +157,7 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
     validated.varyings = raster::meantVaryings(v.interface);
     validated.interface = std::move(v.interface);
     validated.facts = std::move(v.facts);
+    validated.operations = std::move(v.operations);
   }
   if (perFragment) {
     validated.fragmentText = fragment->text;
@@ -172,6 +176,7 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
     validated.interface = bind::pairInterface(validated.interface, f.interface, request.fragmentDisplayPath);
     validated.fragmentFacts = std::move(f.facts);
     validated.fragmentInterface = std::move(f.interface);
+    validated.operations.insert(validated.operations.end(), f.operations.begin(), f.operations.end());
   }
   result.timings.validateSeconds = secondsSince(validateStart);
   result.interface = validated.interface;
@@ -209,6 +214,14 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
     return result;
   }
 
+  std::vector<int> unproven;
+  if (context.fastGl && !glsl::provenUnderFastGl(validated.operations, &unproven)) {
+    result.status = WorkerStatus::NeedsMesaDefaults;
+    std::string ops;
+    for (const int op : unproven) ops += (ops.empty() ? "" : ", ") + std::to_string(op);
+    result.diagnostics.push_back({Severity::Note, {}, "operations not proven under the fast GL settings: " + ops, ""});
+    return result;
+  }
   if (!ensureBackend(context, result, onStage)) return result;
   gl::GlBackend& gl = *context.backend;
 
@@ -233,9 +246,10 @@ WorkerResult performJob(WorkerContext& context, const WorkerRequest& request, co
   onStage("gl-draw");
   const LightSpace lightSpace = request.probe.lightSpace;
   // The points the shader is graded at: the scene's vertices, or on the fragment path its sample points.
-  const scene::HarnessScene& points = perFragment ? context.samples : context.scene;
+  if (perFragment && !context.samples) context.samples = scene::fragmentSampleScene(context.scene);
+  const scene::HarnessScene& points = perFragment ? *context.samples : context.scene;
   std::unique_ptr<probe::ProgramRunner> runner;
-  if (perFragment) runner = std::make_unique<probe::FragmentRunner>(gl, *build.program, context.scene, context.samples, lightSpace);
+  if (perFragment) runner = std::make_unique<probe::FragmentRunner>(gl, *build.program, context.scene, *context.samples, lightSpace);
   else runner = std::make_unique<probe::HarnessRunner>(gl, *build.program, context.scene, lightSpace);
   // What the names leave open is settled by experiment on the program just built.
   Result<bind::Binding> settled = probe::settleBinding(std::move(binding), validated.interface, *runner, points,

@@ -22,12 +22,16 @@ using StageListener = std::function<void(const std::string& stage)>;
 struct WorkerContext {
   const glsl::GlslangProcess& glslang;
   const scene::HarnessScene& scene;
-  /// The fragment path's sample points: scene::fragmentSampleScene(scene).
-  const scene::HarnessScene& samples;
+  /// The fragment path's sample points, scene::fragmentSampleScene(scene): made on the first fragment-path job
+  /// when not given (a vertex shader's check never pays for them).
+  std::optional<scene::HarnessScene> samples;
   /// Created on first use (the "gl-context" stage); a shader that fails validation never costs a context.
   std::unique_ptr<gl::GlBackend> backend;
   /// The fragment path's surface pass (raster/pixel_pictures.h), built on the first picture job.
   std::optional<gl::ProgramId> surfaceProgram;
+  /// This process runs under the fast GL settings (glsl/fast_gl.h): a shader they are not proven for is
+  /// answered with WorkerStatus::NeedsMesaDefaults before the GL sees it.
+  bool fastGl = false;
 };
 
 /// A grading job, or a picture job when request.pictureBinding is set.

@@ -136,17 +136,30 @@ bool makePipe(Pipe& pipe) {
   return true;
 }
 
-/// The worker's environment: the parent's, with a hermetic Mesa (no disk shader cache, no extra threads).
-std::vector<std::string> workerEnvironment() {
+/// The worker's environment: the parent's, with a hermetic Mesa (no disk shader cache, no extra threads) under
+/// `settings` (the parent's own GALLIVM_PERF never reaches it).
+std::vector<std::string> workerEnvironment(GlSettings settings) {
   std::vector<std::string> env;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string entry(*e);
-    if (entry.rfind("MESA_SHADER_CACHE_DISABLE=", 0) == 0 || entry.rfind("LP_NUM_THREADS=", 0) == 0) continue;
+    if (entry.rfind("MESA_SHADER_CACHE_DISABLE=", 0) == 0 || entry.rfind("LP_NUM_THREADS=", 0) == 0 ||
+        entry.rfind("GALLIVM_PERF=", 0) == 0 || entry.rfind("GRADER_GL_SETTINGS=", 0) == 0)
+      continue;
     env.push_back(entry);
   }
   env.emplace_back("MESA_SHADER_CACHE_DISABLE=true");
   env.emplace_back("LP_NUM_THREADS=0");
+  if (settings != GlSettings::MesaDefault) env.emplace_back("GALLIVM_PERF=nopt");
+  env.emplace_back(std::string("GRADER_GL_SETTINGS=") + glSettingsName(settings));
   return env;
+}
+
+/// Why a job run under the fast settings must be run again under Mesa's defaults; empty when it need not.
+std::string fallBackReason(const WorkerRun& run) {
+  if (run.exit == WorkerExit::Crashed) return "crashed";
+  if (run.exit == WorkerExit::TimedOut) return "timed-out";
+  if (run.exit == WorkerExit::Finished && run.result->status == WorkerStatus::NeedsMesaDefaults) return "not proven";
+  return "";
 }
 
 /// write() that cannot raise SIGPIPE in the grader when the worker has already exited: the signal is
@@ -187,6 +200,15 @@ bool raisedByItself(int signal) {
   }
 }
 
+const char* glSettingsName(GlSettings settings) {
+  switch (settings) {
+    case GlSettings::Fast: return "fast";
+    case GlSettings::MesaDefault: return "mesa-default";
+    case GlSettings::FastUnchecked: return "fast-unchecked";
+  }
+  return "mesa-default";
+}
+
 const char* workerExitName(WorkerExit exit) {
   switch (exit) {
     case WorkerExit::Finished: return "finished";
@@ -213,7 +235,7 @@ bool WorkerProcess::start(std::string& detail) {
   }
   // Everything the child needs is prepared before fork: after fork it only calls async-signal-safe functions.
   // The pipes are close-on-exec, so a worker that another thread starts meanwhile does not inherit them.
-  std::vector<std::string> env = workerEnvironment();
+  std::vector<std::string> env = workerEnvironment(current_);
   std::vector<char*> envp;
   for (std::string& e : env) envp.push_back(e.data());
   envp.push_back(nullptr);
@@ -293,7 +315,24 @@ void WorkerProcess::stop() {
 }
 
 WorkerRun WorkerProcess::run(const WorkerRequest& request, bool lastJob) {
-  if (pid_ >= 0 && jobs_ >= recycleAfterJobs) stop();
+  // After a job that needed Mesa's defaults, the next one starts a worker under the configured settings again.
+  if (pid_ >= 0 && (jobs_ >= recycleAfterJobs || current_ != limits_.gl)) stop();
+  current_ = limits_.gl;
+  WorkerRun first = runRetryingIdle(request, lastJob);
+  first.gl = current_;
+  if (current_ != GlSettings::Fast) return first;
+  const std::string reason = fallBackReason(first);
+  if (reason.empty()) return first;
+  stop();
+  current_ = GlSettings::MesaDefault;
+  WorkerRun again = runRetryingIdle(request, lastJob);
+  again.gl = current_;
+  again.fellBack = reason;
+  again.seconds += first.seconds;
+  return again;
+}
+
+WorkerRun WorkerProcess::runRetryingIdle(const WorkerRequest& request, bool lastJob) {
   const bool reused = pid_ >= 0;
   WorkerRun first = runOnce(request, lastJob);
   const bool diedIdle = (first.exit == WorkerExit::Crashed || first.exit == WorkerExit::Killed ||

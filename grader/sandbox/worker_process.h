@@ -18,6 +18,14 @@
 
 namespace grader::sandbox {
 
+/// The Mesa settings a worker process runs under. Fast: llvmpipe without LLVM's optimisation passes
+/// (GALLIVM_PERF=nopt), bit-identical outputs for every shader whose operations are proven (glsl/fast_gl.h) at
+/// about half the cost; MesaDefault: Mesa as it comes. FastUnchecked: the fast settings for every shader, proven
+/// or not (only for the identity test and the benchmarks, which compare both settings). The worker learns its
+/// settings from $GRADER_GL_SETTINGS (glSettingsName).
+enum class GlSettings { Fast, MesaDefault, FastUnchecked };
+const char* glSettingsName(GlSettings settings);
+
 struct WorkerLimits {
   /// Processor time (user + system, every thread of the worker) one job may use, counted from the job's first
   /// stage frame: a new worker's own start-up is not the student's.
@@ -26,6 +34,10 @@ struct WorkerLimits {
   /// Wall clock one job may take, from sending the request to its last frame (a new worker's start included);
   /// 0: wallGuardSeconds(cpuSeconds).
   double wallSeconds = 0.0;
+  /// Under Fast, a job is run again under MesaDefault (in a worker started for it) when the worker says its
+  /// shader is not proven for Fast, or when it crashed or timed out (unoptimised code is slower, and another
+  /// code generator): no verdict rests on the fast settings alone unless they are proven exact for it.
+  GlSettings gl = GlSettings::Fast;
 };
 
 /// The wall-clock guard for a processor-time budget: far above it, so that only a machine that gives the worker
@@ -55,6 +67,9 @@ struct WorkerRun {
   std::string detail;       ///< what went wrong, for FailedToStart / BadResponse / Crashed
   double seconds = 0.0;     ///< wall clock of the job, including a worker start when one was needed
   double cpuSeconds = 0.0;  ///< processor time the worker used on the job (from its first stage frame)
+  GlSettings gl = GlSettings::Fast;  ///< the settings of the run that answered
+  /// Why the job was run again under Mesa's defaults ("not proven", "crashed", "timed-out"); empty if not.
+  std::string fellBack;
 };
 
 /// One worker process, started on the first job and replaced after one that timed out, crashed or answered
@@ -84,12 +99,14 @@ class WorkerProcess {
 
  private:
   bool start(std::string& detail);
+  WorkerRun runRetryingIdle(const WorkerRequest& request, bool lastJob);
   WorkerRun runOnce(const WorkerRequest& request, bool lastJob);
   void killAndReap(int& status);
 
   std::string executable_;
   WorkerLimits limits_;
   std::size_t vertexCount_;
+  GlSettings current_ = GlSettings::Fast;  ///< of the process that runs (or the next to start)
   pid_t pid_ = -1;
   int stdin_ = -1, stdout_ = -1, stderr_ = -1;
   std::size_t starts_ = 0;

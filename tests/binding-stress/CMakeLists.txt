@@ -41,3 +41,9 @@ add_dependencies(stress_test grader grader-worker)
 # timeout is a hang guard far above that, sanitizer builds included.
 stress_test(oracle_test WHOLE TIMEOUT 1200
   SOURCES oracle_test.cpp DEPS grader_gl grader_model grader_compare grader_rubric grader_scene)
+
+# The fast GL settings against Mesa's defaults over every shader of the project (glsl/fast_gl.h): a few minutes.
+stress_test(fast_gl_test WHOLE TIMEOUT 1800
+  SOURCES fast_gl_test.cpp DEPS grader_pipeline grader_report grader_glsl)
+target_compile_definitions(fast_gl_test PRIVATE GRADER_WORKER_EXE="$<TARGET_FILE:grader-worker>")
+add_dependencies(fast_gl_test grader-worker)

@@ -60,7 +60,7 @@ expect() {  # expect WHAT TEXT FILE
 set +e
 in_root /shader-grader/bin/grader check /in/alba --format json >"$work/alba.json" 2>"$work/alba.err"
 alba=$?
-in_root /shader-grader/bin/grader check /in/gina >"$work/gina.txt" 2>"$work/gina.err"
+in_root /shader-grader/bin/grader check /in/gina --format text --format html=/in/gina.html >"$work/gina.txt" 2>"$work/gina.err"
 gina=$?
 in_root /shader-grader/bin/grader grade /in/class --out /in/out -q --no-html >"$work/class.txt" 2>"$work/class.err"
 class=$?
@@ -71,6 +71,7 @@ expect "a correct shader passes in the root" '"verdict": "passed"' "$work/alba.j
 expect "with full marks" '"points": 10.0' "$work/alba.json"
 [ "$gina" -eq 1 ] || { echo "FAIL: check of a faulty shader exited $gina"; failed=1; }
 expect "a faulty shader's mistake is named" "L is not normalised [l-not-normalised]" "$work/gina.txt"
+expect "its report.html has the pictures the bundled module draws" '<img src="data:image/png;base64,' "$root/in/gina.html"
 [ "$class" -eq 0 ] || { echo "FAIL: grade of the class exited $class"; cat "$work/class.txt"; failed=1; }
 expect "the class is graded, the zip taken in" "12346                                    failed              4/10" "$work/class.txt"
 expect "its gradebook is written" '"Participant 12345","Anna Puig",10.00' "$root/in/out/gradebook.csv"

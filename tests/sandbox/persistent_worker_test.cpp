@@ -66,9 +66,40 @@ TEST_F(PersistentWorkerTest, AHangingShaderCostsItsWorkerAndTheNextJobGetsANewOn
   EXPECT_EQ(hung.exit, WorkerExit::TimedOut);
   EXPECT_EQ(hung.lastStage, "gl-draw");
   EXPECT_GE(hung.cpuSeconds, 2.0);
+  // Never judged hanging under the fast GL settings alone: this one is not proven for them (its array), and
+  // one that is would be run again under Mesa's defaults once it timed out.
+  EXPECT_EQ(hung.gl, GlSettings::MesaDefault);
+  EXPECT_THAT(hung.fellBack, testing::AnyOf("not proven", "timed-out"));
   const WorkerRun next = worker.run(correct);
   ASSERT_EQ(next.exit, WorkerExit::Finished) << next.detail;
   EXPECT_EQ(next.result->status, WorkerStatus::Ok);
+  EXPECT_EQ(next.gl, GlSettings::Fast);  // the next student is back on the fast settings
+  EXPECT_EQ(next.result->environment.glSettings, "fast");
+  EXPECT_EQ(worker.starts(), 3u);
+}
+
+TEST_F(PersistentWorkerTest, AProvenShaderThatTimesOutUnderTheFastSettingsIsRunAgainUnderMesaDefaults) {
+  // Unoptimised code is slower: a time-out under the fast settings is not believed until Mesa's defaults time
+  // out too. (llvmpipe ends every loop after 65535 iterations, so no shader of proven operations hangs: a
+  // budget far too small for any shader's compile stands in for one.)
+  WorkerProcess worker(GRADER_WORKER_EXE, {0.01, 2048}, scene.vertexCount());
+  const WorkerRun run = worker.run(correct);
+  EXPECT_EQ(run.exit, WorkerExit::TimedOut);
+  EXPECT_EQ(run.gl, GlSettings::MesaDefault);
+  EXPECT_EQ(run.fellBack, "timed-out");
+  EXPECT_EQ(worker.starts(), 2u);
+}
+
+TEST_F(PersistentWorkerTest, UnderMesaDefaultsAHangingShaderRunsOnce) {
+  WorkerLimits limits{2.0, 2048};
+  limits.gl = GlSettings::MesaDefault;
+  WorkerProcess worker(GRADER_WORKER_EXE, limits, scene.vertexCount());
+  const WorkerRun hung = worker.run(hanging);
+  EXPECT_EQ(hung.exit, WorkerExit::TimedOut);
+  EXPECT_EQ(hung.fellBack, "");
+  const WorkerRun next = worker.run(correct);
+  ASSERT_EQ(next.exit, WorkerExit::Finished) << next.detail;
+  EXPECT_EQ(next.result->environment.glSettings, "mesa-default");
   EXPECT_EQ(worker.starts(), 2u);
 }
 
