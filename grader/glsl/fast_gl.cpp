@@ -23,10 +23,11 @@ constexpr auto kProven = std::to_array<int>({
     // vectors and matrices
     EOpVectorTimesScalar, EOpVectorTimesMatrix, EOpMatrixTimesVector, EOpMatrixTimesMatrix, EOpIndexDirect,
     EOpIndexIndirect, EOpIndexDirectStruct, EOpVectorSwizzle, EOpConstructVec3, EOpConstructVec4, EOpConstructMat3x3,
-    EOpConstructStruct, EOpAssign, EOpAddAssign,
+    EOpConstructStruct, EOpAssign, EOpAddAssign, EOpSubAssign, EOpDivAssign, EOpVectorTimesScalarAssign,
+    EOpMatrixTimesMatrixAssign,
     // built-in functions
-    EOpPow, EOpInverseSqrt, EOpAbs, EOpMax, EOpClamp, EOpStep, EOpLength, EOpDot, EOpNormalize, EOpReflect,
-    EOpMatrixInverse, EOpTranspose,
+    EOpPow, EOpSqrt, EOpInverseSqrt, EOpAbs, EOpMin, EOpMax, EOpClamp, EOpStep, EOpLength, EOpDot, EOpNormalize,
+    EOpReflect, EOpMatrixInverse, EOpTranspose,
 });
 
 constexpr auto sortedProven() {

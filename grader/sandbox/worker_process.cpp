@@ -235,7 +235,7 @@ bool WorkerProcess::start(std::string& detail) {
   }
   // Everything the child needs is prepared before fork: after fork it only calls async-signal-safe functions.
   // The pipes are close-on-exec, so a worker that another thread starts meanwhile does not inherit them.
-  std::vector<std::string> env = workerEnvironment(current_);
+  std::vector<std::string> env = workerEnvironment(limits_.gl);
   std::vector<char*> envp;
   for (std::string& e : env) envp.push_back(e.data());
   envp.push_back(nullptr);
@@ -292,6 +292,7 @@ void WorkerProcess::killAndReap(int& status) {
 }
 
 void WorkerProcess::stop() {
+  if (fallback_) fallback_->stop();
   if (pid_ < 0) return;
   if (stdin_ >= 0) ::close(stdin_);
   stdin_ = -1;
@@ -315,18 +316,19 @@ void WorkerProcess::stop() {
 }
 
 WorkerRun WorkerProcess::run(const WorkerRequest& request, bool lastJob) {
-  // After a job that needed Mesa's defaults, the next one starts a worker under the configured settings again.
-  if (pid_ >= 0 && (jobs_ >= recycleAfterJobs || current_ != limits_.gl)) stop();
-  current_ = limits_.gl;
+  if (pid_ >= 0 && jobs_ >= recycleAfterJobs) stop();
   WorkerRun first = runRetryingIdle(request, lastJob);
-  first.gl = current_;
-  if (current_ != GlSettings::Fast) return first;
+  first.gl = limits_.gl;
+  if (limits_.gl != GlSettings::Fast) return first;
   const std::string reason = fallBackReason(first);
   if (reason.empty()) return first;
-  stop();
-  current_ = GlSettings::MesaDefault;
-  WorkerRun again = runRetryingIdle(request, lastJob);
-  again.gl = current_;
+  if (!fallback_) {
+    WorkerLimits standard = limits_;
+    standard.gl = GlSettings::MesaDefault;
+    fallback_ = std::make_unique<WorkerProcess>(executable_, standard, vertexCount_);
+    fallback_->recycleAfterJobs = recycleAfterJobs;
+  }
+  WorkerRun again = fallback_->run(request, lastJob);
   again.fellBack = reason;
   again.seconds += first.seconds;
   return again;

@@ -11,6 +11,7 @@
 #include <sys/types.h>
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -34,7 +35,7 @@ struct WorkerLimits {
   /// Wall clock one job may take, from sending the request to its last frame (a new worker's start included);
   /// 0: wallGuardSeconds(cpuSeconds).
   double wallSeconds = 0.0;
-  /// Under Fast, a job is run again under MesaDefault (in a worker started for it) when the worker says its
+  /// Under Fast, a job is run again under MesaDefault (in a second worker, kept for the next) when the worker says its
   /// shader is not proven for Fast, or when it crashed or timed out (unoptimised code is slower, and another
   /// code generator): no verdict rests on the fast settings alone unless they are proven exact for it.
   GlSettings gl = GlSettings::Fast;
@@ -92,8 +93,8 @@ class WorkerProcess {
 
   /// The current worker's process id, or -1 when none runs.
   pid_t pid() const { return pid_; }
-  /// Processes started so far (the first one and every replacement).
-  std::size_t starts() const { return starts_; }
+  /// Processes started so far (the first one, every replacement, and the Mesa-defaults worker's).
+  std::size_t starts() const { return starts_ + (fallback_ ? fallback_->starts() : 0); }
   /// Jobs the current process has served; it is replaced after `recycleAfterJobs` of them.
   std::size_t recycleAfterJobs = 500;
 
@@ -106,7 +107,8 @@ class WorkerProcess {
   std::string executable_;
   WorkerLimits limits_;
   std::size_t vertexCount_;
-  GlSettings current_ = GlSettings::Fast;  ///< of the process that runs (or the next to start)
+  /// Under Fast: the worker under Mesa's defaults that runs what the fast settings may not, started on first need.
+  std::unique_ptr<WorkerProcess> fallback_;
   pid_t pid_ = -1;
   int stdin_ = -1, stdout_ = -1, stderr_ = -1;
   std::size_t starts_ = 0;

@@ -75,7 +75,8 @@ TEST_F(PersistentWorkerTest, AHangingShaderCostsItsWorkerAndTheNextJobGetsANewOn
   EXPECT_EQ(next.result->status, WorkerStatus::Ok);
   EXPECT_EQ(next.gl, GlSettings::Fast);  // the next student is back on the fast settings
   EXPECT_EQ(next.result->environment.glSettings, "fast");
-  EXPECT_EQ(worker.starts(), 3u);
+  // The fast worker, which refused the array unrun and stayed, and the Mesa-defaults one, killed by the hang.
+  EXPECT_EQ(worker.starts(), 2u);
 }
 
 TEST_F(PersistentWorkerTest, AProvenShaderThatTimesOutUnderTheFastSettingsIsRunAgainUnderMesaDefaults) {
