@@ -7,7 +7,10 @@
 // sandbox::GlSettings), each in a process of its own. The class is generated from every sample (submissions-sample/ and rubrics/examples/*/),
 // repeated with a distinct comment so that no two submissions are byte-identical.
 //
-// Usage: class_bench [students (default 300)] [repetitions (default 3)] [workers (default 2)]
+// Then the same size of class with a share of copies (default 30 %: students whose shaders are another's but
+// for a comment), graded with --no-html: the time the shared runs save (0 leaves it out).
+//
+// Usage: class_bench [students (default 300)] [repetitions (default 3)] [workers (default 2)] [copies (0.3)]
 // Prints medians; the machine is shared and noisy.
 
 #include <sys/wait.h>
@@ -15,6 +18,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -49,8 +53,11 @@ std::string readFile(const fs::path& path) {
   return text.str();
 }
 
-/// The class: `students` folders made from the samples in turn; returns every student's vertex shader.
-std::vector<fs::path> generateClass(const fs::path& classFolder, std::size_t students) {
+/// The class: `students` folders made from the samples in turn, each made distinct by a line of code of its
+/// own (an unused constant: comments alone would make copies the grader grades once), except the last
+/// `duplicateShare` of them: copies of earlier students that differ from them in a comment only. Returns every
+/// student's vertex shader.
+std::vector<fs::path> generateClass(const fs::path& classFolder, std::size_t students, double duplicateShare = 0.0) {
   std::vector<fs::path> samples;
   // Every sample: the default rubric's (submissions-sample/) and the other rubrics' (rubrics/examples/*/).
   for (const auto& entry : fs::directory_iterator(fs::path(GRADER_SOURCE_DIR) / "submissions-sample"))
@@ -59,15 +66,20 @@ std::vector<fs::path> generateClass(const fs::path& classFolder, std::size_t stu
     for (const auto& entry : fs::directory_iterator(rubric.path()))
       if (entry.is_directory()) samples.push_back(entry.path());
   std::sort(samples.begin(), samples.end());
-  std::vector<fs::path> shaders;
+  std::vector<fs::path> shaders, folders;
+  const auto unique = static_cast<std::size_t>(std::ceil(static_cast<double>(students) * (1.0 - duplicateShare)));
   for (std::size_t s = 0; s < students; ++s) {
-    const fs::path from = samples[s % samples.size()];
-    const fs::path to = classFolder / (from.filename().string() + "-" + std::to_string(s / samples.size()));
+    const bool copy = s >= unique;
+    const fs::path from = copy ? folders[(s * 7) % unique] : samples[s % samples.size()];
+    const fs::path to = classFolder / (copy ? "copy-" + std::to_string(s)
+                                            : from.filename().string() + "-" + std::to_string(s / samples.size()));
     fs::copy(from, to, fs::copy_options::recursive);
+    folders.push_back(to);
     for (const auto& entry : fs::recursive_directory_iterator(to)) {
       const std::string ext = entry.path().extension().string();
       if (!entry.is_regular_file() || (ext != ".vert" && ext != ".vs")) continue;
-      std::ofstream(entry.path(), std::ios::app) << "\n// variant " << s << "\n";
+      if (copy) std::ofstream(entry.path(), std::ios::app) << "\n// a copy\n";
+      else std::ofstream(entry.path(), std::ios::app) << "\nconst float graderBenchVariant" << s << " = " << s << ".0;\n";
       shaders.push_back(entry.path());
     }
   }
@@ -80,6 +92,7 @@ int main(int argc, char** argv) {
   const std::size_t students = argc > 1 ? std::max(10, std::atoi(argv[1])) : 300;
   const int repetitions = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
   const std::size_t workers = argc > 3 ? std::max(1, std::atoi(argv[3])) : 2;
+  const double copies = argc > 4 ? std::clamp(std::atof(argv[4]), 0.0, 0.9) : 0.3;
   ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
   ::setenv("LP_NUM_THREADS", "0", 1);  // as in the workers
 
@@ -111,6 +124,7 @@ int main(int argc, char** argv) {
   }
 
   std::vector<double> batch, batchHtml, floorFast, floorStandard;
+  std::uintmax_t journalBytes = 0;
   nlohmann::json manifest;
   // The floor in a process of its own per GL setting (Mesa reads its settings once, at its first context).
   const auto floorUnder = [&](bool fast) {
@@ -146,6 +160,7 @@ int main(int argc, char** argv) {
                     std::to_string(workers)}, true);
       }));
       manifest = nlohmann::json::parse(readFile(out / "run-manifest.json"));
+      journalBytes = fs::file_size(out / "journal.jsonl");
       const fs::path outHtml = root / ("out-html-" + std::to_string(r));
       batchHtml.push_back(seconds([&] {
         runProcess({GRADER_EXE, "grade", classFolder.string(), "--out", outHtml.string(), "-q", "--workers",
@@ -183,6 +198,27 @@ int main(int argc, char** argv) {
   std::printf("  peak resident memory: worker %.0f MiB, parent %.0f MiB; worker processes started: %d\n",
               manifest.value("peakWorkerResidentKiB", 0.0) / 1024.0, manifest.value("peakParentResidentKiB", 0.0) / 1024.0,
               manifest.value("workerStarts", 0));
+  std::printf("  journal.jsonl: %.1f MiB, %.1f KiB per student\n", static_cast<double>(journalBytes) / (1024.0 * 1024.0),
+              static_cast<double>(journalBytes) / 1024.0 / static_cast<double>(students));
+  // The same class size with copies (comments aside) of other students: graded once each (shared runs).
+  const fs::path dupFolder = root / "class-with-copies";
+  fs::create_directories(dupFolder);
+  if (copies > 0.0) generateClass(dupFolder, students, copies);
+  std::vector<double> withCopies;
+  nlohmann::json dupManifest;
+  for (int r = 0; r < repetitions && copies > 0.0; ++r) {
+    const fs::path out = root / ("out-copies-" + std::to_string(r));
+    withCopies.push_back(seconds([&] {
+      runProcess({GRADER_EXE, "grade", dupFolder.string(), "--out", out.string(), "-q", "--no-html", "--workers",
+                  std::to_string(workers)}, true);
+    }));
+    dupManifest = nlohmann::json::parse(readFile(out / "run-manifest.json"));
+  }
+  if (copies > 0.0)
+    std::printf("  class with %.0f%% copies, --no-html %7.2f s  = %.1f submissions/s; %d graded from a copy's run, "
+                "%.0f%% of the time saved\n",
+                100.0 * copies, median(withCopies), static_cast<double>(students) / median(withCopies),
+                dupManifest.value("sharedRuns", 0), 100.0 * (1.0 - median(withCopies) / batchMedian));
   fs::remove_all(root);
   return 0;
 }

@@ -14,6 +14,10 @@
 //                           --no-html and with the HTML reports (their pictures included), in submissions per
 //                           second; and the ratio of the two runs' times.
 //
+// The job and its floor run in this process, under its GL settings: Mesa's defaults as it comes, the fast ones
+// the workers use with GALLIVM_PERF=nopt set (`GALLIVM_PERF=nopt fragment_bench`); the class throughput is the
+// real `grader grade`, under the workers' own settings either way.
+//
 // Usage: fragment_bench [repetitions]   (default 9). Run the release build.
 
 #include <algorithm>
@@ -133,8 +137,11 @@ int main(int argc, char** argv) {
   std::filesystem::remove_all(out);
 
   const double floorMedian = median(floor);
-  std::printf("fragment path, %d repetitions (medians), %zu scenarios x %zu sample points:\n", repetitions,
-              setup.scenarios.size(), samples.vertexCount());
+  const char* perf = std::getenv("GALLIVM_PERF");
+  std::printf("fragment path, %d repetitions (medians), %zu scenarios x %zu sample points; this process's GL: %s\n",
+              repetitions, setup.scenarios.size(), samples.vertexCount(),
+              perf != nullptr && std::string(perf).find("nopt") != std::string::npos ? "fast settings (nopt)"
+                                                                                      : "Mesa's defaults");
   std::printf("  worker job (pair)           %8.1f ms\n", median(job) * 1e3);
   std::printf("  GL floor (same pair)        %8.1f ms\n", floorMedian * 1e3);
   std::printf("  ratio job / floor           %8.2f   (goal <= 1.3)\n", median(job) / floorMedian);

@@ -15,6 +15,7 @@ packages=(
   chromium fonts-dejavu-core
   libxml2-utils python3 \
   qtbase5-dev libqt5opengl5-dev xvfb xauth bubblewrap
+  slurm-wlm munge
 )
 
 missing=()

@@ -33,3 +33,4 @@ endforeach()
 # each folder says so where it declares them (8 % of the sanitizer build's compile time).
 add_subdirectory(fuzz)
 add_subdirectory(bundle)
+add_subdirectory(slurm)

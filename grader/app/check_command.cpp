@@ -26,7 +26,7 @@ namespace {
 /// The report in `format`. Colours only for text on a terminal.
 std::string reportText(ReportFormat format, bool toStdout, const pipeline::GradingSetup& setup,
                        const pipeline::SubmissionResult& result, const report::ReportContext& context,
-                       const std::string& source, const CheckOptions& options, const report::PictureCodec* codec) {
+                       const std::string& source, const CheckOptions& options, const report::PictureMaker* pictures) {
   switch (format) {
     case ReportFormat::Text:
       return report::textReport(result, context, source, {toStdout && stdoutIsColourTerminal(), options.verbose});
@@ -35,7 +35,7 @@ std::string reportText(ReportFormat format, bool toStdout, const pipeline::Gradi
     case ReportFormat::Github:
       return report::githubAnnotations(result, context, {options.output.githubPathPrefix});
     case ReportFormat::Gradescope: return report::gradescopeResults(result, context, source);
-    case ReportFormat::Html: return report::htmlPage(*codec, setup, result, context, source);  // loaded for html
+    case ReportFormat::Html: return report::htmlPage(*pictures, setup, result, context, source);  // made for html
   }
   return "";
 }
@@ -54,8 +54,8 @@ int runCheck(const CheckOptions& options) {
   grading.setup.pictures = std::any_of(destinations->begin(), destinations->end(),
                                        [](const ReportDestination& d) { return d.format == ReportFormat::Html; });
   // The pictures' module is loaded only when a page with pictures is asked for (it brings OpenImageIO).
-  std::optional<report::PictureCodec> codec;
-  if (grading.setup.pictures) codec.emplace(loadPictureCodec());
+  std::optional<report::PictureMaker> pictures;
+  if (grading.setup.pictures) pictures.emplace(loadPictureCodec());
   const pipeline::SubmissionResult result = pipeline::gradeLab(grading.setup, options.path);
   // Not graded for a reason outside the student's work: the report says so to the student; whoever runs the
   // check also learns what failed and what to do.
@@ -69,7 +69,7 @@ int runCheck(const CheckOptions& options) {
   for (const ReportDestination& destination : *destinations) {
     github = github || destination.format == ReportFormat::Github;
     const std::string text = reportText(destination.format, destination.path.empty(), grading.setup, result, context, source, options,
-                                         codec ? &*codec : nullptr);
+                                         pictures ? &*pictures : nullptr);
     if (destination.path.empty()) {
       std::cout << text;
     } else if (const Status status = writeReportFile(destination.path, text); !status) {

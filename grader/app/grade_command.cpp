@@ -209,9 +209,9 @@ int runGrade(const GradeOptions& options) {
   printDiagnostics(std::cerr, journal->notes());
 
   ProgressPrinter progress(std::cerr, ::isatty(STDERR_FILENO) != 0);
-  std::optional<report::PictureCodec> codec;
-  if (options.html) codec.emplace(loadPictureCodec());
-  const batch::ClassOptions classOptions{options.workers, codec ? &*codec : nullptr, options.keepIntake};
+  std::optional<report::PictureMaker> pictures;
+  if (options.html) pictures.emplace(loadPictureCodec());
+  const batch::ClassOptions classOptions{options.workers, pictures ? &*pictures : nullptr, options.keepIntake};
   Result<batch::ClassRun> run = batch::gradeClass(setup, context, jobs, *journal, out, classOptions,
                                                   [&](const batch::ClassProgress& p) {
                                                     if (!options.quiet) progress.update(p);
@@ -256,6 +256,7 @@ int runGrade(const GradeOptions& options) {
     manifest.workers = run->workers;
     manifest.workerStarts = run->workerStarts;
     manifest.mesaDefaultRuns = run->mesaDefaultRuns;
+    manifest.sharedRuns = run->sharedRuns;
     manifest.seconds = run->seconds;
     manifest.options = gradingOptions.keyText();
     manifest.attention = attention;
@@ -274,6 +275,10 @@ int runGrade(const GradeOptions& options) {
   } else {
     std::cout << report::classTable(records) << "\n" << report::classSummaryText(summary, context);
     std::cout << batch::gradebookSummaryText(*gradebookReport);
+    if (run->sharedRuns > 0)
+      std::cout << run->sharedRuns << (run->sharedRuns == 1 ? " submission had" : " submissions had")
+                << " the shaders of another one (comments and spacing aside): graded from its run, each with its own "
+                   "report\n";
     std::vector<std::string> renamed;
     for (const report::StudentRecord& r : records)
       if (report::safeFileName(r.student.id) != r.student.id)

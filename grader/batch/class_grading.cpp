@@ -12,6 +12,7 @@
 #include "grader/core/version.h"
 #include "grader/intake/submission_hash.h"
 #include "grader/pipeline/grade_program.h"
+#include "grader/pipeline/shared_jobs.h"
 
 namespace grader::batch {
 namespace {
@@ -124,6 +125,14 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
   }
   if (onProgress) onProgress(shared.progress);
 
+  // Identical submissions share one worker run (pipeline/shared_jobs.h): which are identical is known first.
+  std::vector<std::optional<std::string>> identities(jobs.size());
+  for (const std::size_t i : pending)
+    if (!jobs[i].problem && !jobs[i].refusal) identities[i] = pipeline::shaderIdentity(setup, jobs[i].folder);
+  pipeline::SharedJobs sharedJobs(identities);
+  pipeline::GradingSetup sharing = setup;
+  sharing.sharedJobs = &sharedJobs;
+
   const std::size_t cores = std::max<std::size_t>(1, std::thread::hardware_concurrency());
   const std::size_t workers = std::min(std::max<std::size_t>(1, options.workers == 0 ? cores : options.workers),
                                        std::max<std::size_t>(1, pending.size()));
@@ -178,7 +187,8 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
       }
       const std::size_t n = next.fetch_add(1);
       if (n >= pending.size()) break;
-      auto [result, graded] = gradeAndRecord(setup, context, jobs[pending[n]], worker, 1);
+      auto [result, graded] = gradeAndRecord(sharing, context, jobs[pending[n]], worker, 1);
+      sharedJobs.release(identities[pending[n]]);
       // A job intake could not take in is not retried within the run: nothing about it changes before the next.
       if (pipeline::deservesRetry(result) && !jobs[pending[n]].problem) {
         const std::lock_guard<std::mutex> lock(shared.mutex);
@@ -215,6 +225,7 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
   run.workers = pending.empty() ? 0 : workers;
   run.workerStarts = workerStarts.load();
   run.mesaDefaultRuns = shared.mesaDefaultRuns;
+  run.sharedRuns = sharedJobs.sharedSubmissions();
   run.peakWorkerResidentKiB = shared.peakWorkerKiB;
   run.glDescription = shared.glDescription;
   run.glslangVersion = shared.glslangVersion;

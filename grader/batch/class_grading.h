@@ -55,8 +55,8 @@ struct GradingOptions {
 
 struct ClassOptions {
   std::size_t workers = 0;  ///< worker processes; 0: one per core
-  /// Also report.html with the pictures this codec makes (when it failed to load, without them); null: none.
-  const report::PictureCodec* html = nullptr;
+  /// Also report.html with the pictures this makes (without a codec, none: the page says why); null: no HTML.
+  const report::PictureMaker* html = nullptr;
   bool keepIntake = false;  ///< keep intake's copy of a student's files once journaled
 };
 
@@ -79,6 +79,7 @@ struct ClassRun {
   std::size_t workers = 0;
   std::size_t workerStarts = 0;                ///< worker processes started (replacements included)
   std::size_t mesaDefaultRuns = 0;             ///< graded now under Mesa's default GL settings (RunManifest)
+  std::size_t sharedRuns = 0;                  ///< graded now from an identical submission's run (RunManifest)
   std::uint64_t peakWorkerResidentKiB = 0;     ///< the largest peak resident memory a worker reported
   std::string glDescription;                   ///< from a worker that drew
   std::string glslangVersion;

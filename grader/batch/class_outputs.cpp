@@ -91,7 +91,7 @@ std::string studentFolder(const std::string& studentId) { return "students/" + r
 
 Result<Done> writeStudentReports(const OutputFolder& out, const std::string& folder, const pipeline::GradingSetup& setup,
                                  const pipeline::SubmissionResult& graded, const report::ReportContext& context,
-                                 const report::PictureCodec* html) {
+                                 const report::PictureMaker* html) {
   // Students read these: files are named relative to their submission.
   const pipeline::SubmissionResult result = report::relativeToSubmission(graded);
   const std::string source = pipeline::shaderTextForQuoting(result);
@@ -357,6 +357,7 @@ Result<Done> writeManifest(const OutputFolder& out, const RunManifest& m) {
                {"workers", m.workers},
                {"workerStarts", m.workerStarts},
                {"mesaDefaultRuns", m.mesaDefaultRuns},
+               {"sharedRuns", m.sharedRuns},
                {"seconds", m.seconds},
                {"options", m.options},
                {"attention", m.attention},
@@ -388,6 +389,7 @@ Result<RunManifest> readManifest(const fs::path& outFolder) {
     m.gradedNow = j.value("gradedNow", std::size_t{0});
     m.workerStarts = j.value("workerStarts", std::size_t{0});
     m.mesaDefaultRuns = j.value("mesaDefaultRuns", std::size_t{0});
+    m.sharedRuns = j.value("sharedRuns", std::size_t{0});
     m.seconds = j.at("seconds").get<double>();
     m.peakWorkerResidentKiB = j.at("peakWorkerResidentKiB").get<std::uint64_t>();
     m.peakParentResidentKiB = j.at("peakParentResidentKiB").get<std::uint64_t>();

@@ -41,11 +41,11 @@ Result<Done> writeFileAtomically(const std::filesystem::path& path, std::string_
 std::string studentFolder(const std::string& studentId);
 
 /// Writes report.txt and report.json of one student into `folder` (studentFolder), and report.html with the
-/// pictures of the codec `html` (or, when it failed to load, without them, saying why) unless `html` is null;
+/// pictures `html` makes (or, without a codec, none, the page saying why) unless `html` is null;
 /// without it a report.html of an earlier run is removed, so no stale report is left beside the new ones.
 Result<Done> writeStudentReports(const OutputFolder& out, const std::string& folder, const pipeline::GradingSetup& setup,
                                  const pipeline::SubmissionResult& result, const report::ReportContext& context,
-                                 const report::PictureCodec* html);
+                                 const report::PictureMaker* html);
 
 /// Removes what earlier runs left in students/ that this run's students do not own: the folder of a student
 /// no longer in the class (when it holds only the grader's reports), and temporary files of killed runs.
@@ -123,6 +123,8 @@ struct RunManifest {
   /// Submissions graded now whose shader ran under Mesa's default settings rather than the fast ones (not
   /// proven for them, or it crashed or timed out under them: sandbox::GlSettings).
   std::size_t mesaDefaultRuns = 0;
+  /// Submissions graded now from the worker run of an identical one (pipeline/shared_jobs.h).
+  std::size_t sharedRuns = 0;
   double seconds = 0.0;
   /// What the grading options were (those that can change a grade or a report: the journal key holds them).
   std::string options;

@@ -32,7 +32,7 @@ Result<MergeOutcome> mergeShards(const OutputFolder& out, const std::vector<fs::
       merged.manifest = *manifest;
       merged.manifest.mergedFrom.clear();
       merged.manifest.students = merged.manifest.resumed = merged.manifest.gradedNow = merged.manifest.workerStarts =
-          merged.manifest.mesaDefaultRuns = 0;
+          merged.manifest.mesaDefaultRuns = merged.manifest.sharedRuns = 0;
       merged.manifest.seconds = 0.0;
       merged.manifest.shard.clear();
     } else if (manifest->graderVersion != merged.manifest.graderVersion) {
@@ -77,6 +77,7 @@ Result<MergeOutcome> mergeShards(const OutputFolder& out, const std::vector<fs::
     merged.manifest.gradedNow += manifest->gradedNow;
     merged.manifest.workerStarts += manifest->workerStarts;
     merged.manifest.mesaDefaultRuns += manifest->mesaDefaultRuns;
+    merged.manifest.sharedRuns += manifest->sharedRuns;
     merged.manifest.seconds = std::max(merged.manifest.seconds, manifest->seconds);
     merged.manifest.peakWorkerResidentKiB = std::max(merged.manifest.peakWorkerResidentKiB, manifest->peakWorkerResidentKiB);
     merged.manifest.startedAt = std::min(merged.manifest.startedAt, manifest->startedAt);

@@ -1,4 +1,6 @@
 #include "grader/pipeline/grade_submission.h"
+
+#include "grader/pipeline/shared_jobs.h"
 #include "grader/pipeline/pictures.h"
 
 #include <cerrno>
@@ -448,7 +450,16 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
                                        result.fragmentPath, rubric.roles, rubric.uniforms,
                                        setup.scenarios, rubric.derived, setup.probe, setup.probeBase, std::nullopt,
                                        kPictureSize};
-  sandbox::WorkerRun run = worker.run(request);
+  // A class run grades identical shaders once (pipeline/shared_jobs.h).
+  std::optional<std::string> identity;
+  if (setup.sharedJobs != nullptr) {
+    std::vector<std::pair<std::string, std::filesystem::path>> shaders{{located->displayPath, located->file}};
+    if (rubric.perFragment()) shaders.emplace_back(result.fragmentPath, result.fragmentFile);
+    identity = shaderIdentity(shaders);
+  }
+  bool shared = false;
+  sandbox::WorkerRun run =
+      setup.sharedJobs != nullptr ? setup.sharedJobs->run(identity, request, worker, shared) : worker.run(request);
   result.seconds = run.seconds;
 
   const std::string retried = attempt > 1 ? " (it was run twice, the second time alone on an idle worker)" : "";
@@ -517,7 +528,7 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
     case sandbox::WorkerStatus::Ok:
       judgeOutputs(setup, job, result);
       result.outputs = std::move(job.outputs);  // kept for pictures
-      if (setup.pictures && rubric.perFragment()) drawFragmentPictures(setup, request, result, worker);
+      if (setup.pictures && rubric.perFragment()) drawFragmentPictures(setup, request, result, worker, identity);
       break;
     case sandbox::WorkerStatus::InvalidSource:
       finishNotRun(result, rubric, Verdict::InvalidShader, firstError(job.diagnostics));

@@ -49,6 +49,8 @@ const char* verdictName(Verdict verdict);
 bool isGraded(Verdict verdict);
 
 /// Everything needed to grade many submissions with one rubric; built once.
+class SharedJobs;
+
 struct GradingSetup {
   rubric::Rubric rubric;
   /// The points the shader is graded at: the harness scene's vertices, or on the fragment path its sample
@@ -68,6 +70,8 @@ struct GradingSetup {
   /// The Mesa settings the workers start under (sandbox::GlSettings): fast, falling back to Mesa's defaults
   /// for a shader they are not proven exact for.
   sandbox::GlSettings glSettings = sandbox::GlSettings::Fast;
+  /// A class run's runs shared between identical submissions (pipeline/shared_jobs.h); null: none shared.
+  SharedJobs* sharedJobs = nullptr;
 };
 
 GradingSetup makeGradingSetup(rubric::Rubric rubric, std::string workerExecutable);

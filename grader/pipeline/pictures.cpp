@@ -2,6 +2,8 @@
 
 #include <set>
 
+#include "grader/pipeline/shared_jobs.h"
+
 namespace grader::pipeline {
 
 std::vector<PictureChoice> pictureChoices(const GradingSetup& setup, const SubmissionResult& result, std::size_t limit) {
@@ -18,7 +20,7 @@ std::vector<PictureChoice> pictureChoices(const GradingSetup& setup, const Submi
 }
 
 void drawFragmentPictures(const GradingSetup& setup, const sandbox::WorkerRequest& request, SubmissionResult& result,
-                          sandbox::WorkerProcess& worker) {
+                          sandbox::WorkerProcess& worker, const std::optional<std::string>& identity) {
   const std::vector<PictureChoice> chosen = pictureChoices(setup, result);
   if (chosen.empty() || !result.binding) return;
   sandbox::WorkerRequest pictures = request;
@@ -26,7 +28,9 @@ void drawFragmentPictures(const GradingSetup& setup, const sandbox::WorkerReques
   for (const PictureChoice& c : chosen) pictures.scenarios.push_back(setup.scenarios[c.scenario]);
   pictures.pictureBinding = *result.binding;
   pictures.pictureSize = kPictureSize;
-  const sandbox::WorkerRun run = worker.run(pictures);
+  bool shared = false;
+  const sandbox::WorkerRun run =
+      setup.sharedJobs != nullptr ? setup.sharedJobs->run(identity, pictures, worker, shared) : worker.run(pictures);
   result.seconds += run.seconds;
   if (run.exit != sandbox::WorkerExit::Finished) {
     result.picturesProblem = std::string("the worker that draws them stopped (") + sandbox::workerExitName(run.exit) +

@@ -28,7 +28,8 @@ inline constexpr int kPictureSize = 256;
 
 /// On the fragment path, for a graded `result` of `request`'s pair: asks `worker` for the pictures of
 /// pictureChoices(), into result.pixelPictures, or says in result.picturesProblem why there are none.
+/// `identity`: the submission's shaders (pipeline/shared_jobs.h), when the class run shares runs.
 void drawFragmentPictures(const GradingSetup& setup, const sandbox::WorkerRequest& request, SubmissionResult& result,
-                          sandbox::WorkerProcess& worker);
+                          sandbox::WorkerProcess& worker, const std::optional<std::string>& identity = std::nullopt);
 
 }  // namespace grader::pipeline

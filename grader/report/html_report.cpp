@@ -333,16 +333,11 @@ std::string classSummaryCsv(const std::vector<StudentRecord>& records) {
   return out;
 }
 
-std::string htmlPage(const PictureCodec& codec, const pipeline::GradingSetup& setup,
+std::string htmlPage(const PictureMaker& maker, const pipeline::GradingSetup& setup,
                      const pipeline::SubmissionResult& result, const ReportContext& context, const std::string& source) {
-  std::string problem;
-  if (codec) {
-    Result<std::vector<ScenarioPictures>> pictures = makePictures(*codec, setup, result);
-    if (pictures) return htmlReport(result, context, source, *pictures);
-    problem = pictures.diagnostics().front().message;
-  } else {
-    problem = codec.diagnostics().front().message;
-  }
+  Result<std::vector<ScenarioPictures>> pictures = maker.make(setup, result);
+  if (pictures) return htmlReport(result, context, source, *pictures);
+  const std::string problem = pictures.diagnostics().front().message;
   pipeline::SubmissionResult without = result;
   if (without.picturesProblem.empty() && !pipeline::pictureChoices(setup, result).empty()) {
     without.picturesProblem = "the grader could not draw them (" + problem + ")";

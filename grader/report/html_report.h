@@ -16,15 +16,15 @@ namespace grader::report {
 std::string escapeHtml(const std::string& text);
 
 /// One student's report: verdict and score per criterion, the diagnosis with its explanation and fix, the
-/// checks, the pictures (student, reference, difference per scenario, the scenario in words, OpenImageIO's
+/// checks, the pictures (student, reference, difference per scenario, the scenario in words, the
 /// metrics), and the shader with the diagnosed and erroneous lines highlighted and linked.
 /// Without pictures, a page whose result has a picturesProblem says why there are none.
 std::string htmlReport(const pipeline::SubmissionResult& result, const ReportContext& context, const std::string& source,
                        const std::vector<ScenarioPictures>& pictures);
 
-/// report.html of `result` with the pictures `codec` makes; without them when there is no codec or a picture
+/// report.html of `result` with the pictures `pictures` makes; without them when it has no codec or a picture
 /// cannot be made, the page saying why (the grade never depends on them).
-std::string htmlPage(const PictureCodec& codec, const pipeline::GradingSetup& setup,
+std::string htmlPage(const PictureMaker& pictures, const pipeline::GradingSetup& setup,
                      const pipeline::SubmissionResult& result, const ReportContext& context, const std::string& source);
 
 /// The class at a glance: the counts, the score distribution and the frequency of each diagnosed mistake as

@@ -37,27 +37,14 @@ Result<ImageCodec> ImageCodec::load(const std::string& modulePath) {
   }
   const auto version = reinterpret_cast<GraderImageAbiVersionFn>(::dlsym(handle, "grader_image_abi_version"));
   ImageCodec codec;
-  codec.compare_ = reinterpret_cast<GraderImageCompareFn>(::dlsym(handle, "grader_image_compare"));
   codec.encode_ = reinterpret_cast<GraderImageEncodePngFn>(::dlsym(handle, "grader_image_encode_png"));
-  if (version == nullptr || codec.compare_ == nullptr || codec.encode_ == nullptr)
+  if (version == nullptr || codec.encode_ == nullptr)
     return fail(what + " is not grader_image.so (a function is missing)", {}, hint);
   if (version() != kGraderImageAbiVersion)
     return fail(what + " is of another grader version (interface " + std::to_string(version()) + ", this grader needs " +
                     std::to_string(kGraderImageAbiVersion) + ")",
                 {}, hint);
   return codec;
-}
-
-Result<PictureComparison> ImageCodec::compare(const Picture& student, const Picture& reference) const {
-  if (student.width != reference.width || student.height != reference.height)
-    return fail("cannot compare pictures of different sizes");
-  GraderImageComparison out{};
-  char error[512] = "";
-  if (compare_(student.width, student.height, student.rgb.data(), reference.rgb.data(), 1.0f / 255.0f, &out, error,
-               sizeof error) != 0)
-    return fail(error);
-  return PictureComparison{out.meanError, out.rmsError, out.psnr, out.maxError, static_cast<std::size_t>(out.pixelsOff),
-                           static_cast<std::size_t>(student.width) * static_cast<std::size_t>(student.height)};
 }
 
 Result<std::string> ImageCodec::encodePng(const Picture& picture) const {

@@ -1,6 +1,10 @@
 #include "grader/report/pictures.h"
 
 #include <algorithm>
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <optional>
 #include <cmath>
 #include <limits>
 
@@ -87,6 +91,34 @@ Picture drawOutputs(const scene::HarnessScene& scene, const VertexOutputs& outpu
   return picture;
 }
 
+PictureComparison comparePictures(const Picture& student, const Picture& reference) {
+  PictureComparison c;
+  c.pixels = static_cast<std::size_t>(student.width) * static_cast<std::size_t>(student.height);
+  if (student.width != reference.width || student.height != reference.height || student.rgb.size() != reference.rgb.size()) {
+    c.meanError = c.rmsError = c.maxError = 1.0;
+    c.pixelsOff = c.pixels;
+    return c;
+  }
+  constexpr float kOneLevel = 1.0f / 255.0f;
+  double sum = 0.0, squares = 0.0;
+  for (std::size_t p = 0; p + 2 < student.rgb.size(); p += 3) {
+    bool off = false;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const float d = std::abs(student.rgb[p + k] - reference.rgb[p + k]);
+      sum += d;
+      squares += static_cast<double>(d) * d;
+      c.maxError = std::max(c.maxError, static_cast<double>(d));
+      off = off || d > kOneLevel;
+    }
+    c.pixelsOff += off ? 1 : 0;
+  }
+  const double channels = static_cast<double>(std::max<std::size_t>(1, student.rgb.size()));
+  c.meanError = sum / channels;
+  c.rmsError = std::sqrt(squares / channels);
+  c.psnr = c.rmsError > 0.0 ? 20.0 * std::log10(1.0 / c.rmsError) : std::numeric_limits<double>::infinity();
+  return c;
+}
+
 Picture heatMap(const Picture& student, const Picture& reference) {
   // The "inferno" colour map (perceptually uniform, readable in grey and by colour-blind people), as knots
   // every eighth of the way from 0 to 1, interpolated linearly.
@@ -150,43 +182,144 @@ PixelPictures drawPixelPictures(const scene::HarnessScene& harnessScene, const S
   return out;
 }
 
+/// What the students of one command share (PictureMaker).
+struct PictureMaker::Shared {
+  /// The reference's picture of one scenario at one size, drawn from these expected outputs.
+  struct Reference {
+    std::string scenarioId;
+    int size = 0;
+    VertexOutputs expected;
+    Picture picture;
+    std::string png;
+    PictureComparison identical;  ///< the picture compared with itself
+  };
+  /// Enough for every scenario a report shows under a few references; the oldest goes first.
+  static constexpr std::size_t kMaxReferences = 64;
+
+  std::mutex mutex;
+  std::vector<std::shared_ptr<const Reference>> references;
+  std::map<std::pair<int, int>, std::string> blankDifference;  ///< the PNG of heatMap(p, p), by size
+};
+
+namespace {
+
+bool sameOutputs(const VertexOutputs& a, const VertexOutputs& b) {
+  return a.colour.size() == b.colour.size() && a.clipPosition.size() == b.clipPosition.size() &&
+         std::memcmp(a.colour.data(), b.colour.data(), a.colour.size() * sizeof a.colour[0]) == 0 &&
+         std::memcmp(a.clipPosition.data(), b.clipPosition.data(), a.clipPosition.size() * sizeof a.clipPosition[0]) == 0;
+}
+
+/// The pictures of one chosen scenario; `shared` (may be null) holds what students have in common.
+Result<std::optional<ScenarioPictures>> scenarioPictures(const ImageCodec& codec, const pipeline::GradingSetup& setup,
+                                                         const pipeline::SubmissionResult& result,
+                                                         const pipeline::PictureChoice& choice, int size,
+                                                         PictureMaker::Shared* shared) {
+  const Scenario& scenario = setup.scenarios[choice.scenario];
+  ScenarioPictures p;
+  p.scenarioId = scenario.id;
+  p.description = scenario.description;
+  p.why = choice.why;
+  std::shared_ptr<const PictureMaker::Shared::Reference> reference;
+  if (setup.rubric.perFragment()) {
+    // The fragment path's outputs are at sample points, not a mesh's vertices: its pictures are the GL's, and
+    // its reference is evaluated at each student's own surface points (nothing to share).
+    const auto drawn = std::find_if(result.pixelPictures.begin(), result.pixelPictures.end(),
+                                    [&](const PixelPicture& d) { return d.scenarioId == scenario.id; });
+    if (drawn == result.pixelPictures.end()) return std::optional<ScenarioPictures>();
+    PixelPictures both = drawPixelPictures(setup.harnessScene, scenario, *result.reference, *drawn);
+    p.student = std::move(both.student);
+    p.reference = std::move(both.reference);
+  } else {
+    VertexOutputs expected = model::evaluateScenario(setup.scene, scenario, *result.reference);
+    if (shared != nullptr) {
+      const std::lock_guard<std::mutex> lock(shared->mutex);
+      for (const auto& r : shared->references)
+        if (r->scenarioId == scenario.id && r->size == size && sameOutputs(r->expected, expected)) reference = r;
+    }
+    if (reference == nullptr) {
+      auto made = std::make_shared<PictureMaker::Shared::Reference>();
+      made->scenarioId = scenario.id;
+      made->size = size;
+      made->picture = drawOutputs(setup.scene, expected, size, size);
+      made->expected = std::move(expected);
+      Result<std::string> png = codec.encodePng(made->picture);
+      if (!png) return png.failure();
+      made->png = std::move(*png);
+      made->identical = comparePictures(made->picture, made->picture);
+      reference = made;
+      if (shared != nullptr) {
+        const std::lock_guard<std::mutex> lock(shared->mutex);
+        if (shared->references.size() >= PictureMaker::Shared::kMaxReferences)
+          shared->references.erase(shared->references.begin());
+        shared->references.push_back(reference);
+      }
+    }
+    p.student = drawOutputs(setup.scene, result.outputs[choice.scenario], size, size);
+    p.reference = reference->picture;
+    p.referencePng = reference->png;
+  }
+  p.difference = heatMap(p.student, p.reference);
+  const bool same = reference != nullptr && p.student.rgb == p.reference.rgb;
+  if (same) {
+    // The student's picture is the reference's, pixel for pixel: its PNG, its comparison, a blank difference.
+    p.studentPng = reference->png;
+    p.comparison = reference->identical;
+    const std::pair<int, int> key{p.difference.width, p.difference.height};
+    if (shared != nullptr) {
+      const std::lock_guard<std::mutex> lock(shared->mutex);
+      if (const auto found = shared->blankDifference.find(key); found != shared->blankDifference.end())
+        p.differencePng = found->second;
+    }
+    if (p.differencePng.empty()) {
+      Result<std::string> png = codec.encodePng(p.difference);
+      if (!png) return png.failure();
+      p.differencePng = std::move(*png);
+      if (shared != nullptr) {
+        const std::lock_guard<std::mutex> lock(shared->mutex);
+        shared->blankDifference.emplace(key, p.differencePng);
+      }
+    }
+    return std::optional<ScenarioPictures>(std::move(p));
+  }
+  p.comparison = comparePictures(p.student, p.reference);
+  for (auto [picture, png] : {std::pair{&p.student, &p.studentPng}, std::pair{&p.reference, &p.referencePng},
+                              std::pair{&p.difference, &p.differencePng}}) {
+    if (!png->empty()) continue;  // the shared reference's
+    Result<std::string> encoded = codec.encodePng(*picture);
+    if (!encoded) return encoded.failure();
+    *png = std::move(*encoded);
+  }
+  return std::optional<ScenarioPictures>(std::move(p));
+}
+
+Result<std::vector<ScenarioPictures>> picturesOf(const ImageCodec& codec, const pipeline::GradingSetup& setup,
+                                                 const pipeline::SubmissionResult& result, int size, std::size_t limit,
+                                                 PictureMaker::Shared* shared) {
+  std::vector<ScenarioPictures> pictures;
+  for (const pipeline::PictureChoice& choice : pipeline::pictureChoices(setup, result, limit)) {
+    Result<std::optional<ScenarioPictures>> made = scenarioPictures(codec, setup, result, choice, size, shared);
+    if (!made) return made.failure();
+    if (*made) pictures.push_back(std::move(**made));
+  }
+  return pictures;
+}
+
+}  // namespace
+
 Result<std::vector<ScenarioPictures>> makePictures(const ImageCodec& codec, const pipeline::GradingSetup& setup,
                                                    const pipeline::SubmissionResult& result, int size,
                                                    std::size_t limit) {
-  std::vector<ScenarioPictures> pictures;
-  const bool perPixel = setup.rubric.perFragment();
-  for (const pipeline::PictureChoice& choice : pipeline::pictureChoices(setup, result, limit)) {
-    const Scenario& scenario = setup.scenarios[choice.scenario];
-    ScenarioPictures p;
-    p.scenarioId = scenario.id;
-    p.description = scenario.description;
-    p.why = choice.why;
-    if (perPixel) {
-      // The fragment path's outputs are at sample points, not a mesh's vertices: its pictures are the GL's.
-      const auto drawn = std::find_if(result.pixelPictures.begin(), result.pixelPictures.end(),
-                                      [&](const PixelPicture& d) { return d.scenarioId == scenario.id; });
-      if (drawn == result.pixelPictures.end()) continue;
-      PixelPictures both = drawPixelPictures(setup.harnessScene, scenario, *result.reference, *drawn);
-      p.student = std::move(both.student);
-      p.reference = std::move(both.reference);
-    } else {
-      const VertexOutputs expected = model::evaluateScenario(setup.scene, scenario, *result.reference);
-      p.student = drawOutputs(setup.scene, result.outputs[choice.scenario], size, size);
-      p.reference = drawOutputs(setup.scene, expected, size, size);
-    }
-    p.difference = heatMap(p.student, p.reference);
-    Result<PictureComparison> comparison = codec.compare(p.student, p.reference);
-    if (!comparison) return comparison.failure();
-    p.comparison = *comparison;
-    for (auto [picture, png] : {std::pair{&p.student, &p.studentPng}, std::pair{&p.reference, &p.referencePng},
-                                std::pair{&p.difference, &p.differencePng}}) {
-      Result<std::string> encoded = codec.encodePng(*picture);
-      if (!encoded) return encoded.failure();
-      *png = std::move(*encoded);
-    }
-    pictures.push_back(std::move(p));
-  }
-  return pictures;
+  return picturesOf(codec, setup, result, size, limit, nullptr);
+}
+
+PictureMaker::PictureMaker(PictureCodec codec) : codec_(std::move(codec)), shared_(std::make_unique<Shared>()) {}
+
+PictureMaker::~PictureMaker() = default;
+
+Result<std::vector<ScenarioPictures>> PictureMaker::make(const pipeline::GradingSetup& setup,
+                                                         const pipeline::SubmissionResult& result) const {
+  if (!codec_) return codec_.failure();
+  return picturesOf(*codec_, setup, result, pipeline::kPictureSize, 3, shared_.get());
 }
 
 }  // namespace grader::report

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,18 @@ namespace grader::report {
 /// then clamped to [0,1] as a framebuffer stores them. Triangles with a vertex at or behind the eye (w <= 0)
 /// or a non-finite position are left out; a non-finite colour is drawn in kNonFiniteColour.
 Picture drawOutputs(const scene::HarnessScene& scene, const VertexOutputs& outputs, int width, int height);
+
+/// How two pictures of one size differ, over every channel of every pixel.
+struct PictureComparison {
+  double meanError = 0.0;  ///< mean absolute channel difference
+  double rmsError = 0.0;
+  double psnr = 0.0;       ///< dB (peak 1); infinite when identical
+  double maxError = 0.0;
+  std::size_t pixelsOff = 0;  ///< pixels off by more than one 8-bit level in some channel
+  std::size_t pixels = 0;
+};
+/// Pictures of different sizes compare as entirely different (every pixel off, errors of 1).
+PictureComparison comparePictures(const Picture& student, const Picture& reference);
 
 /// Where the pictures differ: the largest channel difference per pixel, through the "inferno" colour map
 /// (black: equal), scaled so that a difference of kHeatMapFullScale or more is the brightest colour.
@@ -63,5 +76,29 @@ PixelPictures drawPixelPictures(const scene::HarnessScene& harnessScene, const S
 Result<std::vector<ScenarioPictures>> makePictures(const ImageCodec& codec, const pipeline::GradingSetup& setup,
                                                    const pipeline::SubmissionResult& result,
                                                    int size = pipeline::kPictureSize, std::size_t limit = 3);
+
+/// makePictures for every student of a command, sharing what their pictures have in common: on the vertex
+/// path the reference's picture and PNG of a scenario (the same for every student graded with the same
+/// reference), a student's PNG when their picture is the reference's pixel for pixel, and the difference of
+/// two equal pictures. Thread-safe; the pictures are those makePictures makes, byte for byte.
+class PictureMaker {
+ public:
+  explicit PictureMaker(PictureCodec codec);
+  ~PictureMaker();
+  PictureMaker(const PictureMaker&) = delete;
+  PictureMaker& operator=(const PictureMaker&) = delete;
+
+  /// The codec, or why there is none.
+  const PictureCodec& codec() const { return codec_; }
+  /// makePictures(codec, setup, result) with what students share; the codec's failure when there is none.
+  Result<std::vector<ScenarioPictures>> make(const pipeline::GradingSetup& setup,
+                                             const pipeline::SubmissionResult& result) const;
+
+  struct Shared;  ///< what students share (pictures.cpp)
+
+ private:
+  PictureCodec codec_;
+  std::unique_ptr<Shared> shared_;
+};
 
 }  // namespace grader::report

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/e2e/cli_runner.h"
 #include "tests/intake/archive_builder.h"
 
@@ -170,6 +172,52 @@ TEST(Batch, AMoodleArchiveIsGradedUnderItsParticipantsAndHostileEntriesAreRefuse
   EXPECT_THAT(readFile(dir.path() / "out" / "students" / "23456" / "report.txt"), HasSubstr("escape.vert"));
   EXPECT_FALSE(fs::exists(dir.path() / "escape.vert"));
   EXPECT_FALSE(fs::exists(dir.path() / "out" / "escape.vert"));
+}
+
+// Identical shaders (comments and spacing aside) are graded once: the student whose copy shared another's run
+// gets exactly the report `grader check` gives them alone; a copy whose lines moved (a comment line added) is
+// graded on its own, its lines its own.
+TEST(Batch, IdenticalShadersAreGradedOnceAndEachStudentGetsTheirOwnReport) {
+  intake::fixtures::TempFolder dir("batch-shared");
+  const fs::path classFolder = dir.path() / "class";
+  const fs::path shaderPath = fs::path("Lab3-Illuminacio") / "shaders" / "basicLlumShader.vert";
+  const std::string original = readFile(kSamples / "gina-l-not-normalised" / shaderPath);
+  std::string respaced = original;  // other comments, other spacing, the same code on every line
+  const auto replace = [](std::string& text, const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace(respaced, "// Valors per als components que necessitem del focus de llum", "/* el focus */   ");
+  replace(respaced, "    vec3 colRes = llumAmbient * matamb;", "\tvec3   colRes=llumAmbient * matamb;   ");
+  replace(respaced, "uniform vec3 posFocus;  // en SCA", "uniform  vec3 posFocus;");
+  const std::string shifted = "// Autora: Gina\n" + original;  // every line one further down
+  fs::create_directories(classFolder);
+  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+           {"gina", original}, {"gina-respaced", respaced}, {"gina-shifted", shifted}}) {
+    fs::copy(kSamples / "gina-l-not-normalised", classFolder / name, fs::copy_options::recursive);
+    intake::fixtures::writeFile(classFolder / name / shaderPath, text);
+  }
+  const fs::path out = dir.path() / "out";
+  const CliRun run = runGrader("grade " + shellQuote(classFolder.string()) + " --workers 2 --out " + shellQuote(out.string()));
+  EXPECT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("1 submission had the shaders of another one (comments and spacing aside)"));
+  const nlohmann::json manifest = nlohmann::json::parse(readFile(out / "run-manifest.json"));
+  EXPECT_EQ(manifest.at("sharedRuns"), 1);
+  for (const std::string name : {"gina", "gina-respaced", "gina-shifted"}) {
+    SCOPED_TRACE(name);
+    nlohmann::json graded = nlohmann::json::parse(readFile(out / "students" / name / "report.json"));
+    const CliRun alone = runGrader("check --format json " + shellQuote((classFolder / name).string()));
+    nlohmann::json checked = nlohmann::json::parse(alone.out);
+    graded.erase("submission");
+    checked.erase("submission");
+    EXPECT_EQ(graded.dump(1), checked.dump(1));
+  }
+  // The shifted copy's mistake is pointed at on its own line, one below the original's.
+  const auto faultLine = [&](const std::string& name) {
+    return nlohmann::json::parse(readFile(out / "students" / name / "report.json")).at("diagnosis").dump();
+  };
+  EXPECT_NE(faultLine("gina"), faultLine("gina-shifted"));
 }
 
 TEST(Batch, HostileShadersInAClassGetTheirVerdictAndTheOthersAreGraded) {

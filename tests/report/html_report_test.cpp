@@ -80,7 +80,7 @@ TEST_F(HtmlReportTest, WithoutThePictureModuleThePageSaysWhyItHasNoPictures) {
   pipeline::SubmissionResult ran = diagnosed();
   ran.reference = rubric::referenceSettings(rubric, {});
   ran.outputs.resize(setup.scenarios.size());
-  const PictureCodec missing = ImageCodec::load("/nonexistent/grader_image.so");
+  const PictureMaker missing(ImageCodec::load("/nonexistent/grader_image.so"));
   const std::string html = htmlPage(missing, setup, ran, context, source);
   EXPECT_THAT(html, HasSubstr("No pictures: the grader could not draw them (cannot load the picture module "
                               "/nonexistent/grader_image.so"));

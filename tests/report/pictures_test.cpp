@@ -39,11 +39,7 @@ class PicturesTest : public testing::Test {
   PictureCodec codec = ImageCodec::load(GRADER_IMAGE_MODULE_PATH);
 
   void SetUp() override { ASSERT_TRUE(codec.ok()) << formatDiagnostic(codec.diagnostics().front()); }
-  PictureComparison compare(const Picture& a, const Picture& b) const {
-    Result<PictureComparison> c = codec->compare(a, b);
-    EXPECT_TRUE(c.ok()) << formatDiagnostic(c.diagnostics().front());
-    return c ? *c : PictureComparison{};
-  }
+  PictureComparison compare(const Picture& a, const Picture& b) const { return comparePictures(a, b); }
 };
 
 TEST_F(PicturesTest, DrawnOutputsMatchWhatOsMesaRendersForTheSameShader) {
@@ -170,10 +166,61 @@ TEST_F(PicturesTest, APictureIsAPng) {
   EXPECT_EQ(png->substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 }
 
-TEST_F(PicturesTest, PicturesOfDifferentSizesAreNotCompared) {
-  const Result<PictureComparison> c = codec->compare(Picture{2, 2, std::vector<float>(12)}, Picture{1, 1, std::vector<float>(3)});
-  ASSERT_FALSE(c.ok());
-  EXPECT_THAT(c.diagnostics().front().message, testing::HasSubstr("different sizes"));
+TEST_F(PicturesTest, PicturesSharedAcrossStudentsAreTheOnesEachWouldGetAlone) {
+  // A class's students share the reference's pictures and, where their picture is the reference's, its PNG:
+  // each still gets exactly the pictures makePictures makes for them alone.
+  const pipeline::GradingSetup setup = pipeline::makeGradingSetup(rubric, "/nonexistent/grader-worker");
+  const model::ReferenceSettings correct = rubric::referenceSettings(rubric, {});
+  model::ReferenceSettings faulty = correct;
+  faulty.faults = model::FaultSet{model::FaultId::NoAmbient};
+  const PictureMaker maker(ImageCodec::load(GRADER_IMAGE_MODULE_PATH));
+  for (int round = 0; round < 2; ++round) {  // the second round from what the first shared
+    for (const model::ReferenceSettings* student : std::initializer_list<const model::ReferenceSettings*>{&correct, &faulty}) {
+      pipeline::SubmissionResult result;
+      result.reference = correct;
+      result.outputs = model::simulateShader(setup.scene, setup.scenarios, *student);
+      const Result<std::vector<ScenarioPictures>> alone = makePictures(*codec, setup, result);
+      const Result<std::vector<ScenarioPictures>> shared = maker.make(setup, result);
+      ASSERT_TRUE(alone.ok() && shared.ok());
+      ASSERT_FALSE(alone->empty());
+      ASSERT_EQ(alone->size(), shared->size());
+      for (std::size_t i = 0; i < alone->size(); ++i) {
+        const ScenarioPictures &a = (*alone)[i], &b = (*shared)[i];
+        EXPECT_EQ(a.scenarioId, b.scenarioId);
+        EXPECT_EQ(a.studentPng, b.studentPng);
+        EXPECT_EQ(a.referencePng, b.referencePng);
+        EXPECT_EQ(a.differencePng, b.differencePng);
+        EXPECT_EQ(a.comparison.pixelsOff, b.comparison.pixelsOff);
+        EXPECT_EQ(a.comparison.meanError, b.comparison.meanError);
+        EXPECT_EQ(a.comparison.psnr, b.comparison.psnr);
+        if (student == &correct) EXPECT_EQ(b.studentPng, b.referencePng);  // shared, not encoded again
+        else EXPECT_NE(b.studentPng, b.referencePng);
+      }
+    }
+  }
+  // Without a codec the maker says why.
+  const PictureMaker none(ImageCodec::load("/nonexistent/grader_image.so"));
+  pipeline::SubmissionResult result;
+  result.reference = correct;
+  result.outputs = model::simulateShader(setup.scene, setup.scenarios, correct);
+  const Result<std::vector<ScenarioPictures>> failed = none.make(setup, result);
+  ASSERT_FALSE(failed.ok());
+  EXPECT_THAT(failed.diagnostics().front().message, testing::HasSubstr("cannot load the picture module"));
+}
+
+TEST_F(PicturesTest, TheComparisonCountsWhatDiffers) {
+  Picture a{2, 1, {0.0f, 0.0f, 0.0f, 0.5f, 0.5f, 0.5f}}, b = a;
+  EXPECT_EQ(compare(a, b).pixelsOff, 0u);
+  EXPECT_TRUE(std::isinf(compare(a, b).psnr));
+  b.rgb[4] = 0.5f + 2.0f / 255.0f;  // one channel of one pixel, two levels off
+  const PictureComparison c = compare(a, b);
+  EXPECT_EQ(c.pixelsOff, 1u);
+  EXPECT_EQ(c.pixels, 2u);
+  EXPECT_NEAR(c.maxError, 2.0 / 255.0, 1e-6);
+  EXPECT_NEAR(c.meanError, 2.0 / 255.0 / 6.0, 1e-6);
+  EXPECT_NEAR(c.psnr, 20.0 * std::log10(1.0 / std::sqrt((2.0 / 255.0) * (2.0 / 255.0) / 6.0)), 1e-3);
+  // Pictures of different sizes are entirely different.
+  EXPECT_EQ(compare(Picture{2, 2, std::vector<float>(12)}, Picture{1, 1, std::vector<float>(3)}).pixelsOff, 4u);
 }
 
 TEST_F(PicturesTest, AMissingPictureModuleSaysWhereItWasLookedForAndWhatToDo) {

@@ -2,11 +2,8 @@
 // only when a picture is written.
 
 #include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
-#include <cmath>
 #include <cstring>
 #include <exception>
 #include <memory>
@@ -17,10 +14,6 @@
 
 namespace {
 
-/// OpenImageIO's algorithms on one thread: these pictures are small, and the batch already keeps every core
-/// busy with one grading thread per worker.
-constexpr int kThreads = 1;
-
 int failWith(const std::string& message, char* error, size_t errorSize) {
   if (error != nullptr && errorSize > 0) {
     const size_t n = std::min(message.size(), errorSize - 1);
@@ -30,37 +23,11 @@ int failWith(const std::string& message, char* error, size_t errorSize) {
   return 1;
 }
 
-OIIO::ImageBuf floatBuffer(int width, int height, const float* rgb) {
-  OIIO::ImageBuf buffer(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT));
-  buffer.set_pixels(OIIO::ROI(0, width, 0, height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, rgb);
-  return buffer;
-}
-
 }  // namespace
 
 extern "C" {
 
 __attribute__((visibility("default"))) int grader_image_abi_version(void) { return kGraderImageAbiVersion; }
-
-__attribute__((visibility("default"))) int grader_image_compare(int width, int height, const float* a, const float* b,
-                                                                float threshold, GraderImageComparison* out,
-                                                                char* error, size_t errorSize) {
-  try {
-    const OIIO::ImageBuf first = floatBuffer(width, height, a), second = floatBuffer(width, height, b);
-    const OIIO::ImageBufAlgo::CompareResults r =
-        OIIO::ImageBufAlgo::compare(first, second, threshold, threshold, OIIO::ROI::All(), kThreads);
-    // CompareResults::error is not reliably set by OpenImageIO 2.4 on success: a failed comparison shows as a
-    // mean that is not a number (every pixel these pictures hold is finite).
-    if (!std::isfinite(r.meanerror))
-      return failWith("OpenImageIO could not compare the pictures: " + OIIO::geterror(), error, errorSize);
-    *out = {r.meanerror, r.rms_error, r.PSNR, r.maxerror, static_cast<unsigned long long>(r.nfail)};
-    return 0;
-  } catch (const std::exception& e) {
-    return failWith(std::string("OpenImageIO could not compare the pictures: ") + e.what(), error, errorSize);
-  } catch (...) {
-    return failWith("OpenImageIO could not compare the pictures", error, errorSize);
-  }
-}
 
 __attribute__((visibility("default"))) int grader_image_encode_png(int width, int height, const unsigned char* rgb,
                                                                    int compressionLevel, GraderImageSink sink,
@@ -73,6 +40,9 @@ __attribute__((visibility("default"))) int grader_image_encode_png(int width, in
     out->set_ioproxy(&memory);
     OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
     spec.attribute("png:compressionLevel", compressionLevel);
+    // No row filter: libpng's default tries all five on every row, twice the time for the same size on these
+    // pictures of flat shading (measured: 0.96 against 2.20 ms for 256 x 256 at level 1, 21.0 against 21.2 KB).
+    spec.attribute("png:filter", 0x08);  // PNG_FILTER_NONE
     if (!out->open("picture.png", spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgb) || !out->close())
       return failWith("OpenImageIO could not encode a PNG: " + out->geterror(), error, errorSize);
     sink(context, reinterpret_cast<const char*>(bytes.data()), bytes.size());

@@ -1,0 +1,48 @@
+// Which shaders count as the same for sharing a worker run (pipeline/shared_jobs.h): comments and spacing aside,
+// every line where it was; anything whose meaning could hang on what normalising removes is not normalised.
+
+#include "grader/pipeline/shared_jobs.h"
+
+#include <gtest/gtest.h>
+
+namespace grader::pipeline {
+namespace {
+
+TEST(NormalisedShaderText, CommentsAndSpacingAsideEveryLineStaysWhereItWas) {
+  const std::optional<std::string> a = normalisedShaderText("uniform vec3 a;  // la llum\n\nvoid main() {\n  x = a * 2.0;\n}\n");
+  const std::optional<std::string> b =
+      normalisedShaderText("uniform   vec3 a; /* the light */\n\t\nvoid main() {\n\tx = a * 2.0;   \n}\n");
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(*a, *b);
+  EXPECT_EQ(*a, "uniform vec3 a;\n\nvoid main() {\nx=a*2.0;\n}\n");
+  EXPECT_EQ(normalisedShaderText("x = a * 2.0;\n"), normalisedShaderText("x=a*2.0;\n"));
+  // A block comment over three lines leaves its lines: what follows keeps its line number.
+  EXPECT_EQ(normalisedShaderText("/* one\ntwo\nthree */ int x;\n"), "\n\nint x;\n");
+  // A comment between two tokens keeps them apart.
+  EXPECT_EQ(normalisedShaderText("a/**/b\n"), "a b\n");
+}
+
+TEST(NormalisedShaderText, DifferentCodeOrLinesStayDifferent) {
+  EXPECT_NE(normalisedShaderText("x = a * 2.0;\n"), normalisedShaderText("x = a * 3.0;\n"));
+  EXPECT_NE(normalisedShaderText("x = a;\ny = b;\n"), normalisedShaderText("// added\nx = a;\ny = b;\n"));
+  EXPECT_NE(normalisedShaderText("x = ab;\n"), normalisedShaderText("x = a b;\n"));
+  EXPECT_NE(normalisedShaderText("x = a - -b;\n"), normalisedShaderText("x = a--b;\n"));
+  EXPECT_NE(normalisedShaderText("y = 1 .5;\n"), normalisedShaderText("y = 1.5;\n"));
+  // In a directive spacing can matter: a function-like macro is not an object-like one.
+  EXPECT_NE(normalisedShaderText("#define F(x) x\n"), normalisedShaderText("#define F (x) x\n"));
+}
+
+TEST(NormalisedShaderText, WhatNormalisingCouldChangeTheMeaningOfIsLeftAlone) {
+  EXPECT_FALSE(normalisedShaderText("x = 1; // continued \\\ny = 2;\n"));  // a comment continued onto the next line
+  EXPECT_FALSE(normalisedShaderText("#define A 1 \\\n  + 2\n"));           // a line continuation
+  EXPECT_FALSE(normalisedShaderText("x = 1; \\   \ny = 2;\n"));             // not one, until spaces are trimmed
+  EXPECT_FALSE(normalisedShaderText("x = 1; /* never closed\n"));
+  EXPECT_FALSE(normalisedShaderText("x = 1;\r\n"));                           // the grader warns about what it reads
+  EXPECT_FALSE(normalisedShaderText("// Llum \xe0mbient\nx = 1;\n"));        // Latin-1: read with a warning
+  EXPECT_FALSE(normalisedShaderText("\xEF\xBB\xBFx = 1;\n"));
+  EXPECT_FALSE(normalisedShaderText(std::string_view("x = 1;\0", 7)));
+  EXPECT_TRUE(normalisedShaderText("// Llum \xc3\xa0mbient (UTF-8)\nx = 1;\n"));
+}
+
+}  // namespace
+}  // namespace grader::pipeline
