@@ -13,12 +13,21 @@ target_link_libraries(fault_power PRIVATE grader_score)
 grader_default_options(fault_power)
 
 # A whole class through `grader grade` against the summed GL floor of its shaders.
-# Run: build/default/bench/class_bench [students] [repetitions] [workers]
+# Run: build/default/bench/class_bench [students] [repetitions] [workers] [share of copies]
 add_executable(class_bench class_bench.cpp)
 target_link_libraries(class_bench PRIVATE grader_worker_job nlohmann_json::nlohmann_json)
 target_compile_definitions(class_bench PRIVATE GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRADER_EXE="$<TARGET_FILE:grader>")
 add_dependencies(class_bench grader grader-worker)
 grader_default_options(class_bench)
+
+# A class at scale (500 and 5,000 students by default): throughput, peak memory, journal and output size.
+# Run: build/default/bench/scale_bench [workers] [size ...]
+add_executable(scale_bench scale_bench.cpp)
+target_include_directories(scale_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(scale_bench PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(scale_bench PRIVATE GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRADER_EXE="$<TARGET_FILE:grader>")
+add_dependencies(scale_bench grader grader-worker)
+grader_default_options(scale_bench)
 
 # The hostile-input corpus (tests/hostile/corpus.h), each case's time as medians.
 # Run: build/default/bench/hostile_bench [repetitions] [case ...]

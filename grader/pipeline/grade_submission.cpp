@@ -459,7 +459,8 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
   }
   bool shared = false;
   sandbox::WorkerRun run =
-      setup.sharedJobs != nullptr ? setup.sharedJobs->run(identity, request, worker, shared) : worker.run(request);
+      setup.sharedJobs != nullptr ? setup.sharedJobs->run(identity, request, [&] { return worker.run(request); }, shared)
+                                  : worker.run(request);
   result.seconds = run.seconds;
 
   const std::string retried = attempt > 1 ? " (it was run twice, the second time alone on an idle worker)" : "";

@@ -30,7 +30,8 @@ void drawFragmentPictures(const GradingSetup& setup, const sandbox::WorkerReques
   pictures.pictureSize = kPictureSize;
   bool shared = false;
   const sandbox::WorkerRun run =
-      setup.sharedJobs != nullptr ? setup.sharedJobs->run(identity, pictures, worker, shared) : worker.run(pictures);
+      setup.sharedJobs != nullptr ? setup.sharedJobs->run(identity, pictures, [&] { return worker.run(pictures); }, shared)
+                                  : worker.run(pictures);
   result.seconds += run.seconds;
   if (run.exit != sandbox::WorkerExit::Finished) {
     result.picturesProblem = std::string("the worker that draws them stopped (") + sandbox::workerExitName(run.exit) +

@@ -136,9 +136,9 @@ SharedJobs::SharedJobs(const std::vector<std::optional<std::string>>& identities
 }
 
 sandbox::WorkerRun SharedJobs::run(const std::optional<std::string>& identity, const sandbox::WorkerRequest& request,
-                                   sandbox::WorkerProcess& worker, bool& shared) {
+                                   const std::function<sandbox::WorkerRun()>& runAlone, bool& shared) {
   shared = false;
-  if (!identity) return worker.run(request);
+  if (!identity) return runAlone();
   // The request without where this submission's files are: what the run depends on beyond the identity.
   sandbox::WorkerRequest general = request;
   general.shaderFile.clear();
@@ -146,17 +146,20 @@ sandbox::WorkerRun SharedJobs::run(const std::optional<std::string>& identity, c
   const std::string key = sandbox::encodeRequest(general);
   std::promise<sandbox::WorkerRun> produced;
   std::shared_future<sandbox::WorkerRun> waiting;
+  bool alone = false;
   {
+    // Only the lookup under the lock: the runs themselves go on in parallel.
     const std::lock_guard<std::mutex> lock(mutex_);
     const auto entry = entries_.find(*identity);
-    if (entry == entries_.end()) return worker.run(request);  // nobody else has these shaders
-    const auto found = entry->second.runs.find(key);
-    if (found != entry->second.runs.end()) {
+    if (entry == entries_.end()) {
+      alone = true;  // nobody else has these shaders
+    } else if (const auto found = entry->second.runs.find(key); found != entry->second.runs.end()) {
       waiting = found->second;
     } else {
       entry->second.runs.emplace(key, produced.get_future().share());
     }
   }
+  if (alone) return runAlone();
   if (waiting.valid()) {
     try {
       sandbox::WorkerRun run = waiting.get();
@@ -171,11 +174,11 @@ sandbox::WorkerRun SharedJobs::run(const std::optional<std::string>& identity, c
     } catch (...) {
       // The other submission's run ended in an exception: this one runs on its own.
     }
-    return worker.run(request);
+    return runAlone();
   }
   sandbox::WorkerRun run;
   try {
-    run = worker.run(request);
+    run = runAlone();
   } catch (...) {
     produced.set_exception(std::current_exception());
     throw;

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <future>
 #include <map>
 #include <memory>
@@ -44,11 +45,12 @@ class SharedJobs {
   /// `identities`: shaderIdentity of every submission this run will grade (repeats are what is shared).
   explicit SharedJobs(const std::vector<std::optional<std::string>>& identities);
 
-  /// worker.run(request) for a submission of `identity`, or, when a submission of the same identity ran the same
-  /// request (or is running it), that run (`shared` then true). Only a run that finished is shared: one that
-  /// timed out, crashed or was stopped by the machine leaves the next submission to run on its own.
+  /// runAlone() (the submission's own worker.run(request)) for a submission of `identity`, or, when a submission
+  /// of the same identity ran the same request (or is running it), that run (`shared` then true). Only a run
+  /// that finished is shared: one that timed out, crashed or was stopped by the machine leaves the next
+  /// submission to run on its own. Runs of different submissions go on at the same time.
   sandbox::WorkerRun run(const std::optional<std::string>& identity, const sandbox::WorkerRequest& request,
-                         sandbox::WorkerProcess& worker, bool& shared);
+                         const std::function<sandbox::WorkerRun()>& runAlone, bool& shared);
 
   /// A submission of `identity` is done: once every one of them is, their runs are let go.
   void release(const std::optional<std::string>& identity);

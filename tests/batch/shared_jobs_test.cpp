@@ -5,6 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
 namespace grader::pipeline {
 namespace {
 
@@ -42,6 +47,67 @@ TEST(NormalisedShaderText, WhatNormalisingCouldChangeTheMeaningOfIsLeftAlone) {
   EXPECT_FALSE(normalisedShaderText("\xEF\xBB\xBFx = 1;\n"));
   EXPECT_FALSE(normalisedShaderText(std::string_view("x = 1;\0", 7)));
   EXPECT_TRUE(normalisedShaderText("// Llum \xc3\xa0mbient (UTF-8)\nx = 1;\n"));
+}
+
+/// A run that reports who made it.
+sandbox::WorkerRun finishedRun(const std::string& by) {
+  sandbox::WorkerRun run;
+  run.exit = sandbox::WorkerExit::Finished;
+  run.detail = by;
+  return run;
+}
+
+TEST(SharedJobs, DifferentSubmissionsRunAtTheSameTime) {
+  // Two submissions with shaders of their own, graded by two threads: each thread's run waits until the other's
+  // has begun, so one that waited for the other to finish would never end (the wait gives up at 20 s).
+  SharedJobs jobs({std::string("a"), std::string("b")});
+  std::mutex mutex;
+  std::condition_variable changed;
+  int running = 0;
+  bool overlapped = true;
+  const auto runAlone = [&](const std::string& by) {
+    std::unique_lock<std::mutex> lock(mutex);
+    ++running;
+    changed.notify_all();
+    overlapped = changed.wait_for(lock, std::chrono::seconds(20), [&] { return running == 2; }) && overlapped;
+    return finishedRun(by);
+  };
+  bool sharedA = false, sharedB = false;
+  std::thread a([&] { jobs.run(std::string("a"), {}, [&] { return runAlone("a"); }, sharedA); });
+  std::thread b([&] { jobs.run(std::string("b"), {}, [&] { return runAlone("b"); }, sharedB); });
+  a.join();
+  b.join();
+  EXPECT_TRUE(overlapped);
+  EXPECT_FALSE(sharedA || sharedB);
+}
+
+TEST(SharedJobs, ASecondIdenticalSubmissionGetsTheFirstsRunAndAFailedRunIsNotShared) {
+  SharedJobs jobs({std::string("a"), std::string("a"), std::string("a"), std::string("alone")});
+  bool shared = true;
+  EXPECT_EQ(jobs.run(std::string("a"), {}, [] { return finishedRun("first"); }, shared).detail, "first");
+  EXPECT_FALSE(shared);
+  int calls = 0;
+  EXPECT_EQ(jobs.run(std::string("a"), {}, [&] { ++calls; return finishedRun("second"); }, shared).detail, "first");
+  EXPECT_TRUE(shared);
+  EXPECT_EQ(calls, 0);
+  EXPECT_EQ(jobs.sharedSubmissions(), 1u);
+  // Another request of the same shaders (a picture job) is its own run.
+  sandbox::WorkerRequest pictures;
+  pictures.pictureSize = 128;
+  EXPECT_EQ(jobs.run(std::string("a"), pictures, [] { return finishedRun("pictures"); }, shared).detail, "pictures");
+  // A submission nobody else has is run, never shared, and nothing of it is kept.
+  EXPECT_EQ(jobs.run(std::string("alone"), {}, [] { return finishedRun("alone"); }, shared).detail, "alone");
+  EXPECT_FALSE(shared);
+
+  SharedJobs failing({std::string("t"), std::string("t")});
+  const auto timedOut = [] {
+    sandbox::WorkerRun run;
+    run.exit = sandbox::WorkerExit::TimedOut;
+    return run;
+  };
+  EXPECT_EQ(failing.run(std::string("t"), {}, timedOut, shared).exit, sandbox::WorkerExit::TimedOut);
+  EXPECT_EQ(failing.run(std::string("t"), {}, [] { return finishedRun("own"); }, shared).detail, "own");
+  EXPECT_FALSE(shared);
 }
 
 }  // namespace
