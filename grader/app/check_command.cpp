@@ -54,8 +54,8 @@ int runCheck(const CheckOptions& options) {
   grading.setup.pictures = std::any_of(destinations->begin(), destinations->end(),
                                        [](const ReportDestination& d) { return d.format == ReportFormat::Html; });
   // The pictures' module is loaded only when a page with pictures is asked for (it brings OpenImageIO).
-  std::optional<report::PictureMaker> pictures;
-  if (grading.setup.pictures) pictures.emplace(loadPictureCodec());
+  std::unique_ptr<report::PictureMaker> pictures;
+  if (grading.setup.pictures) pictures = startPictures();
   const pipeline::SubmissionResult result = pipeline::gradeLab(grading.setup, options.path);
   // Not graded for a reason outside the student's work: the report says so to the student; whoever runs the
   // check also learns what failed and what to do.
@@ -69,7 +69,7 @@ int runCheck(const CheckOptions& options) {
   for (const ReportDestination& destination : *destinations) {
     github = github || destination.format == ReportFormat::Github;
     const std::string text = reportText(destination.format, destination.path.empty(), grading.setup, result, context, source, options,
-                                         pictures ? &*pictures : nullptr);
+                                         pictures.get());
     if (destination.path.empty()) {
       std::cout << text;
     } else if (const Status status = writeReportFile(destination.path, text); !status) {
@@ -85,6 +85,7 @@ int runCheck(const CheckOptions& options) {
       written = false;
     }
   }
+  if (pictures) announcePictures(*pictures);
   if (!written) return toInt(ExitCode::CouldNotGrade);
   if (result.verdict == pipeline::Verdict::Passed) return toInt(ExitCode::Passed);
   return toInt(pipeline::isGraded(result.verdict) ? ExitCode::FailedCriteria : ExitCode::CouldNotGrade);

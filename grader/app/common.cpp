@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <ostream>
 
@@ -226,13 +227,18 @@ void printDiagnostics(std::ostream& out, const Diagnostics& diagnostics) {
   for (const Diagnostic& d : diagnostics) out << formatDiagnostic(d) << "\n";
 }
 
-report::PictureCodec loadPictureCodec() {
-  report::PictureCodec codec = report::ImageCodec::load(report::ImageCodec::defaultModulePath());
-  if (!codec) {
-    std::cerr << "grader: report.html will have no pictures (the grades do not depend on them):\n";
+std::unique_ptr<report::PictureMaker> startPictures() {
+  std::shared_future<report::PictureCodec> loading =
+      std::async(std::launch::async, [] { return report::ImageCodec::load(report::ImageCodec::defaultModulePath()); })
+          .share();
+  return std::make_unique<report::PictureMaker>(std::move(loading));
+}
+
+void announcePictures(const report::PictureMaker& pictures) {
+  if (const report::PictureCodec& codec = pictures.codec(); !codec) {
+    std::cerr << "grader: report.html has no pictures (the grades do not depend on them):\n";
     printDiagnostics(std::cerr, codec.diagnostics());
   }
-  return codec;
 }
 
 bool stdoutIsColourTerminal() {

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -93,9 +94,12 @@ std::string workerExecutable();
 
 void printDiagnostics(std::ostream& out, const Diagnostics& diagnostics);
 
-/// The pictures' module (report::ImageCodec::defaultModulePath()); when it cannot be loaded, whoever runs the
-/// command is told on stderr that report.html will have no pictures, and why.
-report::PictureCodec loadPictureCodec();
+/// What draws report.html's pictures, its module (report::ImageCodec::defaultModulePath()) loading on a thread
+/// of its own meanwhile: OpenImageIO's libraries take about 0.3 s, which the grading need not wait for.
+std::unique_ptr<report::PictureMaker> startPictures();
+/// When the pictures' module could not be loaded, tells whoever runs the command on stderr that report.html
+/// has no pictures, and why.
+void announcePictures(const report::PictureMaker& pictures);
 
 /// True when `out` is a terminal that takes ANSI colours.
 bool stdoutIsColourTerminal();

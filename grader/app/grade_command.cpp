@@ -209,9 +209,9 @@ int runGrade(const GradeOptions& options) {
   printDiagnostics(std::cerr, journal->notes());
 
   ProgressPrinter progress(std::cerr, ::isatty(STDERR_FILENO) != 0);
-  std::optional<report::PictureMaker> pictures;
-  if (options.html) pictures.emplace(loadPictureCodec());
-  const batch::ClassOptions classOptions{options.workers, pictures ? &*pictures : nullptr, options.keepIntake};
+  std::unique_ptr<report::PictureMaker> pictures;
+  if (options.html) pictures = startPictures();
+  const batch::ClassOptions classOptions{options.workers, pictures.get(), options.keepIntake};
   Result<batch::ClassRun> run = batch::gradeClass(setup, context, jobs, *journal, out, classOptions,
                                                   [&](const batch::ClassProgress& p) {
                                                     if (!options.quiet) progress.update(p);
@@ -221,6 +221,7 @@ int runGrade(const GradeOptions& options) {
     printDiagnostics(std::cerr, run.diagnostics());
     return toInt(ExitCode::CouldNotGrade);
   }
+  if (pictures) announcePictures(*pictures);
 
   std::vector<report::StudentRecord> records = run->records;
   std::sort(records.begin(), records.end(),

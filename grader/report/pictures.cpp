@@ -312,14 +312,28 @@ Result<std::vector<ScenarioPictures>> makePictures(const ImageCodec& codec, cons
   return picturesOf(codec, setup, result, size, limit, nullptr);
 }
 
-PictureMaker::PictureMaker(PictureCodec codec) : codec_(std::move(codec)), shared_(std::make_unique<Shared>()) {}
+namespace {
+
+std::shared_future<PictureCodec> ready(PictureCodec codec) {
+  std::promise<PictureCodec> promise;
+  promise.set_value(std::move(codec));
+  return promise.get_future().share();
+}
+
+}  // namespace
+
+PictureMaker::PictureMaker(PictureCodec codec) : PictureMaker(ready(std::move(codec))) {}
+
+PictureMaker::PictureMaker(std::shared_future<PictureCodec> loading)
+    : codec_(std::move(loading)), shared_(std::make_unique<Shared>()) {}
 
 PictureMaker::~PictureMaker() = default;
 
 Result<std::vector<ScenarioPictures>> PictureMaker::make(const pipeline::GradingSetup& setup,
                                                          const pipeline::SubmissionResult& result) const {
-  if (!codec_) return codec_.failure();
-  return picturesOf(*codec_, setup, result, pipeline::kPictureSize, 3, shared_.get());
+  const PictureCodec& codec = codec_.get();
+  if (!codec) return codec.failure();
+  return picturesOf(*codec, setup, result, pipeline::kPictureSize, 3, shared_.get());
 }
 
 }  // namespace grader::report

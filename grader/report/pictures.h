@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -84,12 +85,15 @@ Result<std::vector<ScenarioPictures>> makePictures(const ImageCodec& codec, cons
 class PictureMaker {
  public:
   explicit PictureMaker(PictureCodec codec);
+  /// With the codec being loaded (ImageCodec::load on a thread of its own, started by the caller): the first
+  /// picture waits for it, so a command's grading goes on while OpenImageIO's libraries load.
+  explicit PictureMaker(std::shared_future<PictureCodec> loading);
   ~PictureMaker();
   PictureMaker(const PictureMaker&) = delete;
   PictureMaker& operator=(const PictureMaker&) = delete;
 
-  /// The codec, or why there is none.
-  const PictureCodec& codec() const { return codec_; }
+  /// The codec, or why there is none (waits for it to be loaded).
+  const PictureCodec& codec() const { return codec_.get(); }
   /// makePictures(codec, setup, result) with what students share; the codec's failure when there is none.
   Result<std::vector<ScenarioPictures>> make(const pipeline::GradingSetup& setup,
                                              const pipeline::SubmissionResult& result) const;
@@ -97,7 +101,7 @@ class PictureMaker {
   struct Shared;  ///< what students share (pictures.cpp)
 
  private:
-  PictureCodec codec_;
+  std::shared_future<PictureCodec> codec_;
   std::unique_ptr<Shared> shared_;
 };
 

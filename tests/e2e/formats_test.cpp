@@ -302,7 +302,7 @@ TEST_F(Formats, WithoutThePictureModuleTheReportHasNoPicturesAndSaysWhy) {
                                shellQuote("html=" + (dir / "out" / "report.html").string()));
   ::unsetenv("GRADER_IMAGE_MODULE");
   EXPECT_EQ(run.exitCode, 1) << run.err;
-  EXPECT_THAT(run.err, HasSubstr("report.html will have no pictures"));
+  EXPECT_THAT(run.err, HasSubstr("report.html has no pictures"));
   EXPECT_THAT(run.err, HasSubstr("no-such-module.so"));
   const std::string page = readFile(dir / "out" / "report.html");
   EXPECT_THAT(page, HasSubstr("No pictures: the grader could not draw them (cannot load the picture module"));
