@@ -30,6 +30,7 @@ inline double seconds(const std::function<void()>& work) {
 
 /// Runs `argv` to completion with stdout (and stderr, when `quiet`) discarded; returns its exit code.
 inline int runProcess(const std::vector<std::string>& argv, bool quiet = false) {
+  std::fflush(nullptr);  // else the child's freopen writes what this process had buffered a second time
   const pid_t pid = ::fork();
   if (pid == 0) {
     std::vector<char*> args;

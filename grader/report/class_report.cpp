@@ -236,14 +236,31 @@ std::string gradebookCsv(const std::vector<StudentRecord>& records, const Gradeb
   return out;
 }
 
+namespace {
+
+/// `text` (one value as json::dump(2) writes it) with `spaces` more indentation on every line after the first.
+std::string indentedBy(const std::string& text, std::size_t spaces) {
+  std::string out;
+  out.reserve(text.size() + text.size() / 8);
+  for (const char c : text) {
+    out += c;
+    if (c == '\n') out.append(spaces, ' ');
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string classResultsJson(const std::vector<StudentRecord>& records, const RubricStamp& rubric) {
-  json students = json::array();
-  for (const StudentRecord& r : records) students.push_back(recordJson(r, true));
-  const json j{{"schema", "grader-class/1"},
-               {"rubric", {{"id", rubric.id}, {"title", rubric.title}, {"total", rubric.totalPoints},
-                           {"hash", rubric.hash}}},
-               {"students", students}};
-  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+  // The document json::dump(2) would write for {"rubric", "schema", "students"} (its keys in order), made one
+  // student at a time: the whole class as one JSON tree would take about 150 KiB a student.
+  const auto dump = [](const json& j) { return j.dump(2, ' ', false, json::error_handler_t::replace); };
+  const json stamp{{"id", rubric.id}, {"title", rubric.title}, {"total", rubric.totalPoints}, {"hash", rubric.hash}};
+  std::string out = "{\n  \"rubric\": " + indentedBy(dump(stamp), 2) + ",\n  \"schema\": \"grader-class/1\",\n  \"students\": [";
+  for (std::size_t i = 0; i < records.size(); ++i)
+    out += (i == 0 ? "\n    " : ",\n    ") + indentedBy(dump(recordJson(records[i], true)), 4);
+  out += records.empty() ? "]\n}\n" : "\n  ]\n}\n";
+  return out;
 }
 
 ClassSummary summariseClass(const std::vector<StudentRecord>& records) {

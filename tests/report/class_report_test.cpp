@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "grader/moodle/csv.h"
 #include "grader/report/student_paths.h"
 #include "grader/rubric/load.h"
@@ -168,6 +170,22 @@ TEST_F(ClassReportTest, ARecordSurvivesItsJournalLine) {
   EXPECT_EQ(back->failedCriteria, std::vector<std::string>{"specular"});
   EXPECT_FALSE(decodeRecord("{\"id\": 3").ok());
   EXPECT_THAT(decodeRecord("[]").diagnostics().front().message, HasSubstr("not a student record"));
+}
+
+TEST_F(ClassReportTest, ResultsJsonIsOneValidDocumentWrittenAStudentAtATime) {
+  // Written a student at a time (memory stays flat with the class), it is exactly the document a JSON tree of
+  // the whole class dumps: one with three students, and an empty class.
+  std::vector<StudentRecord> records;
+  for (const char* id : {"12345", "12346", "pau"})
+    records.push_back(studentRecord(failedResult(), {id, std::string("Student ") + id, id}, "key", context));
+  const RubricStamp stamp{"lab", "Lab 3.1 \"Phong\"", 10, "h"};
+  for (const std::vector<StudentRecord>& set : {records, std::vector<StudentRecord>{}}) {
+    const std::string written = classResultsJson(set, stamp);
+    const nlohmann::json parsed = nlohmann::json::parse(written);
+    EXPECT_EQ(parsed.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", written);
+    EXPECT_EQ(parsed.at("schema"), "grader-class/1");
+    EXPECT_EQ(parsed.at("students").size(), set.size());
+  }
 }
 
 TEST_F(ClassReportTest, TheSummaryCountsVerdictsAndTheMostFrequentMistakes) {
