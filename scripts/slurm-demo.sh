@@ -29,6 +29,12 @@ work="$(mktemp -d /tmp/slurm-demo.XXXXXX)"
 chmod 755 "$work"
 host="$(hostname -s)"
 cleanup() {
+  # Jobs first (a shutdown leaves their steps running), then the daemons.
+  scancel --quiet --user=root >/dev/null 2>&1 || true
+  for _ in $(seq 1 20); do
+    [ -z "$(squeue -h -o %i 2>/dev/null)" ] && break
+    sleep 0.5
+  done
   scontrol shutdown >/dev/null 2>&1 || true
   sleep 1
   [ -f "$work/munged.pid" ] && kill "$(cat "$work/munged.pid")" 2>/dev/null || true
@@ -71,6 +77,7 @@ SelectTypeParameters=CR_Core
 SchedulerType=sched/backfill
 MpiDefault=none
 ReturnToService=2
+DependencyParameters=kill_invalid_depend
 SlurmctldPort=16817
 SlurmdPort=16818
 NodeName=$host CPUs=$cpus RealMemory=$memory State=UNKNOWN
@@ -106,7 +113,13 @@ array="$(sbatch --parsable grade-shard.sh)"
 merge="$(sbatch --parsable --dependency=afterok:"$array" merge.sh)"
 echo "slurm-demo: submitted the array job $array (4 shards) and the merge $merge after it"
 for _ in $(seq 1 1200); do
-  [ -z "$(squeue -h -o %i 2>/dev/null)" ] && break
+  queue="$(squeue -h -o '%i %r')" || { echo "slurm-demo: slurmctld stopped answering"; tail -20 "$work/logs/slurmctld.log"; exit 1; }
+  [ -z "$queue" ] && break
+  if grep -q DependencyNeverSatisfied <<<"$queue"; then
+    echo "slurm-demo: a shard failed, so the merge can never run:"
+    tail -n 5 "$work"/logs/grade-*.out
+    exit 1
+  fi
   sleep 1
 done
 [ -z "$(squeue -h -o %i)" ] || { echo "slurm-demo: the jobs did not finish in 20 minutes"; squeue; exit 1; }
@@ -114,7 +127,7 @@ done
 # An unsharded run of the same class to hold the merge against.
 "$grader" grade "$class" --out "$work/whole" --workers 2 -q >"$work/logs/whole.out" 2>&1 || true
 for shard in 1 2 3 4; do
-  echo "slurm-demo: shard $shard/4 (array task $array"_"$shard): $(grep -c . "$work/out-$shard/journal.jsonl" 2>/dev/null || echo 0) students;" \
+  echo "slurm-demo: shard $shard/4 (array task $array"_"$shard): $(cat "$work/out-$shard/journal.jsonl" 2>/dev/null | grep -c .) students;" \
        "$(grep -m1 "^[0-9]* submissions:" "$work/logs/grade-$shard.out" 2>/dev/null || echo "no summary in its log")"
 done
 echo "slurm-demo: merge (job $merge): $(tail -n 1 "$work/logs/merge.out" 2>/dev/null)"

@@ -130,6 +130,10 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
   for (const std::size_t i : pending)
     if (!jobs[i].problem && !jobs[i].refusal) identities[i] = pipeline::shaderIdentity(setup, jobs[i].folder);
   pipeline::SharedJobs sharedJobs(identities);
+  // Identical submissions graded one after the other: a shared run is held only until its last holder is done.
+  std::stable_sort(pending.begin(), pending.end(), [&](std::size_t a, std::size_t b) {
+    return identities[a].value_or(std::string()) < identities[b].value_or(std::string());
+  });
   pipeline::GradingSetup sharing = setup;
   sharing.sharedJobs = &sharedJobs;
 

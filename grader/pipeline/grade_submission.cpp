@@ -529,7 +529,7 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
     case sandbox::WorkerStatus::Ok:
       judgeOutputs(setup, job, result);
       result.outputs = std::move(job.outputs);  // kept for pictures
-      if (setup.pictures && rubric.perFragment()) drawFragmentPictures(setup, request, result, worker, identity);
+      if (setup.pictures && rubric.perFragment()) drawFragmentPictures(setup, request, result, worker, identity, run.gl);
       break;
     case sandbox::WorkerStatus::InvalidSource:
       finishNotRun(result, rubric, Verdict::InvalidShader, firstError(job.diagnostics));

@@ -20,7 +20,8 @@ std::vector<PictureChoice> pictureChoices(const GradingSetup& setup, const Submi
 }
 
 void drawFragmentPictures(const GradingSetup& setup, const sandbox::WorkerRequest& request, SubmissionResult& result,
-                          sandbox::WorkerProcess& worker, const std::optional<std::string>& identity) {
+                          sandbox::WorkerProcess& worker, const std::optional<std::string>& identity,
+                          sandbox::GlSettings gl) {
   const std::vector<PictureChoice> chosen = pictureChoices(setup, result);
   if (chosen.empty() || !result.binding) return;
   sandbox::WorkerRequest pictures = request;
@@ -29,9 +30,11 @@ void drawFragmentPictures(const GradingSetup& setup, const sandbox::WorkerReques
   pictures.pictureBinding = *result.binding;
   pictures.pictureSize = kPictureSize;
   bool shared = false;
+  const auto runAlone = [&] {
+    return gl == sandbox::GlSettings::MesaDefault ? worker.runUnderMesaDefaults(pictures) : worker.run(pictures);
+  };
   const sandbox::WorkerRun run =
-      setup.sharedJobs != nullptr ? setup.sharedJobs->run(identity, pictures, [&] { return worker.run(pictures); }, shared)
-                                  : worker.run(pictures);
+      setup.sharedJobs != nullptr ? setup.sharedJobs->run(identity, pictures, runAlone, shared) : runAlone();
   result.seconds += run.seconds;
   if (run.exit != sandbox::WorkerExit::Finished) {
     result.picturesProblem = std::string("the worker that draws them stopped (") + sandbox::workerExitName(run.exit) +

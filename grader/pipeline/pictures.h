@@ -28,8 +28,10 @@ inline constexpr int kPictureSize = 256;
 
 /// On the fragment path, for a graded `result` of `request`'s pair: asks `worker` for the pictures of
 /// pictureChoices(), into result.pixelPictures, or says in result.picturesProblem why there are none.
-/// `identity`: the submission's shaders (pipeline/shared_jobs.h), when the class run shares runs.
+/// `identity`: the submission's shaders (pipeline/shared_jobs.h), when the class run shares runs; `gl`: the
+/// settings its grading ran under (Mesa's defaults draw the pictures of a shader that needed them).
 void drawFragmentPictures(const GradingSetup& setup, const sandbox::WorkerRequest& request, SubmissionResult& result,
-                          sandbox::WorkerProcess& worker, const std::optional<std::string>& identity = std::nullopt);
+                          sandbox::WorkerProcess& worker, const std::optional<std::string>& identity = std::nullopt,
+                          sandbox::GlSettings gl = sandbox::GlSettings::Fast);
 
 }  // namespace grader::pipeline

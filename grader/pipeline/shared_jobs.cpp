@@ -1,8 +1,10 @@
 #include "grader/pipeline/shared_jobs.h"
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 
+#include "grader/core/utf8.h"
 #include "grader/locate/locate.h"
 #include "grader/pipeline/grade_submission.h"
 #include "grader/sandbox/protocol.h"
@@ -17,18 +19,6 @@ constexpr std::size_t kMaxIdentityBytes = 1u << 20;
 bool wordCharacter(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '.' ||
          static_cast<unsigned char>(c) >= 0x80;
-}
-
-bool validUtf8(std::string_view text) {
-  for (std::size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    const std::size_t length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-    if (length == 0 || i + length > text.size()) return false;
-    for (std::size_t k = 1; k < length; ++k)
-      if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return false;
-    i += length;
-  }
-  return true;
 }
 
 std::optional<std::string> readLimited(const std::filesystem::path& file) {
@@ -50,14 +40,17 @@ std::string identityPart(const std::string& displayPath, const std::string& byte
 }  // namespace
 
 std::optional<std::string> normalisedShaderText(std::string_view bytes) {
-  if (bytes.find('\r') != std::string_view::npos || bytes.find('\0') != std::string_view::npos ||
-      bytes.starts_with("\xEF\xBB\xBF") || !validUtf8(bytes))
+  // What the worker reads differently (with a warning, glsl::prepareSource) or glslang's scanner does not take
+  // for spacing (a form feed is a bad token there), and the marker below.
+  if (bytes.find_first_of(std::string_view("\r\0\f\v\x01", 5)) != std::string_view::npos ||
+      bytes.starts_with("\xEF\xBB\xBF") || firstInvalidUtf8(bytes))
     return std::nullopt;
   std::string out;
   out.reserve(bytes.size());
   bool pendingSpace = false;  // spacing (or a comment) seen since the last character written on this line
   bool directive = false;     // this line is a preprocessor directive: spacing there can matter (#define F (x))
   bool lineStart = true;
+  bool numeric = false;       // the word being written is a number ("1e" then "-5" must keep their spacing)
   const auto endLine = [&] {
     if (!out.empty() && out.back() == '\\') return false;  // a line continuation: its meaning depends on spacing
     out += '\n';
@@ -77,11 +70,13 @@ std::optional<std::string> normalisedShaderText(std::string_view bytes) {
     } else if (c == '/' && i + 1 < bytes.size() && bytes[i + 1] == '*') {
       const std::size_t end = bytes.find("*/", i + 2);
       if (end == std::string_view::npos) return std::nullopt;
+      // A line break inside a comment does not end a directive, and the GL counts lines around it its own way:
+      // each is kept as a marked line break, so that only comments broken the same way match.
       for (std::size_t k = i; k < end; ++k)
-        if (bytes[k] == '\n' && !endLine()) return std::nullopt;
+        if (bytes[k] == '\n') out += "\x01\n";
       i = end + 2;
       pendingSpace = true;
-    } else if (c == ' ' || c == '\t' || c == '\f' || c == '\v') {
+    } else if (c == ' ' || c == '\t') {
       pendingSpace = true;
       ++i;
     } else if (c == '\n') {
@@ -92,15 +87,25 @@ std::optional<std::string> normalisedShaderText(std::string_view bytes) {
       lineStart = false;
       // A space stays only where it separates two tokens that would otherwise run together: two words, or two
       // punctuators (`a - -b`, `x = /**/ -1`); between a word and a punctuator it goes (`x = a` is `x=a`).
+      const bool exponent = numeric && !out.empty() &&
+                            (((out.back() == 'e' || out.back() == 'E') && (c == '+' || c == '-')) ||
+                             (out.back() == '+' || out.back() == '-'));  // `1e - 5` is no number, `1e-5` is
       if (pendingSpace && !out.empty() && out.back() != '\n' &&
-          (directive || wordCharacter(out.back()) == wordCharacter(c)))
+          (directive || exponent || wordCharacter(out.back()) == wordCharacter(c)))
         out += ' ';
+      if (!wordCharacter(c) && !(numeric && (c == '+' || c == '-') && !out.empty() &&
+                                 (out.back() == 'e' || out.back() == 'E')))
+        numeric = false;
+      else if (wordCharacter(c) && (out.empty() || !wordCharacter(out.back())))
+        numeric = (c >= '0' && c <= '9') || c == '.';
       pendingSpace = false;
       out += c;
       ++i;
     }
   }
   if (!out.empty() && out.back() == '\\') return std::nullopt;
+  // Nothing but comments and spacing: the worker tells an empty file from one of comments only.
+  if (out.find_first_not_of("\x01\n") == std::string::npos) return std::nullopt;
   return out;
 }
 
@@ -163,7 +168,10 @@ sandbox::WorkerRun SharedJobs::run(const std::optional<std::string>& identity, c
   if (waiting.valid()) {
     try {
       sandbox::WorkerRun run = waiting.get();
-      if (run.exit == sandbox::WorkerExit::Finished) {
+      // A message with a column (the GL's) points into the other student's spacing: this one runs itself.
+      const bool columns = run.result && std::any_of(run.result->diagnostics.begin(), run.result->diagnostics.end(),
+                                                     [](const Diagnostic& d) { return d.where.column != 0; });
+      if (run.exit == sandbox::WorkerExit::Finished && !columns) {
         shared = true;
         if (!request.pictureBinding) {
           const std::lock_guard<std::mutex> lock(mutex_);

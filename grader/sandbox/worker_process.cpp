@@ -322,16 +322,21 @@ WorkerRun WorkerProcess::run(const WorkerRequest& request, bool lastJob) {
   if (limits_.gl != GlSettings::Fast) return first;
   const std::string reason = fallBackReason(first);
   if (reason.empty()) return first;
+  WorkerRun again = runUnderMesaDefaults(request, lastJob);
+  again.fellBack = reason;
+  again.seconds += first.seconds;
+  return again;
+}
+
+WorkerRun WorkerProcess::runUnderMesaDefaults(const WorkerRequest& request, bool lastJob) {
+  if (limits_.gl == GlSettings::MesaDefault) return run(request, lastJob);
   if (!fallback_) {
     WorkerLimits standard = limits_;
     standard.gl = GlSettings::MesaDefault;
     fallback_ = std::make_unique<WorkerProcess>(executable_, standard, vertexCount_);
-    fallback_->recycleAfterJobs = recycleAfterJobs;
   }
-  WorkerRun again = fallback_->run(request, lastJob);
-  again.fellBack = reason;
-  again.seconds += first.seconds;
-  return again;
+  fallback_->recycleAfterJobs = recycleAfterJobs;
+  return fallback_->run(request, lastJob);
 }
 
 WorkerRun WorkerProcess::runRetryingIdle(const WorkerRequest& request, bool lastJob) {

@@ -87,6 +87,8 @@ class WorkerProcess {
   /// once, so a student is never blamed for it. `lastJob`: the worker's stdin is closed once the request is
   /// sent, and the worker is ended after it answers.
   WorkerRun run(const WorkerRequest& request, bool lastJob = false);
+  /// run() under Mesa's defaults whatever the settings (the picture job of a shader whose grading needed them).
+  WorkerRun runUnderMesaDefaults(const WorkerRequest& request, bool lastJob = false);
 
   /// Ends the worker: closes its stdin, waits a moment for it to exit, then kills it.
   void stop();

@@ -22,7 +22,7 @@ TEST(NormalisedShaderText, CommentsAndSpacingAsideEveryLineStaysWhereItWas) {
   EXPECT_EQ(*a, "uniform vec3 a;\n\nvoid main() {\nx=a*2.0;\n}\n");
   EXPECT_EQ(normalisedShaderText("x = a * 2.0;\n"), normalisedShaderText("x=a*2.0;\n"));
   // A block comment over three lines leaves its lines: what follows keeps its line number.
-  EXPECT_EQ(normalisedShaderText("/* one\ntwo\nthree */ int x;\n"), "\n\nint x;\n");
+  EXPECT_EQ(normalisedShaderText("/* one\ntwo\nthree */ int x;\n"), "\x01\n\x01\nint x;\n");
   // A comment between two tokens keeps them apart.
   EXPECT_EQ(normalisedShaderText("a/**/b\n"), "a b\n");
 }
@@ -47,6 +47,24 @@ TEST(NormalisedShaderText, WhatNormalisingCouldChangeTheMeaningOfIsLeftAlone) {
   EXPECT_FALSE(normalisedShaderText("\xEF\xBB\xBFx = 1;\n"));
   EXPECT_FALSE(normalisedShaderText(std::string_view("x = 1;\0", 7)));
   EXPECT_TRUE(normalisedShaderText("// Llum \xc3\xa0mbient (UTF-8)\nx = 1;\n"));
+  // UTF-8 as the worker reads it: an overlong form or a surrogate is read as Latin-1, with a warning.
+  EXPECT_FALSE(normalisedShaderText("// \xc0\xafx\nx = 1;\n"));
+  EXPECT_FALSE(normalisedShaderText("// \xed\xa0\x80\nx = 1;\n"));
+  // glslang takes a form feed for a bad token, not for spacing.
+  EXPECT_FALSE(normalisedShaderText("vec3\fc;\n"));
+  // Nothing but comments: the worker tells an empty file from a file of comments.
+  EXPECT_FALSE(normalisedShaderText("// TODO\n"));
+  EXPECT_FALSE(normalisedShaderText(""));
+}
+
+TEST(NormalisedShaderText, AlmostTheSameButNotInMeaningStaysDifferent) {
+  // A line break inside a comment does not end a directive.
+  EXPECT_NE(normalisedShaderText("#define L /*\n*/ (x)\nL;\n"), normalisedShaderText("#define L\n(x)\nL;\n"));
+  // A float exponent is one token: `1e - 5` is an error, `1e-5` a number.
+  EXPECT_NE(normalisedShaderText("float f = 1e - 5;\n"), normalisedShaderText("float f = 1e-5;\n"));
+  EXPECT_NE(normalisedShaderText("float f = 1e- 5;\n"), normalisedShaderText("float f = 1e-5;\n"));
+  EXPECT_EQ(normalisedShaderText("float f = 1e-5 ;\n"), normalisedShaderText("float f=1e-5;\n"));
+  EXPECT_EQ(normalisedShaderText("x = 1 - 2;\n"), normalisedShaderText("x=1-2;\n"));
 }
 
 /// A run that reports who made it.
