@@ -452,7 +452,8 @@ SubmissionResult gradeSubmission(const GradingSetup& setup, const std::filesyste
                                        kPictureSize};
   // A class run grades identical shaders once (pipeline/shared_jobs.h).
   std::optional<std::string> identity;
-  if (setup.sharedJobs != nullptr) {
+  // Read and normalised again only when some submission of the run shares its shaders with another.
+  if (setup.sharedJobs != nullptr && setup.sharedJobs->anyShared()) {
     std::vector<std::pair<std::string, std::filesystem::path>> shaders{{located->displayPath, located->file}};
     if (rubric.perFragment()) shaders.emplace_back(result.fragmentPath, result.fragmentFile);
     identity = shaderIdentity(shaders);

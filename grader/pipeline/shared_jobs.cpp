@@ -213,6 +213,11 @@ void SharedJobs::release(const std::optional<std::string>& identity) {
   }
 }
 
+bool SharedJobs::anyShared() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return !entries_.empty();
+}
+
 std::size_t SharedJobs::sharedSubmissions() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return shared_;

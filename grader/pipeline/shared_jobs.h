@@ -55,6 +55,9 @@ class SharedJobs {
   /// A submission of `identity` is done: once every one of them is, their runs are let go.
   void release(const std::optional<std::string>& identity);
 
+  /// Whether any two submissions of the run share their shaders (else nothing is worth an identity).
+  bool anyShared() const;
+
   /// Submissions whose grading job was another's, so far.
   std::size_t sharedSubmissions() const;
 
