@@ -10,9 +10,11 @@
 #include "grader/app/grade_command.h"
 #include "grader/app/merge_command.h"
 #include "grader/app/rubric_command.h"
+#include "grader/core/process_memory.h"
 
 int main(int argc, char** argv) {
   using namespace grader::app;
+  grader::keepFreedMemoryForReuse();
   CLI::App app{"grader: grades GLSL lighting shaders (Lambert / Phong per vertex) against a reference"};
   app.require_subcommand(1);
   CheckOptions check;

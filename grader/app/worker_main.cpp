@@ -43,6 +43,7 @@ ReadStatus readExactly(std::string& into, std::size_t size) {
 
 int main() {
   using namespace grader::sandbox;
+  grader::keepFreedMemoryForReuse();
   const grader::glsl::GlslangProcess glslang;
   const grader::scene::HarnessScene scene = grader::scene::makeHarnessScene();
   // The settings this process runs under, as its parent started it (sandbox::GlSettings): under "fast" a

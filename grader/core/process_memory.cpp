@@ -1,5 +1,7 @@
 #include "grader/core/process_memory.h"
 
+#include <malloc.h>
+
 #include <fstream>
 #include <string>
 
@@ -17,6 +19,13 @@ std::uint64_t peakResidentKiB() {
     status.ignore(4096, '\n');
   }
   return 0;
+}
+
+void keepFreedMemoryForReuse() {
+  // Setting either turns glibc's adaptive thresholds off; both are needed: a fixed mapping threshold alone
+  // leaves the trim threshold at its 128 KiB default, which gives the freed blocks back all the same.
+  ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  ::mallopt(M_TRIM_THRESHOLD, 256 << 20);
 }
 
 }  // namespace grader
