@@ -233,8 +233,12 @@ int runGrade(const GradeOptions& options) {
     if (!batch::recordIsTheStudents(r) || (r.graded && !r.points)) attention.push_back(r.student.id + ": " + r.summary);
   }
 
-  Result<batch::GradebookReport> gradebookReport =
-      batch::writeClassOutputs(out, run->records, stamp, {grading.catalogue, context.language}, *gradebook);
+  // The records are kept without their results: those are read back from the journal a student at a time.
+  const report::ResultJsonOf resultOf = [&journal](const report::StudentRecord& r) {
+    return journal->resultJson(r.student.id);
+  };
+  Result<batch::GradebookReport> gradebookReport = batch::writeClassOutputs(
+      out, std::move(run->records), stamp, {grading.catalogue, context.language}, *gradebook, resultOf);
   Result<Done> written = gradebookReport ? Result<Done>(Done{}) : Result<Done>(gradebookReport.failure());
   if (written) {
     std::vector<std::string> ids;
@@ -251,7 +255,7 @@ int runGrade(const GradeOptions& options) {
     manifest.startedAt = startedAt;
     manifest.finishedAt = batch::utcNow();
     manifest.shard = shard ? shard->text() : "";
-    manifest.students = run->records.size();
+    manifest.students = records.size();
     manifest.resumed = run->resumed;
     manifest.gradedNow = run->gradedNow;
     manifest.workers = run->workers;
@@ -272,7 +276,14 @@ int runGrade(const GradeOptions& options) {
 
   const report::ClassSummary summary = report::summariseClass(records);
   if (options.output.format == "json") {
-    std::cout << report::classResultsJson(records, stamp);
+    const Result<Done> printed = report::classResultsJson(records, stamp, resultOf, [](std::string_view piece) -> Result<Done> {
+      std::cout << piece;
+      return Done{};
+    });
+    if (!printed) {
+      printDiagnostics(std::cerr, printed.diagnostics());
+      return toInt(ExitCode::CouldNotGrade);
+    }
   } else {
     std::cout << report::classTable(records) << "\n" << report::classSummaryText(summary, context);
     std::cout << batch::gradebookSummaryText(*gradebookReport);

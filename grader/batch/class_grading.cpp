@@ -113,11 +113,11 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
   // What the journal already holds is not graded again.
   std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    if (const report::StudentRecord* done = journal.find(jobs[i].student.id, jobs[i].key)) {
-      shared.records[i] = *done;
+    if (std::optional<report::StudentRecord> done = journal.find(jobs[i].student.id, jobs[i].key)) {
+      shared.progress.notGraded += done->graded ? 0 : 1;
+      shared.records[i] = std::move(done);
       ++shared.progress.resumed;
       ++shared.progress.done;
-      shared.progress.notGraded += done->graded ? 0 : 1;
       removeIntakeCopy(jobs[i], options);
     } else {
       pending.push_back(i);
@@ -132,8 +132,11 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
   pipeline::SharedJobs sharedJobs(identities);
   // Identical submissions graded one after the other: a shared run is held only until its last holder is done.
   std::stable_sort(pending.begin(), pending.end(), [&](std::size_t a, std::size_t b) {
-    return identities[a].value_or(std::string()) < identities[b].value_or(std::string());
+    return identities[b] && (!identities[a] || *identities[a] < *identities[b]);
   });
+  // Only what two submissions share is worth holding on to: a class of thousands keeps no text of the others.
+  for (std::optional<std::string>& identity : identities)
+    if (identity && !sharedJobs.isShared(*identity)) identity.reset();
   pipeline::GradingSetup sharing = setup;
   sharing.sharedJobs = &sharedJobs;
 
@@ -147,7 +150,7 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
   std::vector<std::size_t> retries;
 
   // Writes a graded job's reports, then its journal line; false once a write failed (the batch stops).
-  const auto keep = [&](std::size_t index, pipeline::SubmissionResult& result, report::StudentRecord& graded) {
+  const auto keep = [&](std::size_t index, pipeline::SubmissionResult& result, const report::StudentRecord& graded) {
     const ClassJob& job = jobs[index];
     // The reports first, then the journal line: a run killed between the two grades the student again and
     // writes the same bytes.
@@ -163,7 +166,9 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
       if (!shared.failure) shared.failure = held.failure();
       return false;
     }
-    graded = std::move(held).value();  // as --resume will read it: the same bytes either way
+    // Kept as --resume will read it (the same bytes either way), in a record of its own: assigned over
+    // `graded`, its strings would keep the capacity of the result they no longer hold.
+    report::StudentRecord& kept = shared.records[index].emplace(std::move(held).value());
     ++shared.gradedNow;
     if (result.workerEnvironment.glSettings == sandbox::glSettingsName(sandbox::GlSettings::MesaDefault))
       ++shared.mesaDefaultRuns;
@@ -171,10 +176,9 @@ Result<ClassRun> gradeClass(const pipeline::GradingSetup& setup, const report::R
     if (!result.workerEnvironment.glslangVersion.empty()) shared.glslangVersion = result.workerEnvironment.glslangVersion;
     if (!result.glDescription.empty()) shared.glDescription = result.glDescription;
     ++shared.progress.done;
-    shared.progress.notGraded += graded.graded ? 0 : 1;
+    shared.progress.notGraded += kept.graded ? 0 : 1;
     shared.progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
-    shared.records[index] = std::move(graded);
-    shared.progress.last = &*shared.records[index];
+    shared.progress.last = &kept;
     if (onProgress) onProgress(shared.progress);
     shared.progress.last = nullptr;
     lock.unlock();

@@ -73,7 +73,9 @@ struct ClassProgress {
 using ProgressListener = std::function<void(const ClassProgress&)>;
 
 struct ClassRun {
-  std::vector<report::StudentRecord> records;  ///< one per job, in the jobs' order, as the journal holds them
+  /// One per job, in the jobs' order, as the journal holds them but without their resultJson: the journal
+  /// reads each back when results.json is written (Journal::resultJson).
+  std::vector<report::StudentRecord> records;
   std::size_t resumed = 0;                     ///< taken from the journal
   std::size_t gradedNow = 0;
   std::size_t workers = 0;

@@ -247,7 +247,7 @@ Result<GradebookChoice> gradebookChoice(const std::string& worksheetPath, std::s
 
 Result<GradebookReport> writeClassOutputs(const OutputFolder& out, std::vector<report::StudentRecord> records,
                                           const report::RubricStamp& rubric, const SummaryWords& words,
-                                          const GradebookChoice& gradebook) {
+                                          const GradebookChoice& gradebook, const report::ResultJsonOf& resultOf) {
   std::sort(records.begin(), records.end(), [](const report::StudentRecord& a, const report::StudentRecord& b) {
     return a.student.id < b.student.id;
   });
@@ -257,7 +257,11 @@ Result<GradebookReport> writeClassOutputs(const OutputFolder& out, std::vector<r
       return written.failure();
   }
   if (Result<Done> written = out.writeFile("gradebook.csv", book.bytes); !written) return written.failure();
-  if (Result<Done> written = out.writeFile("results.json", report::classResultsJson(records, rubric)); !written)
+  if (Result<Done> written = out.writeFileInPieces("results.json",
+                                                   [&](const OutputFolder::PieceSink& put) {
+                                                     return report::classResultsJson(records, rubric, resultOf, put);
+                                                   });
+      !written)
     return written.failure();
   if (Result<Done> written = out.writeFile("summary.csv", report::classSummaryCsv(records)); !written)
     return written.failure();

@@ -89,10 +89,11 @@ struct GradebookReport {
 };
 
 /// Writes gradebook.csv, results.json, summary.html and summary.csv into `out`, the records sorted by
-/// student id, and (with a worksheet) moodle-worksheet.csv.
+/// student id, and (with a worksheet) moodle-worksheet.csv. results.json is written a student at a time, each
+/// one's result from `resultOf`.
 Result<GradebookReport> writeClassOutputs(const OutputFolder& out, std::vector<report::StudentRecord> records,
                                           const report::RubricStamp& rubric, const SummaryWords& words,
-                                          const GradebookChoice& gradebook);
+                                          const GradebookChoice& gradebook, const report::ResultJsonOf& resultOf);
 
 /// The lines of the run summary about the gradebook: its language, what was filled or scaled, the rows and
 /// submissions that do not meet, and what to do about each.

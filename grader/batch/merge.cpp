@@ -123,7 +123,9 @@ Result<MergeOutcome> mergeShards(const OutputFolder& out, const std::vector<fs::
   gradebook.options.ungradedAsZero = merged.manifest.gradebook.ungradedAsZero;
   gradebook.worksheet = std::move(worksheet).value();
   merged.notes = removeStaleStudentFolders(out, ids);
-  Result<GradebookReport> written = writeClassOutputs(out, merged.records, merged.manifest.rubric, words, gradebook);
+  Result<GradebookReport> written =
+      writeClassOutputs(out, merged.records, merged.manifest.rubric, words, gradebook,
+                        [](const report::StudentRecord& r) -> Result<std::string> { return r.resultJson; });
   if (!written) return written.failure();
   merged.manifest.gradebook = std::move(written).value();
   if (Result<Done> manifest = writeManifest(out, merged.manifest); !manifest) return manifest.failure();

@@ -207,6 +207,11 @@ Result<UniqueFd> OutputFolder::openFolder(const std::vector<std::string>& parts,
 }
 
 Result<Done> OutputFolder::writeFile(std::string_view relative, std::string_view bytes) const {
+  return writeFileInPieces(relative, [bytes](const PieceSink& put) { return put(bytes); });
+}
+
+Result<Done> OutputFolder::writeFileInPieces(std::string_view relative,
+                                             const std::function<Result<Done>(const PieceSink& put)>& produce) const {
   std::vector<std::string> parts = splitRelative(relative);
   if (parts.empty()) return fail("no file name to write in " + path_.string());
   const std::string name = parts.back();
@@ -222,7 +227,17 @@ Result<Done> OutputFolder::writeFile(std::string_view relative, std::string_view
     out = UniqueFd(::openat(folder->get(), temporary.c_str(), kFlags, 0644));
   }
   if (!out) return writeFailure(where, errno);
-  int error = writeAll(out.get(), bytes);
+  int error = 0;
+  Result<Done> produced = produce([&](std::string_view piece) -> Result<Done> {
+    if (error == 0) error = writeAll(out.get(), piece);
+    if (error != 0) return writeFailure(where, error);
+    return Done{};
+  });
+  if (!produced && error == 0) {  // the producer's own failure: nothing is written
+    ::close(out.release());
+    ::unlinkat(folder->get(), temporary.c_str(), 0);
+    return produced.failure();
+  }
   if (error == 0 && ::fdatasync(out.get()) != 0) error = errno;
   if (::close(out.release()) != 0 && error == 0) error = errno;
   if (error == 0 && ::renameat(folder->get(), temporary.c_str(), folder->get(), name.c_str()) != 0) error = errno;
@@ -294,7 +309,7 @@ Result<UniqueFd> OutputFolder::openForAppend(std::string_view relative, bool tru
   const fs::path where = pathOf(relative);
   // O_NONBLOCK: a FIFO planted under the name must not block the open; it is refused below.
   UniqueFd fd(::openat(folder->get(), name.c_str(),
-                       O_WRONLY | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC | (truncate ? O_TRUNC : 0), 0644));
+                       O_RDWR | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC | (truncate ? O_TRUNC : 0), 0644));
   if (!fd) {
     if (errno == ELOOP) return linkRefused(where);
     return writeFailure(where, errno);

@@ -15,6 +15,7 @@
 #include <sys/types.h>
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -72,12 +73,18 @@ class OutputFolder {
   /// Writes `bytes` to the file `relative` ("gradebook.csv", "students/12345/report.txt") atomically: readers
   /// see the old file or the new one, never a part. Missing folders are created.
   Result<Done> writeFile(std::string_view relative, std::string_view bytes) const;
+  /// Takes the pieces of a file made one after another (a class's results.json, a student at a time).
+  using PieceSink = std::function<Result<Done>(std::string_view piece)>;
+  /// Writes the file `relative` as writeFile does, its content the pieces `produce` gives `put` in turn, so
+  /// that no more than a piece is held at once. When `produce` fails, nothing is written and its failure is
+  /// returned.
+  Result<Done> writeFileInPieces(std::string_view relative, const std::function<Result<Done>(const PieceSink& put)>& produce) const;
   /// The file `relative`, or nullopt when there is none. A link is refused.
   Result<std::optional<std::string>> readFile(std::string_view relative) const;
   /// Removes the file (or link) `relative` when there is one.
   Result<Done> removeFile(std::string_view relative) const;
-  /// Opens the file `relative` for appending (created when missing, emptied when `truncate`), never through a
-  /// link. The caller owns the descriptor.
+  /// Opens the file `relative` for appending and reading back (created when missing, emptied when `truncate`),
+  /// never through a link. The caller owns the descriptor.
   Result<UniqueFd> openForAppend(std::string_view relative, bool truncate) const;
 
   /// The entries of the folder `relative` ("" for the output folder itself), sorted by name; empty when it

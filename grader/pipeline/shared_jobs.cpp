@@ -213,6 +213,11 @@ void SharedJobs::release(const std::optional<std::string>& identity) {
   }
 }
 
+bool SharedJobs::isShared(const std::string& identity) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return entries_.count(identity) != 0;
+}
+
 bool SharedJobs::anyShared() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return !entries_.empty();

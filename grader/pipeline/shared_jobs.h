@@ -57,6 +57,8 @@ class SharedJobs {
 
   /// Whether any two submissions of the run share their shaders (else nothing is worth an identity).
   bool anyShared() const;
+  /// Whether two submissions of the run or more have `identity`.
+  bool isShared(const std::string& identity) const;
 
   /// Submissions whose grading job was another's, so far.
   std::size_t sharedSubmissions() const;

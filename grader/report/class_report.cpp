@@ -104,7 +104,7 @@ std::string notGradedText(const pipeline::SubmissionResult& result) {
   return out;
 }
 
-json recordJson(const StudentRecord& r, bool withResult) {
+json recordJson(const StudentRecord& r) {
   json j{{"id", r.student.id},
          {"name", r.student.name},
          {"identifier", r.student.identifier},
@@ -118,7 +118,6 @@ json recordJson(const StudentRecord& r, bool withResult) {
          {"failedCriteria", r.failedCriteria},
          {"diagnosis", r.diagnosis},
          {"feedback", r.feedback}};
-  if (withResult) j["result"] = json::parse(r.resultJson);
   return j;
 }
 
@@ -171,7 +170,7 @@ StudentRecord studentRecord(const pipeline::SubmissionResult& graded, const Stud
 }
 
 std::string encodeRecord(const StudentRecord& record) {
-  json j = recordJson(record, false);
+  json j = recordJson(record);
   j["result"] = json::parse(record.resultJson);
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
@@ -251,15 +250,35 @@ std::string indentedBy(const std::string& text, std::size_t spaces) {
 
 }  // namespace
 
-std::string classResultsJson(const std::vector<StudentRecord>& records, const RubricStamp& rubric) {
+Result<Done> classResultsJson(const std::vector<StudentRecord>& records, const RubricStamp& rubric,
+                              const ResultJsonOf& resultOf, const std::function<Result<Done>(std::string_view)>& put) {
   // The document json::dump(2) would write for {"rubric", "schema", "students"} (its keys in order), made one
   // student at a time: the whole class as one JSON tree would take about 150 KiB a student.
   const auto dump = [](const json& j) { return j.dump(2, ' ', false, json::error_handler_t::replace); };
   const json stamp{{"id", rubric.id}, {"title", rubric.title}, {"total", rubric.totalPoints}, {"hash", rubric.hash}};
-  std::string out = "{\n  \"rubric\": " + indentedBy(dump(stamp), 2) + ",\n  \"schema\": \"grader-class/1\",\n  \"students\": [";
-  for (std::size_t i = 0; i < records.size(); ++i)
-    out += (i == 0 ? "\n    " : ",\n    ") + indentedBy(dump(recordJson(records[i], true)), 4);
-  out += records.empty() ? "]\n}\n" : "\n  ]\n}\n";
+  if (Result<Done> done =
+          put("{\n  \"rubric\": " + indentedBy(dump(stamp), 2) + ",\n  \"schema\": \"grader-class/1\",\n  \"students\": [");
+      !done)
+    return done;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    Result<std::string> result = resultOf(records[i]);
+    if (!result) return result.failure();
+    json j = recordJson(records[i]);
+    j["result"] = json::parse(*result);
+    if (Result<Done> done = put((i == 0 ? "\n    " : ",\n    ") + indentedBy(dump(j), 4)); !done) return done;
+  }
+  return put(records.empty() ? "]\n}\n" : "\n  ]\n}\n");
+}
+
+std::string classResultsJson(const std::vector<StudentRecord>& records, const RubricStamp& rubric) {
+  std::string out;
+  // Neither callable fails.
+  (void)classResultsJson(
+      records, rubric, [](const StudentRecord& r) -> Result<std::string> { return r.resultJson; },
+      [&out](std::string_view piece) -> Result<Done> {
+        out += piece;
+        return Done{};
+      });
   return out;
 }
 

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <map>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -100,7 +101,16 @@ std::optional<std::string> participantNumber(const StudentRecord& record);
 /// Moodle identifiers never need it.
 std::string gradebookCsv(const std::vector<StudentRecord>& records, const GradebookOptions& options);
 
-/// results.json: schema "grader-class/1", the rubric, and every student's record with its full result.
+/// How results.json gets a student's grader-result/1 document: the record's own resultJson, or read back from
+/// the journal (batch::Journal::resultJson) when the record was kept without it.
+using ResultJsonOf = std::function<Result<std::string>(const StudentRecord&)>;
+
+/// results.json: schema "grader-class/1", the rubric, and every student's record with its full result, given
+/// to `put` a student at a time (a class of thousands is never one string). Fails with resultOf's or put's
+/// first failure.
+Result<Done> classResultsJson(const std::vector<StudentRecord>& records, const RubricStamp& rubric,
+                              const ResultJsonOf& resultOf, const std::function<Result<Done>(std::string_view)>& put);
+/// The whole document, from the records' own resultJson.
 std::string classResultsJson(const std::vector<StudentRecord>& records, const RubricStamp& rubric);
 
 struct FaultCount {

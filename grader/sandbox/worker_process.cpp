@@ -354,9 +354,10 @@ WorkerRun WorkerProcess::runRetryingIdle(const WorkerRequest& request, bool last
 WorkerRun WorkerProcess::runOnce(const WorkerRequest& request, bool lastJob) {
   WorkerRun run;
   const Clock::time_point began = Clock::now();
-  const auto finish = [&]() -> WorkerRun& {
+  // Moved out, not copied: a run holds every scenario's captured outputs (a megabyte or more).
+  const auto finish = [&]() -> WorkerRun {
     run.seconds = std::chrono::duration<double>(Clock::now() - began).count();
-    return run;
+    return std::move(run);
   };
   const bool fresh = pid_ < 0;
   if (fresh && !start(run.detail)) return finish();

@@ -69,10 +69,10 @@ TEST_F(JournalTest, ResumingKeepsWhatWasAppended) {
   Result<Journal> resumed = open(true);
   ASSERT_TRUE(resumed.ok());
   EXPECT_EQ(resumed->size(), 2u);
-  ASSERT_NE(resumed->find("a", "k1"), nullptr);
+  ASSERT_TRUE(resumed->find("a", "k1").has_value());
   EXPECT_EQ(resumed->find("a", "k1")->student.name, "Name a");
   // A changed submission (another key) is not taken from the journal.
-  EXPECT_EQ(resumed->find("a", "other"), nullptr);
+  EXPECT_FALSE(resumed->find("a", "other").has_value());
   EXPECT_TRUE(resumed->notes().empty());
 }
 
@@ -86,7 +86,7 @@ TEST_F(JournalTest, ATornLastLineIsCutOffAndGradedAgain) {
   Result<Journal> resumed = open(true);
   ASSERT_TRUE(resumed.ok());
   EXPECT_EQ(resumed->size(), 1u);
-  EXPECT_EQ(resumed->find("b", "k2"), nullptr);
+  EXPECT_FALSE(resumed->find("b", "k2").has_value());
   ASSERT_EQ(resumed->notes().size(), 1u);
   EXPECT_THAT(resumed->notes().front().message, HasSubstr("last line was cut off"));
   EXPECT_EQ(readAll(path()), whole);  // the torn bytes are gone before anything is appended
@@ -151,8 +151,8 @@ TEST_F(JournalTest, ARecordNotGradedForAReasonOutsideTheStudentsWorkIsGradedAgai
   }
   Result<Journal> resumed = open(true);
   ASSERT_TRUE(resumed.ok());
-  EXPECT_EQ(resumed->find("a", "k1"), nullptr) << "the machine's or the grader's failure is retried";
-  ASSERT_NE(resumed->find("b", "k2"), nullptr) << "a timed-out shader used its own processor time: kept";
+  EXPECT_FALSE(resumed->find("a", "k1").has_value()) << "the machine's or the grader's failure is retried";
+  ASSERT_TRUE(resumed->find("b", "k2").has_value()) << "a timed-out shader used its own processor time: kept";
   EXPECT_TRUE(recordIsTheStudents(record("x", "k")));
 }
 
@@ -163,9 +163,51 @@ TEST_F(JournalTest, AppendGivesTheRecordAsAResumedRunReadsIt) {
   Result<report::StudentRecord> held = journal->append(raw);
   ASSERT_TRUE(held.ok());
   EXPECT_EQ(held->student.name, "Jos\xEF\xBF\xBD");
+  EXPECT_EQ(held->resultJson, "") << "kept in the journal only";
   Result<Journal> resumed = open(true);
-  ASSERT_NE(resumed->find("a", "k1"), nullptr);
-  EXPECT_EQ(report::encodeRecord(*resumed->find("a", "k1")), report::encodeRecord(*held));
+  const std::optional<report::StudentRecord> found = resumed->find("a", "k1");
+  ASSERT_TRUE(found.has_value());
+  EXPECT_EQ(found->student.name, held->student.name);
+  EXPECT_EQ(found->resultJson, "");
+  EXPECT_EQ(*resumed->resultJson("a"), "{\"verdict\":\"passed\"}");
+}
+
+TEST_F(JournalTest, EachStudentsResultIsReadBackFromTheirLastLine) {
+  report::StudentRecord first = record("a", "k1");
+  first.resultJson = "{\"attempt\":1}";
+  report::StudentRecord second = record("a", "k2");
+  second.resultJson = "{\"attempt\":2}";
+  report::StudentRecord other = record("b", "k1");
+  other.resultJson = "{\"student\":\"b\"}";
+  {
+    Result<Journal> journal = open(false);
+    ASSERT_TRUE(journal->append(first).ok());
+    ASSERT_TRUE(journal->append(other).ok());
+    ASSERT_TRUE(journal->append(second).ok());
+    EXPECT_EQ(*journal->resultJson("a"), "{\"attempt\":2}");
+    EXPECT_EQ(*journal->resultJson("b"), "{\"student\":\"b\"}");
+  }
+  // Read back by a resumed run over lines longer than its read block (64 KiB), and after appending more.
+  report::StudentRecord big = record("c", "k1");
+  big.resultJson = "{\"text\":\"" + std::string(200000, 'y') + "\"}";
+  {
+    Result<Journal> resumed = open(true);
+    ASSERT_TRUE(resumed.ok());
+    EXPECT_EQ(*resumed->resultJson("a"), "{\"attempt\":2}");
+    EXPECT_FALSE(resumed->find("a", "k1").has_value()) << "the last line wins";
+    EXPECT_TRUE(resumed->find("a", "k2").has_value());
+    ASSERT_TRUE(resumed->append(big).ok());
+    EXPECT_EQ(*resumed->resultJson("c"), big.resultJson);
+  }
+  Result<Journal> again = open(true);
+  ASSERT_TRUE(again.ok());
+  EXPECT_TRUE(again->notes().empty());
+  EXPECT_EQ(again->size(), 3u);
+  EXPECT_EQ(*again->resultJson("c"), big.resultJson);
+  EXPECT_EQ(*again->resultJson("b"), "{\"student\":\"b\"}");
+  const Result<std::string> none = again->resultJson("nobody");
+  ASSERT_FALSE(none.ok());
+  EXPECT_THAT(none.diagnostics().front().message, HasSubstr("holds no record of nobody"));
 }
 
 TEST_F(JournalTest, AFailedAppendLeavesNoPartOfItsLine) {
@@ -199,9 +241,9 @@ TEST_F(JournalTest, AFailedAppendLeavesNoPartOfItsLine) {
   Result<Journal> resumed = open(true);
   ASSERT_TRUE(resumed.ok());
   EXPECT_TRUE(resumed->notes().empty()) << "no torn or glued line";
-  EXPECT_NE(resumed->find("a", "k1"), nullptr);
-  EXPECT_EQ(resumed->find("b", "k2"), nullptr);
-  EXPECT_NE(resumed->find("c", "k3"), nullptr);
+  EXPECT_TRUE(resumed->find("a", "k1").has_value());
+  EXPECT_FALSE(resumed->find("b", "k2").has_value());
+  EXPECT_TRUE(resumed->find("c", "k3").has_value());
 }
 
 }  // namespace

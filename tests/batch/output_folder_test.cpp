@@ -38,6 +38,29 @@ class OutputFolderTest : public testing::Test {
   fs::path out() const { return dir / "out"; }
 };
 
+TEST_F(OutputFolderTest, AFileWrittenInPiecesIsTheirConcatenationAndAFailedProducerLeavesTheOldFile) {
+  Result<OutputFolder> folder = OutputFolder::open(out());
+  ASSERT_TRUE(folder.ok());
+  const auto pieces = [](const OutputFolder::PieceSink& put) -> Result<Done> {
+    for (const char* piece : {"first ", "second ", "third\n"})
+      if (Result<Done> done = put(piece); !done) return done;
+    return Done{};
+  };
+  ASSERT_TRUE(folder->writeFileInPieces("results.json", pieces).ok());
+  EXPECT_EQ(readAll(out() / "results.json"), "first second third\n");
+
+  const Result<Done> failed = folder->writeFileInPieces("results.json", [](const OutputFolder::PieceSink& put) -> Result<Done> {
+    if (Result<Done> done = put("half of a new file"); !done) return done;
+    return fail("the journal could not be read back");
+  });
+  ASSERT_FALSE(failed.ok());
+  EXPECT_THAT(failed.diagnostics().front().message, HasSubstr("could not be read back"));
+  EXPECT_EQ(readAll(out() / "results.json"), "first second third\n") << "readers see the old file, never a part";
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(out())) ++entries;
+  EXPECT_EQ(entries, 2u) << "no temporary file is left beside it (only results.json and the lock)";
+}
+
 TEST_F(OutputFolderTest, ASecondRunIsRefusedNamingTheFirstOnesPid) {
   Result<OutputFolder> first = OutputFolder::open(out());
   ASSERT_TRUE(first.ok());

@@ -124,6 +124,17 @@ TEST_F(BatchRun, AKilledRunResumedEndsWithTheGradebookOfAnUninterruptedOne) {
   EXPECT_THAT(readFile(out("killed") / "run-manifest.json"), HasSubstr("\"resumed\": " + std::to_string(journaled)));
 }
 
+TEST_F(BatchRun, TheClassAsJsonOnStdoutIsItsResultsFile) {
+  ASSERT_EQ(wholeRun->exitCode, 0);
+  // Both read each student's result back from the journal, a student at a time.
+  const CliRun asJson = runGrader(grade("json", "--format json --no-html"));
+  ASSERT_EQ(asJson.exitCode, 0) << asJson.err;
+  EXPECT_EQ(asJson.out, readFile(out("json") / "results.json"));
+  const nlohmann::json parsed = nlohmann::json::parse(asJson.out);
+  ASSERT_EQ(parsed.at("students").size(), 12u);
+  EXPECT_TRUE(parsed.at("students").at(0).at("result").contains("verdict"));
+}
+
 TEST_F(BatchRun, ShardsMergedGiveTheGradebookOfAnUnshardedRun) {
   ASSERT_EQ(wholeRun->exitCode, 0);
   ASSERT_EQ(runGrader(grade("shard1", "--shard 1/2")).exitCode, 0);
