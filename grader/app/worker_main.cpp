@@ -7,8 +7,11 @@
 #include <cstdint>
 #include <cstdlib>
 #include <string>
+#include <thread>
 
 #include "grader/core/process_memory.h"
+#include "grader/gl/backend.h"
+#include "grader/glsl/validate.h"
 #include "grader/sandbox/protocol.h"
 #include "grader/sandbox/worker_job.h"
 #include "grader/scene/harness_scene.h"
@@ -51,11 +54,33 @@ int main() {
   const char* given = std::getenv("GRADER_GL_SETTINGS");
   const std::string glSettings = given != nullptr ? given : "mesa-default";
   WorkerContext context{glslang, scene, std::nullopt, nullptr, std::nullopt, glSettings == "fast"};
+  // While the first request is on its way: glslang's built-in tables of the lab's version on a thread of their
+  // own (its first parse in a process builds them: ~50 ms), the GL context and the GL compiler's first program
+  // here, at the same time.
+  std::thread warmGlslang([&glslang] {
+    (void)grader::glsl::validateShader(glslang, {"warm-up.vert", "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n"},
+                                       grader::glsl::ShaderStage::Vertex);
+  });
+  if (grader::Result<std::unique_ptr<grader::gl::GlBackend>> backend = grader::gl::createOsMesaBackend(); backend) {
+    context.backend = std::move(backend).value();
+    const grader::gl::ProgramBuild warm = context.backend->buildProgram(
+        {"#version 330 core\nin vec3 vertex;\nvoid main() { gl_Position = vec4(vertex, 1.0); }\n",
+         "#version 330 core\nout vec4 colour;\nvoid main() { colour = vec4(1.0); }\n", {"gl_Position"}});
+    if (warm.program) context.backend->releaseProgram(*warm.program);
+  }
+  warmGlslang.join();
   const std::string glslangVersion = grader::glsl::glslangVersion();
   for (;;) {
     std::string header, body;
     const ReadStatus headerStatus = readExactly(header, 4);
-    if (headerStatus == ReadStatus::EndOfInput) return 0;
+    if (headerStatus == ReadStatus::EndOfInput) {
+#if !defined(__SANITIZE_ADDRESS__)
+      // Everything is written (unbuffered) and nothing needs freeing: leave without the GL context's and LLVM's
+      // teardown, which the grader would wait for (~10 ms). Under ASan the leak check runs at a normal exit.
+      ::_exit(0);
+#endif
+      return 0;
+    }
     if (headerStatus == ReadStatus::Broken) return 1;
     std::uint32_t length = 0;
     for (std::size_t i = 0; i < 4; ++i) length |= static_cast<std::uint32_t>(static_cast<unsigned char>(header[i])) << (8 * i);

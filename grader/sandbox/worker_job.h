@@ -25,7 +25,8 @@ struct WorkerContext {
   /// The fragment path's sample points, scene::fragmentSampleScene(scene): made on the first fragment-path job
   /// when not given (a vertex shader's check never pays for them).
   std::optional<scene::HarnessScene> samples;
-  /// Created on first use (the "gl-context" stage); a shader that fails validation never costs a context.
+  /// Made by the worker while it waits for its first request (grader-worker's warm-up); else created on first
+  /// use (the "gl-context" stage), which is also where a failure to make it is told.
   std::unique_ptr<gl::GlBackend> backend;
   /// The fragment path's surface pass (raster/pixel_pictures.h), built on the first picture job.
   std::optional<gl::ProgramId> surfaceProgram;
