@@ -241,14 +241,12 @@ std::string htmlReport(const pipeline::SubmissionResult& result, const ReportCon
   for (const ScenarioPictures& p : pictures) {
     out += "<h3>" + escapeHtml(p.description) + " <span class=\"muted\">(" + escapeHtml(p.scenarioId) + "; " +
            escapeHtml(p.why) + ")</span></h3>\n<div class=\"pictures\">\n";
-    const std::tuple<const Picture*, const std::string*, const char*> shown[] = {
-        {&p.student, &p.studentPng, "your shader"},
-        {&p.reference, &p.referencePng, "the reference"},
-        {&p.difference, &p.differencePng, "difference"}};
-    for (const auto& [picture, png, caption] : shown) {
+    const std::pair<const std::string*, const char*> shown[] = {
+        {&p.studentPng, "your shader"}, {&p.referencePng, "the reference"}, {&p.differencePng, "difference"}};
+    for (const auto& [png, caption] : shown) {
       out += fmt::format("<figure><img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"{}: {}\"><figcaption>{}</figcaption>"
                          "</figure>\n",
-                         dataUri(*png), picture->width, picture->height, caption, escapeHtml(p.scenarioId), caption);
+                         dataUri(*png), p.width, p.height, caption, escapeHtml(p.scenarioId), caption);
     }
     out += fmt::format("</div>\n<p class=\"muted\">pixels that differ: {} of {}; mean difference {:.4f}, largest {:.3f}, "
                        "PSNR {}</p>\n",

@@ -50,8 +50,12 @@ Result<ImageCodec> ImageCodec::load(const std::string& modulePath) {
 Result<std::string> ImageCodec::encodePng(const Picture& picture) const {
   // 8-bit pixels converted here: OpenImageIO would convert floats on its thread pool, row by row.
   std::vector<unsigned char> pixels(picture.rgb.size());
-  for (std::size_t i = 0; i < pixels.size(); ++i)
-    pixels[i] = static_cast<unsigned char>(std::lround(std::clamp(picture.rgb[i], 0.0f, 1.0f) * 255.0f));
+  // std::lround of the float, exactly (x + 0.5 is exact in double for 0 <= x <= 255) without a libm call per
+  // channel; NaN gives 0, as lround's LONG_MIN did.
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    const float x = std::clamp(picture.rgb[i], 0.0f, 1.0f) * 255.0f;
+    pixels[i] = x == x ? static_cast<unsigned char>(static_cast<double>(x) + 0.5) : 0;
+  }
   std::string bytes;
   char error[512] = "";
   if (encode_(picture.width, picture.height, pixels.data(), kPngCompressionLevel, appendTo, &bytes, error,

@@ -220,6 +220,7 @@ Result<std::optional<ScenarioPictures>> scenarioPictures(const ImageCodec& codec
   p.description = scenario.description;
   p.why = choice.why;
   std::shared_ptr<const PictureMaker::Shared::Reference> reference;
+  Picture student, ownReference;  // the reference's picture is the shared one's when there is one
   if (setup.rubric.perFragment()) {
     // The fragment path's outputs are at sample points, not a mesh's vertices: its pictures are the GL's, and
     // its reference is evaluated at each student's own surface points (nothing to share).
@@ -227,8 +228,8 @@ Result<std::optional<ScenarioPictures>> scenarioPictures(const ImageCodec& codec
                                     [&](const PixelPicture& d) { return d.scenarioId == scenario.id; });
     if (drawn == result.pixelPictures.end()) return std::optional<ScenarioPictures>();
     PixelPictures both = drawPixelPictures(setup.harnessScene, scenario, *result.reference, *drawn);
-    p.student = std::move(both.student);
-    p.reference = std::move(both.reference);
+    student = std::move(both.student);
+    ownReference = std::move(both.reference);
   } else {
     VertexOutputs expected = model::evaluateScenario(setup.scene, scenario, *result.reference);
     if (shared != nullptr) {
@@ -254,24 +255,25 @@ Result<std::optional<ScenarioPictures>> scenarioPictures(const ImageCodec& codec
         shared->references.push_back(reference);
       }
     }
-    p.student = drawOutputs(setup.scene, result.outputs[choice.scenario], size, size);
-    p.reference = reference->picture;
+    student = drawOutputs(setup.scene, result.outputs[choice.scenario], size, size);
     p.referencePng = reference->png;
   }
-  p.difference = heatMap(p.student, p.reference);
-  const bool same = reference != nullptr && p.student.rgb == p.reference.rgb;
-  if (same) {
-    // The student's picture is the reference's, pixel for pixel: its PNG, its comparison, a blank difference.
+  const Picture& referencePicture = reference != nullptr ? reference->picture : ownReference;
+  p.width = student.width;
+  p.height = student.height;
+  if (reference != nullptr && student.rgb == referencePicture.rgb) {
+    // The student's picture is the reference's, pixel for pixel: its PNG, its comparison, a blank difference
+    // (made once a size).
     p.studentPng = reference->png;
     p.comparison = reference->identical;
-    const std::pair<int, int> key{p.difference.width, p.difference.height};
+    const std::pair<int, int> key{student.width, student.height};
     if (shared != nullptr) {
       const std::lock_guard<std::mutex> lock(shared->mutex);
       if (const auto found = shared->blankDifference.find(key); found != shared->blankDifference.end())
         p.differencePng = found->second;
     }
     if (p.differencePng.empty()) {
-      Result<std::string> png = codec.encodePng(p.difference);
+      Result<std::string> png = codec.encodePng(heatMap(student, referencePicture));
       if (!png) return png.failure();
       p.differencePng = std::move(*png);
       if (shared != nullptr) {
@@ -281,9 +283,11 @@ Result<std::optional<ScenarioPictures>> scenarioPictures(const ImageCodec& codec
     }
     return std::optional<ScenarioPictures>(std::move(p));
   }
-  p.comparison = comparePictures(p.student, p.reference);
-  for (auto [picture, png] : {std::pair{&p.student, &p.studentPng}, std::pair{&p.reference, &p.referencePng},
-                              std::pair{&p.difference, &p.differencePng}}) {
+  p.comparison = comparePictures(student, referencePicture);
+  const Picture difference = heatMap(student, referencePicture);
+  for (auto [picture, png] : {std::pair<const Picture*, std::string*>{&student, &p.studentPng},
+                              std::pair<const Picture*, std::string*>{&referencePicture, &p.referencePng},
+                              std::pair<const Picture*, std::string*>{&difference, &p.differencePng}}) {
     if (!png->empty()) continue;  // the shared reference's
     Result<std::string> encoded = codec.encodePng(*picture);
     if (!encoded) return encoded.failure();

@@ -53,11 +53,11 @@ struct ScenarioPictures {
   std::string scenarioId;
   std::string description;  ///< the scenario in words ("camera orbited 60 degrees around the scene")
   std::string why;          ///< why it is shown ("worst case of 'specular'", "a reference view")
-  Picture student;
-  Picture reference;
-  Picture difference;
+  int width = 0, height = 0;  ///< of the three pictures (the same size)
   PictureComparison comparison;
-  std::string studentPng, referencePng, differencePng;  ///< the three pictures encoded
+  /// The student's picture, the reference's and their difference, encoded: only these are kept (a class's
+  /// pages need no pixels once they are written).
+  std::string studentPng, referencePng, differencePng;
 };
 
 /// The fragment path's pictures of one scenario from what the GL drew (core/pixel_picture.h): the student's

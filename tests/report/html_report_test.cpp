@@ -65,7 +65,7 @@ TEST_F(HtmlReportTest, PicturesAreEmbeddedWithTheScenarioInWords) {
   p.scenarioId = "camera-orbit-60";
   p.description = "camera orbited 60 degrees around the scene";
   p.why = "a reference view";
-  p.student = p.reference = p.difference = Picture{2, 2, std::vector<float>(12, 0.5f)};
+  p.width = p.height = 2;
   p.comparison.pixels = 4;
   p.comparison.psnr = std::numeric_limits<double>::infinity();
   p.studentPng = p.referencePng = p.differencePng = std::string("\x89PNG\r\n\x1a\n", 8);
