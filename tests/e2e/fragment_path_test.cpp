@@ -214,8 +214,9 @@ TEST_P(CorrectStyle, GetsFullMarksAndPicturesThatAgreeWithTheReferenceAtEveryPix
 }
 
 INSTANTIATE_TEST_SUITE_P(FragmentStyles, CorrectStyle,
-                         testing::Values("constants-in-fs", "inline-max", "no-version", "normal-matrix-uniform",
-                                         "object-space", "renamed", "vec3-out", "world-space"),
+                         testing::Values("constants-in-fs", "inline-max", "light-to-eye-in-fs", "no-version",
+                                         "normal-matrix-uniform", "object-space", "renamed",
+                                         "smooth-materials-catalan-helpers", "vec3-out", "world-space"),
                          [](const testing::TestParamInfo<std::string>& style) {
                            std::string name;
                            for (char c : style.param) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
