@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "grader/app/exit_codes.h"
@@ -276,12 +277,16 @@ int runGrade(const GradeOptions& options) {
 
   const report::ClassSummary summary = report::summariseClass(records);
   if (options.output.format == "json") {
-    const Result<Done> printed = report::classResultsJson(records, stamp, resultOf, [](std::string_view piece) -> Result<Done> {
-      std::cout << piece;
-      return Done{};
-    });
-    if (!printed) {
-      printDiagnostics(std::cerr, printed.diagnostics());
+    // The results.json just written, a block at a time: the same bytes, with no second pass over the journal.
+    std::ifstream results(out.pathOf("results.json"), std::ios::binary);
+    std::string block(1 << 16, '\0');
+    while (results) {
+      results.read(block.data(), static_cast<std::streamsize>(block.size()));
+      std::cout.write(block.data(), results.gcount());
+    }
+    if (!results.eof()) {
+      std::cerr << "grader: cannot read " << out.pathOf("results.json").string() << " back to print it; the file is "
+                << "there, complete\n";
       return toInt(ExitCode::CouldNotGrade);
     }
   } else {

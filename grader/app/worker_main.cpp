@@ -2,12 +2,13 @@
 // stdin, and answers on stdout (grader/sandbox/protocol.h). Student code runs here, never in the grader.
 // glslang's tables, the GL context and the harness scene are made once and serve every job.
 
+#include <pthread.h>
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdlib>
+#include <functional>
 #include <string>
-#include <thread>
 
 #include "grader/core/process_memory.h"
 #include "grader/gl/backend.h"
@@ -42,11 +43,42 @@ ReadStatus readExactly(std::string& into, std::size_t size) {
   return ReadStatus::Complete;
 }
 
+/// `work` on a thread of its own with a 4 MiB stack, joined by join() or the destructor; run here when no
+/// thread can be made. (A std::thread's 8 MiB stack stays mapped in glibc's cache once joined, counted against
+/// the worker's address-space limit.)
+class SmallThread {
+ public:
+  explicit SmallThread(std::function<void()> work) : work_(std::move(work)) {
+    pthread_attr_t attributes;
+    started_ = ::pthread_attr_init(&attributes) == 0 && ::pthread_attr_setstacksize(&attributes, 4u << 20) == 0 &&
+               ::pthread_create(&thread_, &attributes, &SmallThread::run, this) == 0;
+    ::pthread_attr_destroy(&attributes);
+    if (!started_) work_();
+  }
+  SmallThread(const SmallThread&) = delete;
+  SmallThread& operator=(const SmallThread&) = delete;
+  ~SmallThread() { join(); }
+  void join() {
+    if (started_) ::pthread_join(thread_, nullptr);
+    started_ = false;
+  }
+
+ private:
+  static void* run(void* self) {
+    static_cast<SmallThread*>(self)->work_();
+    return nullptr;
+  }
+  std::function<void()> work_;
+  pthread_t thread_{};
+  bool started_ = false;
+};
+
 }  // namespace
 
 int main() {
   using namespace grader::sandbox;
   grader::keepFreedMemoryForReuse();
+  grader::allocateFromOneArena();
   const grader::glsl::GlslangProcess glslang;
   const grader::scene::HarnessScene scene = grader::scene::makeHarnessScene();
   // The settings this process runs under, as its parent started it (sandbox::GlSettings): under "fast" a
@@ -57,7 +89,7 @@ int main() {
   // While the first request is on its way: glslang's built-in tables of the lab's version on a thread of their
   // own (its first parse in a process builds them: ~50 ms), the GL context and the GL compiler's first program
   // here, at the same time.
-  std::thread warmGlslang([&glslang] {
+  SmallThread warmGlslang([&glslang] {
     (void)grader::glsl::validateShader(glslang, {"warm-up.vert", "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n"},
                                        grader::glsl::ShaderStage::Vertex);
   });

@@ -251,18 +251,20 @@ Result<GradebookReport> writeClassOutputs(const OutputFolder& out, std::vector<r
   std::sort(records.begin(), records.end(), [](const report::StudentRecord& a, const report::StudentRecord& b) {
     return a.student.id < b.student.id;
   });
-  Gradebook book = makeGradebook(records, rubric, gradebook);
-  if (gradebook.worksheet) {
-    if (Result<Done> written = out.writeFile(kSavedWorksheet, gradebook.worksheet->bytes); !written)
-      return written.failure();
-  }
-  if (Result<Done> written = out.writeFile("gradebook.csv", book.bytes); !written) return written.failure();
+  // results.json first: it reads every result back from the journal, the one step here that can fail for a
+  // reason other than a write, and then no output of this run has replaced a previous one's yet.
   if (Result<Done> written = out.writeFileInPieces("results.json",
                                                    [&](const OutputFolder::PieceSink& put) {
                                                      return report::classResultsJson(records, rubric, resultOf, put);
                                                    });
       !written)
     return written.failure();
+  Gradebook book = makeGradebook(records, rubric, gradebook);
+  if (gradebook.worksheet) {
+    if (Result<Done> written = out.writeFile(kSavedWorksheet, gradebook.worksheet->bytes); !written)
+      return written.failure();
+  }
+  if (Result<Done> written = out.writeFile("gradebook.csv", book.bytes); !written) return written.failure();
   if (Result<Done> written = out.writeFile("summary.csv", report::classSummaryCsv(records)); !written)
     return written.failure();
   if (Result<Done> written =

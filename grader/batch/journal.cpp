@@ -59,7 +59,7 @@ Result<Journal> Journal::open(const OutputFolder& folder, std::string_view name,
   }
   // A torn last line (no newline) is cut off before appending, so the next record starts on its own line.
   if (!line.empty()) {
-    journal.notes_.push_back({Severity::Note, {where, 0, 0},
+    journal.notes_.insert(journal.notes_.begin(), Diagnostic{Severity::Note, {where, 0, 0},
                               "the journal's last line was cut off (the run was stopped while writing it): that "
                               "submission is graded again",
                               ""});
@@ -134,7 +134,8 @@ Result<report::StudentRecord> Journal::append(const report::StudentRecord& recor
     if (::ftruncate(fd_.get(), end_) != 0 || ::lseek(fd_.get(), end_, SEEK_SET) < 0) broken_ = true;
     return writeFailure(path_, error);
   }
-  byStudent_.insert_or_assign(record.student.id, Line{end_, encoded.size(), held->key, recordIsTheStudents(*held)});
+  // Indexed by the id as the line holds it (encodeRecord replaces what is not UTF-8), as open() indexes it.
+  byStudent_.insert_or_assign(held->student.id, Line{end_, encoded.size(), held->key, recordIsTheStudents(*held)});
   end_ += static_cast<off_t>(line.size());
   std::string().swap(held->resultJson);  // its memory too (clear() and assigning "" keep the capacity)
   return held;

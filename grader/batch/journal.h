@@ -55,7 +55,8 @@ class Journal {
   /// what is not), without its resultJson (read it back with resultJson()): the caller writes the class
   /// outputs from it, so a resumed run writes the same bytes.
   /// When the write fails (a full disk), the partial line is cut off again before the failure is returned.
-  /// Not thread-safe: the caller serialises appends.
+  /// Not thread-safe: the caller serialises appends, and find() and resultJson() (which read the index that
+  /// append() changes) never run at the same time as one.
   Result<report::StudentRecord> append(const report::StudentRecord& record);
 
   /// What opening found worth telling: a torn line cut off, unreadable lines skipped.

@@ -228,11 +228,19 @@ Result<Done> OutputFolder::writeFileInPieces(std::string_view relative,
   }
   if (!out) return writeFailure(where, errno);
   int error = 0;
-  Result<Done> produced = produce([&](std::string_view piece) -> Result<Done> {
+  const auto put = [&](std::string_view piece) -> Result<Done> {
     if (error == 0) error = writeAll(out.get(), piece);
     if (error != 0) return writeFailure(where, error);
     return Done{};
-  });
+  };
+  Result<Done> produced = Done{};
+  try {
+    produced = produce(put);
+  } catch (...) {  // no temporary file is left behind
+    ::close(out.release());
+    ::unlinkat(folder->get(), temporary.c_str(), 0);
+    throw;
+  }
   if (!produced && error == 0) {  // the producer's own failure: nothing is written
     ::close(out.release());
     ::unlinkat(folder->get(), temporary.c_str(), 0);

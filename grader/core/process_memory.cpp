@@ -28,4 +28,6 @@ void keepFreedMemoryForReuse() {
   ::mallopt(M_TRIM_THRESHOLD, 256 << 20);
 }
 
+void allocateFromOneArena() { ::mallopt(M_ARENA_MAX, 1); }
+
 }  // namespace grader

@@ -16,4 +16,9 @@ std::uint64_t peakResidentKiB();
 /// only past 256 MiB free. Called once, first thing in main(), by the grader and by the worker.
 void keepFreedMemoryForReuse();
 
+/// Makes every thread of the process allocate from the main heap. Each further glibc arena reserves 64 MiB of
+/// address space (and 128 MiB while it is made), which counts against a worker's RLIMIT_AS for its whole life;
+/// the worker's only other thread is its short warm-up. Called first thing in the worker's main().
+void allocateFromOneArena();
+
 }  // namespace grader
