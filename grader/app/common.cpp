@@ -41,7 +41,7 @@ void addRubricOptions(CLI::App& command, RubricOptions& options) {
                      "processor seconds one submission may use before it counts as hanging (default: the rubric's)")
       ->check(finiteRange(0.5, 600.0));
   command.add_option("--memory-mib", options.memoryMiB, "address-space limit of a worker process, MiB")
-      ->check(finiteRange(256.0, 65536.0));
+      ->check(finiteRange(rubric::kMinWorkerMemoryMiB, 65536.0));
 }
 
 void addOutputOptions(CLI::App& command, OutputOptions& options) {

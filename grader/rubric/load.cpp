@@ -529,7 +529,8 @@ void readLimits(Reader& r, const toml::table& root, Rubric& rubric) {
   r.onlyKeys(*t, "limits", {"timeout_seconds", "memory_mib"});
   Limits& limits = rubric.limits;
   limits.timeoutSeconds = r.number(*t, "limits", "timeout_seconds", false, 0.5, 600.0).value_or(limits.timeoutSeconds);
-  limits.memoryMiB = r.number(*t, "limits", "memory_mib", false, 256.0, 16384.0).value_or(limits.memoryMiB);
+  limits.memoryMiB =
+      r.number(*t, "limits", "memory_mib", false, kMinWorkerMemoryMiB, 16384.0).value_or(limits.memoryMiB);
 }
 
 void readGradescope(Reader& r, const toml::table& root, Rubric& rubric) {

@@ -112,6 +112,13 @@ struct Limits {
   double memoryMiB = 2048.0;     ///< address-space limit of the worker
 };
 
+/// The lowest address-space limit a rubric or --memory-mib may give a worker. The worker itself needs part
+/// of it whatever the student wrote (libLLVM, Mesa, glslang, the scenes): measured on 2026-12-25, a worker
+/// grading the lab's skeleton peaks at 233 MiB of address space on the vertex path and 292 MiB on the
+/// fragment path, and under 256 MiB every correct fragment shader "crashed" (the GL's allocations fail): a
+/// limit that low would turn the grader's own needs into students' zeros.
+inline constexpr double kMinWorkerMemoryMiB = 512.0;
+
 /// What Gradescope shows students of the results (its autograder specification's "visibility").
 struct GradescopeSettings {
   /// "visible" (always), "hidden" (never), "after_due_date", "after_published": the results as a whole and

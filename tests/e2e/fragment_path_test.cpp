@@ -90,6 +90,22 @@ TEST(FragmentPath, AVertexShaderGivenDirectlyIsGradedWithTheFragmentShaderBeside
   EXPECT_EQ(report.at("fragmentShader"), "basicLlumShader.frag");
 }
 
+TEST(FragmentPath, AtTheLowestMemoryLimitAllowedACorrectPairGetsFullMarksAndItsPictures) {
+  // The worker's own needs (LLVM, Mesa, glslang, the scenes) are part of its address space: under 256 MiB
+  // this very pair "crashed". The lowest limit a rubric or --memory-mib may give must leave room for them.
+  const fs::path html = fs::temp_directory_path() / ("grader-lowest-memory-" + std::to_string(::getpid()) + ".html");
+  const json report = checkJson(kSource / "rubrics/examples/lab-3.2-fragment/frag-skeleton",
+                                "--memory-mib 512 --format html=" + shellQuote(html.string()));
+  EXPECT_EQ(report.at("verdict"), "passed") << report.dump(1);
+  EXPECT_EQ(report.at("points"), 10.0);
+  EXPECT_THAT(read(html), HasSubstr("pixels that differ: 0 of 65536"));
+  fs::remove(html);
+  const CliRun lower = runGrader("check --rubric " + kRubric + " --memory-mib 300 " +
+                                 shellQuote((kSource / "rubrics/examples/lab-3.2-fragment/frag-skeleton").string()));
+  EXPECT_NE(lower.exitCode, 0);
+  EXPECT_THAT(lower.err, HasSubstr("--memory-mib: '300' is not in [512"));
+}
+
 TEST(FragmentPath, AFragmentShaderMistakeIsReportedInItsFileInEveryFormat) {
   const fs::path sample = kSource / "rubrics/examples/lab-3.2-fragment/frag-normal-not-renormalised";
   const std::string file = "Lab3-2/shaders/basicLlumShader.frag";

@@ -122,6 +122,16 @@ TEST(Rubric, ImpossibleValuesAreRefused) {
             "41: criterion 'colour' has check \"color\"");
 }
 
+TEST(Rubric, AWorkerMemoryLimitTooLowForTheWorkerItselfIsRefused) {
+  // The worker takes about 233 MiB (vertex path) and 292 MiB (fragment path) of address space on its own: a
+  // lower limit would make correct shaders crash.
+  const std::string low = validRubric() + "\n[limits]\nmemory_mib = 256\n";
+  EXPECT_THAT(onlyError(low), testing::HasSubstr("'limits.memory_mib' is 256, outside 512 .. 16384"));
+  Result<Rubric> lowest = parseRubric(validRubric() + "\n[limits]\nmemory_mib = 512\n", "exam.toml");
+  ASSERT_TRUE(lowest.ok());
+  EXPECT_EQ(lowest->limits.memoryMiB, kMinWorkerMemoryMiB);
+}
+
 TEST(Rubric, GradescopeVisibilityIsOneOfGradescopesAndNamesRealCriteria) {
   EXPECT_EQ(parseRubric(validRubric(), "exam.toml")->gradescope.visibility, "visible");
   const Result<Rubric> hidden = parseRubric(
